@@ -1,0 +1,12 @@
+# Tests: unit/ (one folder per library), integration/ (multi-process), benchmarks/ (JSON).
+if(PASSID_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(unit)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
+    add_subdirectory(integration)
+  endif()
+endif()
+if(PASSID_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,16 @@
+# Google Benchmark binaries; each writes JSON (see tests/benchmarks/README.md).
+find_package(benchmark REQUIRED)
+
+# passid_add_benchmark(<name> LIBS ...): builds <name>.cpp when it exists.
+function(passid_add_benchmark name)
+  cmake_parse_arguments(B "" "" "LIBS" ${ARGN})
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+    return()
+  endif()
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE PASSID_CONFIG_DIR="${PASSID_CONFIG_DIR}")
+endfunction()
+
+passid_add_benchmark(bench_dynamics LIBS passid_dynamics)
+passid_add_benchmark(bench_qp LIBS passid_qp)
