@@ -326,7 +326,7 @@ TEST(TalosUrdf, LeftToolIsAMasslessCylinderWithItsTipFrameAtTheEnd) {
 // ---------------------------------------------------------------------------------------------
 // Our URDF against the reference (talos-data's talos_reduced.urdf), when it is present.
 
-class AgainstReference : public ::testing::Test {
+class TalosAgainstReference : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!fs::exists(kReferenceUrdf))
@@ -340,12 +340,12 @@ class AgainstReference : public ::testing::Test {
   urdf::ModelInterfaceSharedPtr ref_;
 };
 
-TEST_F(AgainstReference, TotalMassIs90_27kg) {
+TEST_F(TalosAgainstReference, TotalMassIs90_27kg) {
   EXPECT_NEAR(TotalMass(*ref_), 90.272192, kTol);
   EXPECT_NEAR(TotalMass(*Ours()), TotalMass(*ref_), kTol);
 }
 
-TEST_F(AgainstReference, SameRevoluteJoints) {
+TEST_F(TalosAgainstReference, SameRevoluteJoints) {
   std::set<std::string> ours, ref;
   for (const auto& [n, j] : Ours()->joints_)
     if (j->type != urdf::Joint::FIXED) ours.insert(n);
@@ -355,7 +355,7 @@ TEST_F(AgainstReference, SameRevoluteJoints) {
   EXPECT_EQ(ref.size(), static_cast<size_t>(kNumJoints));
 }
 
-TEST_F(AgainstReference, EveryLinkAndJointFigureMatches) {
+TEST_F(TalosAgainstReference, EveryLinkAndJointFigureMatches) {
   const std::vector<std::string> errors = CompareToReference(*Ours(), *ref_);
   EXPECT_TRUE(errors.empty()) << errors.size() << " mismatches:\n" << Join(errors);
   // Only the tool links and joints are ours on top of the reference's.
@@ -369,7 +369,7 @@ TEST_F(AgainstReference, EveryLinkAndJointFigureMatches) {
 }
 
 // The comparison itself must be able to fail: perturb a freshly parsed copy of the reference.
-TEST_F(AgainstReference, ComparisonDetectsPerturbations) {
+TEST_F(TalosAgainstReference, ComparisonDetectsPerturbations) {
   EXPECT_TRUE(CompareToReference(*ref_, *ref_).empty());
   const auto count = [&](const std::function<void(urdf::ModelInterface&)>& perturb) {
     urdf::ModelInterfaceSharedPtr copy = Load(kReferenceUrdf);
