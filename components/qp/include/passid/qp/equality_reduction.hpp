@@ -1,0 +1,57 @@
+// Elimination of A x = b by variable reduction: x_B = d - T x_N after an LU with complete pivoting.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace passid::qp {
+
+// Factor P_r A P_c = L [U11 U12] with complete pivoting (rank k detected on the way). In the
+// permuted variables xp = P_c^T x = [x_B; x_N] the equalities read x_B = d - T x_N with
+// T = U11^{-1} U12, so every feasible point is x = P_c [d - T y; y] for a free y of size n - k
+// (the null-space basis Z = P_c [-T; I]). All buffers are sized by resize(); nothing allocates
+// afterwards.
+class EqualityReduction {
+ public:
+  void resize(int n, int p);
+
+  // Returns false if the equalities are inconsistent (redundant rows with a non-zero residual).
+  bool factor(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double rank_tol);
+
+  int n() const { return n_; }
+  int rank() const { return k_; }
+  int freeDim() const { return n_ - k_; }
+  // perm()[s] = original index of permuted variable s (first rank() are the pivots x_B).
+  const Eigen::VectorXi& perm() const { return colperm_; }
+
+  // Hp = P_c^T ((H + H^T)/2 + delta I) P_c, Hr = Z^T Hp Z, gr = Z^T (gp + Hp xp0), xp0 = [d; 0].
+  void reduce(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, double delta);
+  const Eigen::MatrixXd& permutedHessian() const { return hp_; }
+  const Eigen::MatrixXd& reducedHessian() const { return hr_; }
+  Eigen::MatrixXd& reducedHessian() { return hr_; }
+  const Eigen::VectorXd& reducedGradient() const { return gr_; }
+
+  // x (original order) = P_c [d - T y; y].
+  void expand(const Eigen::VectorXd& y, Eigen::VectorXd& x) const;
+  // Reduced normal Z^T c of an original-order vector c.
+  void reduceNormal(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::VectorXd> out);
+  // Reduced normal Z^T e_j of the unit vector of original variable j.
+  void reduceUnit(int j, Eigen::Ref<Eigen::VectorXd> out) const;
+  // Equality multipliers y with A^T y = -v (v original order; redundant rows get 0).
+  void multipliers(const Eigen::VectorXd& v, Eigen::VectorXd& y);
+
+ private:
+  int n_ = 0, p_ = 0, k_ = 0;
+  Eigen::MatrixXd at_;        // n x p, holds (P_r A P_c)^T overwritten by U^T (lower) and L^T
+  Eigen::VectorXd c_;         // transformed right-hand side
+  Eigen::VectorXi rowperm_;   // rowperm_[j] = original equality row at permuted row j
+  Eigen::VectorXi colperm_;   // colperm_[s] = original variable at permuted position s
+  Eigen::VectorXi position_;  // position_[j] = permuted position of original variable j
+  Eigen::MatrixXd t_;         // k x (n - k)
+  Eigen::VectorXd d_;         // k
+  Eigen::MatrixXd hp_;        // n x n
+  Eigen::MatrixXd hz_;        // n x (n - k): Hp Z
+  Eigen::MatrixXd hr_;        // (n - k) x (n - k)
+  Eigen::VectorXd gr_, work_n_, work_k_;
+};
+
+}  // namespace passid::qp

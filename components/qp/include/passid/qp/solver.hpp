@@ -1,0 +1,54 @@
+// Dense convex QP solver: equality elimination + Goldfarb-Idnani dual active set, warm-startable.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "passid/qp/active_set_factor.hpp"
+#include "passid/qp/equality_reduction.hpp"
+#include "passid/qp/problem.hpp"
+
+namespace passid::qp {
+
+class Solver {
+ public:
+  Solver() = default;
+  Solver(int n, int n_eq, int n_ineq, bool bounds = true) { resize(n, n_eq, n_ineq, bounds); }
+
+  // Size every buffer (allocates). solve() calls it itself when the dimensions change.
+  void resize(int n, int n_eq, int n_ineq, bool bounds = true);
+
+  // Solve; with settings.warm_start the stored active set (the previous solve's, or the one
+  // given to warmStart()) seeds the active set. No heap allocation when sizes are unchanged.
+  Status solve(const Problem& problem, const Settings& settings = Settings{});
+  const Result& result() const { return result_; }
+
+  // Seed for the next warm-started solve: +1 upper, -1 lower, 0 inactive per row / bound.
+  // Returns false (and keeps the old seed) if the sizes do not match the workspace.
+  bool warmStart(const Eigen::VectorXi& active_ineq, const Eigen::VectorXi& active_bound);
+
+ private:
+  bool sizesMatch(const Problem& p) const;
+  // Constraint ids: 0..n_ineq-1 rows of C, n_ineq + j the bound of variable j; side -1 lower,
+  // +1 upper. The one-sided form is n^T y >= b in the reduced variables y.
+  void normal(const Problem& p, int id, int side, Eigen::VectorXd& out);
+  double slack(int id, int side, const Problem& p) const;
+  void updatePrimal(const Problem& p);
+  int mostViolated(const Problem& p, int& side, double tol) const;
+  void seedWarmStart(const Problem& p, const Settings& s);
+  void dropActive(int k);
+  // primal = false: no iterate exists (bad data, inconsistent equalities, not convex).
+  Status finish(const Problem& p, const Settings& s, Status status, int iterations,
+                bool primal = true);
+
+  int n_ = -1, p_ = -1, mi_ = -1, nb_ = -1;
+  EqualityReduction eq_;
+  ActiveSetFactor f_;
+  Result result_;
+  Eigen::VectorXi warm_ineq_, warm_bound_;
+
+  Eigen::VectorXd y_, x_, cx_, row_norm_, np_, crow_, s_act_, dy_, u_, v_, hx_;
+  Eigen::VectorXi state_;  // per constraint: side when active, 0 otherwise
+  Eigen::VectorXi act_id_, act_side_;
+};
+
+}  // namespace passid::qp

@@ -1,0 +1,139 @@
+// Goldfarb-Idnani factors: Cholesky start, Householder column additions, Givens deletions.
+#include "passid/qp/active_set_factor.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace passid::qp {
+
+void ActiveSetFactor::resize(int m) {
+  cap_ = m;
+  m_ = m;
+  q_ = 0;
+  j_.resize(m, m);
+  r_mat_.resize(m, m);
+  d_.resize(m);
+  z_.resize(m);
+  r_.resize(m);
+  w_.resize(m);
+  v_.resize(m);
+}
+
+bool ActiveSetFactor::initialise(Eigen::MatrixXd& hr, int m, double pd_tol) {
+  m_ = m;
+  q_ = 0;
+  if (m == 0) return true;
+  auto h = hr.topLeftCorner(m, m);
+  const double dmax = h.diagonal().maxCoeff();
+  if (!(dmax > 0.0)) return false;
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(h);
+  if (llt.info() != Eigen::Success) return false;
+  const double dmin = h.diagonal().minCoeff();
+  if (!(dmin * dmin > pd_tol * dmax)) return false;
+  auto j = j_.topLeftCorner(m, m);
+  j.setIdentity();
+  // J = L^{-T}: solve L^T J = I.
+  h.triangularView<Eigen::Lower>().transpose().solveInPlace(j);
+  return true;
+}
+
+double ActiveSetFactor::project(const Eigen::VectorXd& n, double& dnorm2) {
+  const int m = m_, q = q_;
+  auto j = j_.topLeftCorner(m, m);
+  auto d = d_.head(m);
+  d.noalias() = j.transpose() * n.head(m);
+  dnorm2 = d.squaredNorm();
+  auto z = z_.head(m);
+  if (q < m) {
+    z.noalias() = j.rightCols(m - q) * d.tail(m - q);
+  } else {
+    z.setZero();
+  }
+  if (q > 0) {
+    auto r = r_.head(q);
+    r = d.head(q);
+    r_mat_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(r);
+  }
+  return q < m ? d.tail(m - q).squaredNorm() : 0.0;
+}
+
+void ActiveSetFactor::add() {
+  const int m = m_, q = q_;
+  const int len = m - q;
+  auto d2 = d_.segment(q, len);
+  double beta = d2[0];
+  if (len > 1) {
+    const double alpha = d2.norm();
+    beta = d2[0] >= 0.0 ? -alpha : alpha;
+    // Householder P = I - v v^T / (v^T v / 2) with v = d2 - beta e1 maps d2 to beta e1.
+    auto v = v_.head(len);
+    v = d2;
+    v[0] -= beta;
+    const double vv = v.squaredNorm();
+    if (vv > 0.0) {
+      auto j2 = j_.block(0, q, m, len);
+      auto w = w_.head(m);
+      w.noalias() = j2 * v;
+      j2.noalias() -= (2.0 / vv) * w * v.transpose();
+    }
+  }
+  auto rc = r_mat_.col(q);
+  rc.head(q) = d_.head(q);
+  rc[q] = beta;
+  q_ = q + 1;
+}
+
+void ActiveSetFactor::drop(int k) {
+  const int m = m_, q = q_;
+  for (int c = k; c + 1 < q; ++c) r_mat_.col(c).head(c + 2) = r_mat_.col(c + 1).head(c + 2);
+  // R(0:q, k:q-1) is now upper Hessenberg; rotate rows (c, c+1) to clear R(c+1, c).
+  for (int c = k; c + 1 < q; ++c) {
+    const double a = r_mat_(c, c), b = r_mat_(c + 1, c);
+    const double h = std::hypot(a, b);
+    if (h == 0.0) continue;
+    const double cs = a / h, sn = b / h;
+    r_mat_(c, c) = h;
+    r_mat_(c + 1, c) = 0.0;
+    for (int col = c + 1; col + 1 < q; ++col) {
+      const double x = r_mat_(c, col), y = r_mat_(c + 1, col);
+      r_mat_(c, col) = cs * x + sn * y;
+      r_mat_(c + 1, col) = cs * y - sn * x;
+    }
+    double* ja = j_.col(c).data();
+    double* jb = j_.col(c + 1).data();
+    for (int i = 0; i < m; ++i) {
+      const double x = ja[i], y = jb[i];
+      ja[i] = cs * x + sn * y;
+      jb[i] = cs * y - sn * x;
+    }
+  }
+  q_ = q - 1;
+}
+
+void ActiveSetFactor::unconstrainedMinimiser(const Eigen::VectorXd& gr, Eigen::VectorXd& y) {
+  const int m = m_;
+  auto j = j_.topLeftCorner(m, m);
+  auto w = w_.head(m);
+  w.noalias() = j.transpose() * gr.head(m);
+  y.head(m).noalias() = -(j * w);
+}
+
+void ActiveSetFactor::equalityStep(const Eigen::VectorXd& s, Eigen::VectorXd& dy,
+                                   Eigen::VectorXd& u) {
+  const int m = m_, q = q_;
+  auto dyv = dy.head(m);
+  if (q == 0) {
+    dyv.setZero();
+    return;
+  }
+  auto r = r_mat_.topLeftCorner(q, q).triangularView<Eigen::Upper>();
+  auto v = v_.head(q);
+  v = -s.head(q);
+  r.transpose().solveInPlace(v);  // R^T v = -s
+  dyv.noalias() = j_.topLeftCorner(m, q) * v;
+  auto uv = u.head(q);
+  uv = v;
+  r.solveInPlace(uv);  // u = R^{-1} v
+}
+
+}  // namespace passid::qp

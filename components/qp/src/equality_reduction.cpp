@@ -1,0 +1,161 @@
+// Elimination of A x = b by variable reduction (complete-pivoting LU, null-space basis [-T; I]).
+#include "passid/qp/equality_reduction.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace passid::qp {
+
+void EqualityReduction::resize(int n, int p) {
+  n_ = n;
+  p_ = p;
+  k_ = 0;
+  at_.resize(n, p);
+  c_.resize(p);
+  rowperm_.resize(p);
+  colperm_.resize(n);
+  position_.resize(n);
+  const int kmax = std::min(n, p);
+  // T and d are sized for the largest possible rank; blocks of them are used.
+  t_.resize(kmax, n);
+  d_.resize(kmax);
+  hp_.resize(n, n);
+  hz_.resize(n, n);
+  hr_.resize(n, n);
+  gr_.resize(n);
+  work_n_.resize(n);
+  work_k_.resize(std::max(kmax, 1));
+}
+
+bool EqualityReduction::factor(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
+                               double rank_tol) {
+  for (int s = 0; s < n_; ++s) colperm_[s] = s;
+  for (int j = 0; j < p_; ++j) rowperm_[j] = j;
+  k_ = 0;
+  if (p_ > 0) {
+    at_ = A.transpose();
+    c_ = b;
+    const double scale = at_.cwiseAbs().maxCoeff();
+    const double tol = rank_tol * scale;
+    const int kmax = std::min(n_, p_);
+    for (int s = 0; s < kmax; ++s) {
+      Eigen::Index pi = 0, pj = 0;
+      const double best = at_.bottomRightCorner(n_ - s, p_ - s).cwiseAbs().maxCoeff(&pi, &pj);
+      if (!(best > tol)) break;
+      pi += s;
+      pj += s;
+      if (pi != s) {
+        at_.row(s).swap(at_.row(pi));
+        std::swap(colperm_[s], colperm_[pi]);
+      }
+      if (pj != s) {
+        at_.col(s).swap(at_.col(pj));
+        std::swap(c_[s], c_[pj]);
+        std::swap(rowperm_[s], rowperm_[pj]);
+      }
+      const double pivot = at_(s, s);
+      const int rest = n_ - s - 1;
+      for (int j = s + 1; j < p_; ++j) {
+        const double f = at_(s, j) / pivot;
+        at_(s, j) = f;
+        if (rest > 0) at_.col(j).tail(rest) -= f * at_.col(s).tail(rest);
+        c_[j] -= f * c_[s];
+      }
+      k_ = s + 1;
+    }
+    // Redundant rows must be consistent.
+    const double bscale = 1.0 + b.cwiseAbs().maxCoeff();
+    for (int j = k_; j < p_; ++j)
+      if (std::abs(c_[j]) > 1e-9 * bscale) return false;
+  }
+  for (int s = 0; s < n_; ++s) position_[colperm_[s]] = s;
+  const int m = n_ - k_;
+  if (k_ > 0) {
+    auto u11t = at_.topLeftCorner(k_, k_);
+    auto t = t_.topLeftCorner(k_, m);
+    t = at_.bottomLeftCorner(m, k_).transpose();
+    u11t.transpose().triangularView<Eigen::Upper>().solveInPlace(t);
+    auto d = d_.head(k_);
+    d = c_.head(k_);
+    u11t.transpose().triangularView<Eigen::Upper>().solveInPlace(d);
+  }
+  return true;
+}
+
+void EqualityReduction::reduce(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, double delta) {
+  const int n = n_, k = k_, m = n_ - k_;
+  for (int b = 0; b < n; ++b) {
+    const int jb = colperm_[b];
+    for (int a = b; a < n; ++a) {
+      const int ja = colperm_[a];
+      const double v = 0.5 * (H(ja, jb) + H(jb, ja));
+      hp_(a, b) = v;
+      hp_(b, a) = v;
+    }
+    hp_(b, b) += delta;
+  }
+  for (int s = 0; s < n; ++s) work_n_[s] = g[colperm_[s]];
+  auto hr = hr_.topLeftCorner(m, m);
+  auto gr = gr_.head(m);
+  if (k == 0) {
+    hr = hp_;
+    gr = work_n_;
+    return;
+  }
+  auto t = t_.topLeftCorner(k, m);
+  auto hz = hz_.topLeftCorner(n, m);
+  // Hp Z = Hp_N - Hp_B T, then Z^T Hp Z = (Hp Z)_N - T^T (Hp Z)_B.
+  hz = hp_.rightCols(m);
+  hz.noalias() -= hp_.leftCols(k) * t;
+  hr = hz.bottomRows(m);
+  hr.noalias() -= t.transpose() * hz.topRows(k);
+  // gp + Hp [d; 0], projected.
+  work_n_.noalias() += hp_.leftCols(k) * d_.head(k);
+  gr = work_n_.tail(m);
+  gr.noalias() -= t.transpose() * work_n_.head(k);
+}
+
+void EqualityReduction::expand(const Eigen::VectorXd& y, Eigen::VectorXd& x) const {
+  const int k = k_, m = n_ - k_;
+  for (int s = 0; s < m; ++s) x[colperm_[k + s]] = y[s];
+  if (k == 0) return;
+  for (int s = 0; s < k; ++s) {
+    x[colperm_[s]] = d_[s] - t_.row(s).head(m).dot(y.head(m));
+  }
+}
+
+void EqualityReduction::reduceNormal(const Eigen::Ref<const Eigen::VectorXd>& c,
+                                     Eigen::Ref<Eigen::VectorXd> out) {
+  const int k = k_, m = n_ - k_;
+  for (int s = 0; s < m; ++s) out[s] = c[colperm_[k + s]];
+  if (k == 0) return;
+  auto ck = work_k_.head(k);
+  for (int s = 0; s < k; ++s) ck[s] = c[colperm_[s]];
+  out.head(m).noalias() -= t_.topLeftCorner(k, m).transpose() * ck;
+}
+
+void EqualityReduction::reduceUnit(int j, Eigen::Ref<Eigen::VectorXd> out) const {
+  const int k = k_, m = n_ - k_;
+  const int s = position_[j];
+  if (s >= k) {
+    out.head(m).setZero();
+    out[s - k] = 1.0;
+  } else {
+    out.head(m) = -t_.row(s).head(m).transpose();
+  }
+}
+
+void EqualityReduction::multipliers(const Eigen::VectorXd& v, Eigen::VectorXd& y) {
+  y.setZero();
+  const int k = k_;
+  if (k == 0) return;
+  auto w = work_k_.head(k);
+  for (int s = 0; s < k; ++s) w[s] = -v[colperm_[s]];
+  auto sq = at_.topLeftCorner(k, k);
+  sq.triangularView<Eigen::Lower>().solveInPlace(w);
+  sq.triangularView<Eigen::UnitUpper>().solveInPlace(w);
+  for (int j = 0; j < k; ++j) y[rowperm_[j]] = w[j];
+}
+
+}  // namespace passid::qp
