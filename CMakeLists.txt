@@ -22,7 +22,10 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(PASSID_NATIVE)
-  add_compile_options(-march=native)
+  # AVX-512 buys nothing on 3x3 blocks and trips GCC 12 false -Wmaybe-uninitialized in Eigen;
+  # Eigen's unaligned vectorization of 3-vectors trips GCC 12 -Warray-bounds, and is not faster.
+  add_compile_options(-march=native -mno-avx512f)
+  add_compile_definitions(EIGEN_UNALIGNED_VECTORIZE=0)
 endif()
 # Release: -O3 with NDEBUG; Eigen's own asserts stay off in the hot path.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
