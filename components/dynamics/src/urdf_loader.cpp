@@ -62,8 +62,6 @@ class TreeBuilder {
     const double tol = 1e-12 * std::max(1.0, eig.cwiseAbs().maxCoeff());
     if (eig.minCoeff() < -tol)
       fail("link '" + link.name + "' has an inertia tensor that is not positive semi-definite");
-    if (eig(0) + eig(1) < eig(2) - tol)
-      fail("link '" + link.name + "' has an inertia tensor that violates the triangle inequality");
     return Inertia::FromCom(in.mass, lMc.p, lMc.R * I * lMc.R.transpose());
   }
 
