@@ -1,0 +1,30 @@
+# passid_sim_bridge_core: the DDS-free Bullet plant of TALOS (double-precision btMultiBody).
+#
+# Debian's libbullet-dev ships a float and a double build side by side. Only the config file
+# BulletConfig-float64.cmake describes the double one; plain find_package(Bullet) silently
+# picks the float build, and mixing the two corrupts memory.
+find_package(Bullet REQUIRED CONFIG CONFIGS BulletConfig-float64.cmake)
+if(NOT BULLET_DEFINITIONS MATCHES "BT_USE_DOUBLE_PRECISION")
+  message(FATAL_ERROR "sim_bridge: ${Bullet_CONFIG} is not the double-precision Bullet build")
+endif()
+
+# The config file gives paths relative to BULLET_ROOT_DIR and no imported targets.
+set(passid_bullet_include_dir ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
+set(passid_bullet_libraries "")
+foreach(lib BulletDynamics BulletCollision LinearMath)
+  if(NOT "${lib}-float64" IN_LIST BULLET_LIBRARIES)
+    message(FATAL_ERROR "sim_bridge: ${lib}-float64 is not among Bullet's libraries")
+  endif()
+  find_library(PASSID_BULLET_${lib}_LIBRARY NAMES ${lib}-float64
+    PATHS ${BULLET_ROOT_DIR}/${BULLET_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
+  list(APPEND passid_bullet_libraries ${PASSID_BULLET_${lib}_LIBRARY})
+endforeach()
+
+add_library(passid_sim_bridge_core
+  src/multibody_builder.cpp)
+add_library(passid::sim_bridge_core ALIAS passid_sim_bridge_core)
+target_include_directories(passid_sim_bridge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(passid_sim_bridge_core SYSTEM PUBLIC ${passid_bullet_include_dir})
+# PUBLIC: every translation unit that sees a Bullet header must agree on btScalar.
+target_compile_definitions(passid_sim_bridge_core PUBLIC BT_USE_DOUBLE_PRECISION)
+target_link_libraries(passid_sim_bridge_core PUBLIC passid_dynamics ${passid_bullet_libraries})
