@@ -13,9 +13,9 @@ void computeCycleTerms(const Model& model, Data& data, const Eigen::Ref<const Ei
   forwardKinematics(model, data, q, v);  // data.a = drifts
   detail::foldGravity(model, data);
   detail::newtonEulerBackward(model, data, data.nle, true);
+  computeJointJacobians(model, data);
   detail::compositeRigidBody(model, data);
   detail::centroidalFromBaseRows(model, data, v);
-  computeJointJacobians(model, data);
   updateFramePlacements(model, data);
 }
 

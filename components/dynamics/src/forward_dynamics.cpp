@@ -2,6 +2,7 @@
 #include "passid/dynamics/forward_dynamics.hpp"
 
 #include "passid/dynamics/crba.hpp"
+#include "passid/dynamics/kinematics.hpp"
 #include "passid/dynamics/rnea.hpp"
 
 namespace passid::dynamics {
@@ -11,6 +12,7 @@ const Eigen::VectorXd& forwardDynamics(const Model& model, Data& data,
                                        const Eigen::Ref<const Eigen::VectorXd>& v,
                                        const Eigen::Ref<const Eigen::VectorXd>& tau) {
   nonLinearEffects(model, data, q, v);
+  computeJointJacobians(model, data);
   detail::compositeRigidBody(model, data);
   data.llt.compute(data.M);
   data.rhs = tau - data.nle;
