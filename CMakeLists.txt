@@ -36,6 +36,8 @@ set(PASSID_REFERENCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared/reference)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
 
 add_subdirectory(components)
 foreach(part sim_bridge services)

@@ -1,7 +1,4 @@
 # services: the `passid` command-line tool (and, later, one executable per DDS component).
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-
 add_executable(passid
   cli/main.cpp
   cli/json_io.cpp
