@@ -3,9 +3,6 @@
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <cstdio>
-#include <iostream>
-#include <cstdlib>
 #include <random>
 #include <vector>
 
@@ -239,21 +236,6 @@ void runController(benchmark::State& state, bool warm) {
   settings.warm_start = warm;
   // One pass over the ring first, so that the warm start of tick 0 comes from tick kTicks-1.
   for (const Problem& p : ticks) solver.solve(p, settings);
-  if (std::getenv("QP_DEBUG")) {
-    solver.solve(ticks[0], Settings{});
-    const auto& ai = solver.result().active_ineq;
-    const int cuts[] = {0, 32, 80, 92, 124, 125, 130};
-    Eigen::IOFormat f(3, 0, " ", "\n");
-    std::cerr << solver.result().x.tail(kNf).reshaped(3, kPoints).format(f) << "\n qdd " << solver.result().x.head(kNv).transpose().format(f) << "\n";
-    {
-      const Problem& pr = ticks[0];
-      const VectorXd cx = pr.C * solver.result().x;
-      const VectorXd viol = (pr.l - cx).cwiseMax(cx - pr.u);
-      Eigen::Index wi; double wv = viol.maxCoeff(&wi);
-      std::cerr << "status " << passid::qp::to_string(solver.result().status) << " maxviol " << wv << " at " << wi << " eq " << (pr.A * solver.result().x - pr.b).cwiseAbs().maxCoeff() << "\n";
-    }
-    for (int c = 0; c < 6; ++c) fprintf(stderr, "cat %d: %d\n", c, (int)(ai.segment(cuts[c], cuts[c+1]-cuts[c]).array() != 0).count());
-  }
   std::size_t k = 0;
   double active = 0.0, iterations = 0.0, solves = 0.0;
   for (auto _ : state) {
@@ -272,8 +254,12 @@ void runController(benchmark::State& state, bool warm) {
   state.counters["changes"] = iterations / std::max(solves, 1.0);
 }
 
-void BM_QpControllerCold(benchmark::State& state) { runController(state, false); }
-void BM_QpControllerWarm(benchmark::State& state) { runController(state, true); }
+void BM_QpControllerCold(benchmark::State& state) {
+  runController(state, false);
+}
+void BM_QpControllerWarm(benchmark::State& state) {
+  runController(state, true);
+}
 
 BENCHMARK(BM_QpControllerCold)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_QpControllerWarm)->Unit(benchmark::kMicrosecond);

@@ -30,19 +30,30 @@ bool ActiveSetFactor::initialise(Eigen::MatrixXd& hr, int m, double pd_tol) {
   if (llt.info() != Eigen::Success) return false;
   const double dmin = h.diagonal().minCoeff();
   if (!(dmin * dmin > pd_tol * dmax)) return false;
+  // J = L^{-T}, upper triangular: column i of J^T = L^{-1} e_i only has rows i..m-1, so each
+  // column is a triangular solve on the trailing block (m^3/6 instead of m^3/2 operations).
   auto j = j_.topLeftCorner(m, m);
-  j.setIdentity();
-  // J = L^{-T}: solve L^T J = I.
-  h.triangularView<Eigen::Lower>().transpose().solveInPlace(j);
+  auto& jt = r_mat_;  // scratch; R is empty at this point
+  for (int i = 0; i < m; ++i) {
+    auto col = jt.col(i).segment(i, m - i);
+    col.setZero();
+    col[0] = 1.0;
+    h.bottomRightCorner(m - i, m - i).triangularView<Eigen::Lower>().solveInPlace(col);
+  }
+  for (int i = 0; i < m; ++i) {
+    j.col(i).head(i + 1) = jt.row(i).segment(0, i + 1).transpose();
+    j.col(i).tail(m - i - 1).setZero();
+  }
   return true;
 }
 
-double ActiveSetFactor::project(const Eigen::VectorXd& n, double& dnorm2) {
+double ActiveSetFactor::project(const Eigen::VectorXd& n, double& dnorm2, bool steps) {
   const int m = m_, q = q_;
   auto j = j_.topLeftCorner(m, m);
   auto d = d_.head(m);
   d.noalias() = j.transpose() * n.head(m);
   dnorm2 = d.squaredNorm();
+  if (!steps) return q < m ? d.tail(m - q).squaredNorm() : 0.0;
   auto z = z_.head(m);
   if (q < m) {
     z.noalias() = j.rightCols(m - q) * d.tail(m - q);

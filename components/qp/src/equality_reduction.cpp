@@ -1,4 +1,4 @@
-// Elimination of A x = b by variable reduction (complete-pivoting LU, null-space basis [-T; I]).
+// Elimination of A x = b by variable reduction (row-ordered LU, null-space basis [-T; I]).
 #include "passid/qp/equality_reduction.hpp"
 
 #include <algorithm>
@@ -13,6 +13,7 @@ void EqualityReduction::resize(int n, int p) {
   k_ = 0;
   at_.resize(n, p);
   c_.resize(p);
+  row_scale_.resize(p);
   rowperm_.resize(p);
   colperm_.resize(n);
   position_.resize(n);
@@ -36,29 +37,36 @@ bool EqualityReduction::factor(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
   if (p_ > 0) {
     at_ = A.transpose();
     c_ = b;
-    const double scale = at_.cwiseAbs().maxCoeff();
-    const double tol = rank_tol * scale;
-    const int kmax = std::min(n_, p_);
-    for (int s = 0; s < kmax; ++s) {
-      Eigen::Index pi = 0, pj = 0;
-      const double best = at_.bottomRightCorner(n_ - s, p_ - s).cwiseAbs().maxCoeff(&pi, &pj);
-      if (!(best > tol)) break;
+    // Rows are taken in their given order; each pivots on its largest remaining coefficient
+    // (partial pivoting over the variables). A row whose remaining coefficients are all below
+    // rank_tol * (its own largest coefficient) is redundant and moved behind the pivots.
+    for (int j = 0; j < p_; ++j) row_scale_[j] = at_.col(j).cwiseAbs().maxCoeff();
+    int last = p_;
+    while (k_ < last) {
+      const int s = k_;
+      Eigen::Index pi = 0;
+      const double best = s < n_ ? at_.col(s).tail(n_ - s).cwiseAbs().maxCoeff(&pi) : 0.0;
+      if (!(best > rank_tol * row_scale_[s])) {
+        --last;
+        if (last != s) {
+          at_.col(s).swap(at_.col(last));
+          std::swap(c_[s], c_[last]);
+          std::swap(rowperm_[s], rowperm_[last]);
+          std::swap(row_scale_[s], row_scale_[last]);
+        }
+        continue;
+      }
       pi += s;
-      pj += s;
       if (pi != s) {
         at_.row(s).swap(at_.row(pi));
         std::swap(colperm_[s], colperm_[pi]);
-      }
-      if (pj != s) {
-        at_.col(s).swap(at_.col(pj));
-        std::swap(c_[s], c_[pj]);
-        std::swap(rowperm_[s], rowperm_[pj]);
       }
       const double pivot = at_(s, s);
       const int rest = n_ - s - 1;
       for (int j = s + 1; j < p_; ++j) {
         const double f = at_(s, j) / pivot;
         at_(s, j) = f;
+        if (f == 0.0) continue;
         if (rest > 0) at_.col(j).tail(rest) -= f * at_.col(s).tail(rest);
         c_[j] -= f * c_[s];
       }

@@ -140,7 +140,7 @@ void Solver::seedWarmStart(const Problem& p, const Settings& s) {
       continue;
     normal(p, id, sd, np_);
     double dn2 = 0.0;
-    const double z2 = f_.project(np_, dn2);
+    const double z2 = f_.project(np_, dn2, false);
     if (!(z2 > dep2 * dn2)) continue;  // dependent on the seeds already taken
     const int q = f_.active();
     act_id_[q] = id;

@@ -20,8 +20,9 @@ class ActiveSetFactor {
   int dim() const { return m_; }
   int active() const { return q_; }
 
-  // d = J^T n, z = J2 d2, r = R^{-1} d1 (kept inside); returns |d2|^2 and sets |d|^2.
-  double project(const Eigen::VectorXd& n, double& dnorm2);
+  // d = J^T n, z = J2 d2, r = R^{-1} d1 (kept inside; z and r only with steps); returns |d2|^2
+  // and sets |d|^2.
+  double project(const Eigen::VectorXd& n, double& dnorm2, bool steps = true);
   const Eigen::VectorXd& z() const { return z_; }
   const Eigen::VectorXd& r() const { return r_; }
 

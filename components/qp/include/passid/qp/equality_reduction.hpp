@@ -1,11 +1,12 @@
-// Elimination of A x = b by variable reduction: x_B = d - T x_N after an LU with complete pivoting.
+// Elimination of A x = b by variable reduction: x_B = d - T x_N after an LU of A.
 #pragma once
 
 #include <Eigen/Core>
 
 namespace passid::qp {
 
-// Factor P_r A P_c = L [U11 U12] with complete pivoting (rank k detected on the way). In the
+// Factor P_r A P_c = L [U11 U12] by Gaussian elimination of the rows in order, each pivoting on
+// its largest remaining coefficient (rank k detected on the way; redundant rows go last). In the
 // permuted variables xp = P_c^T x = [x_B; x_N] the equalities read x_B = d - T x_N with
 // T = U11^{-1} U12, so every feasible point is x = P_c [d - T y; y] for a free y of size n - k
 // (the null-space basis Z = P_c [-T; I]). All buffers are sized by resize(); nothing allocates
@@ -41,16 +42,17 @@ class EqualityReduction {
 
  private:
   int n_ = 0, p_ = 0, k_ = 0;
-  Eigen::MatrixXd at_;        // n x p, holds (P_r A P_c)^T overwritten by U^T (lower) and L^T
-  Eigen::VectorXd c_;         // transformed right-hand side
-  Eigen::VectorXi rowperm_;   // rowperm_[j] = original equality row at permuted row j
-  Eigen::VectorXi colperm_;   // colperm_[s] = original variable at permuted position s
-  Eigen::VectorXi position_;  // position_[j] = permuted position of original variable j
-  Eigen::MatrixXd t_;         // k x (n - k)
-  Eigen::VectorXd d_;         // k
-  Eigen::MatrixXd hp_;        // n x n
-  Eigen::MatrixXd hz_;        // n x (n - k): Hp Z
-  Eigen::MatrixXd hr_;        // (n - k) x (n - k)
+  Eigen::MatrixXd at_;         // n x p, holds (P_r A P_c)^T overwritten by U^T (lower) and L^T
+  Eigen::VectorXd c_;          // transformed right-hand side
+  Eigen::VectorXd row_scale_;  // largest coefficient of each equality row
+  Eigen::VectorXi rowperm_;    // rowperm_[j] = original equality row at permuted row j
+  Eigen::VectorXi colperm_;    // colperm_[s] = original variable at permuted position s
+  Eigen::VectorXi position_;   // position_[j] = permuted position of original variable j
+  Eigen::MatrixXd t_;          // k x (n - k)
+  Eigen::VectorXd d_;          // k
+  Eigen::MatrixXd hp_;         // n x n
+  Eigen::MatrixXd hz_;         // n x (n - k): Hp Z
+  Eigen::MatrixXd hr_;         // (n - k) x (n - k)
   Eigen::VectorXd gr_, work_n_, work_k_;
 };
 
