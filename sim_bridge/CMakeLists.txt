@@ -1,4 +1,12 @@
 # passid_sim_bridge_core: the DDS-free Bullet plant of TALOS (double-precision btMultiBody).
+
+# The plant is built from passid::dynamics models: without that component (PASSID_COMPONENTS
+# filter) there is nothing to build here.
+if(NOT TARGET passid_dynamics)
+  message(STATUS "sim_bridge: skipped (components/dynamics is not part of this build)")
+  return()
+endif()
+
 #
 # Debian's libbullet-dev ships a float and a double build side by side. Only the config file
 # BulletConfig-float64.cmake describes the double one; plain find_package(Bullet) silently

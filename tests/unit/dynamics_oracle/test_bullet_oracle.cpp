@@ -255,6 +255,28 @@ TEST(BulletOracle, RandomStatesAgreeWithForwardDynamics) {
   EXPECT_LE(worst, kTol);
 }
 
+TEST(BulletOracle, AgreesAwayFromTheWorldOrigin) {
+  // Free-floating dynamics do not depend on where the robot stands. Bullet works in com frames
+  // and is exactly invariant; this bounds how much ours loses when the base is 10 m away (a
+  // large room), where numbers about the world origin cancel.
+  const dyn::Model& model = Talos();
+  BulletMultiBody plant(model);
+  dyn::Data data(model);
+  StateSampler sampler(model, 23);
+  double worst = 0.0;
+  for (int n = 0; n < 200; ++n) {
+    RandomState s = sampler.next();
+    s.q.head<3>() += Eigen::Vector3d(10.0, -6.0, 0.0);
+    const Eigen::VectorXd ours =
+        dyn::forwardDynamics(model, data, s.q, s.v, fullTorque(model, s.tau));
+    const Eigen::VectorXd& bullet = plant.forwardDynamics(s.q, s.v, s.tau);
+    worst = std::max(worst, (bullet - ours).norm() / std::max(1.0, ours.norm()));
+  }
+  std::cout << "[ oracle   ] base ~12 m from the origin: worst relative error " << worst
+            << std::endl;
+  EXPECT_LE(worst, 1e-8);
+}
+
 TEST(BulletOracle, RejectsAMasslessBody) {
   dyn::Model model = Talos();
   const int body = 5;
