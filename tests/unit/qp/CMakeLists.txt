@@ -1,2 +1,4 @@
-# Unit tests of passid_qp: correctness (random KKT, textbook optima, edge cases) and allocations.
-passid_add_test(test_qp SOURCES test_random_kkt.cpp LIBS passid_qp)
+# Unit tests of passid_qp: correctness (random KKT, textbook optima, edge cases, warm start) and a
+# separate binary that replaces malloc / operator new to check that solve() does not allocate.
+passid_add_test(test_qp SOURCES test_random_kkt.cpp test_textbook.cpp test_edge_cases.cpp
+  test_warm_start.cpp LIBS passid_qp)
