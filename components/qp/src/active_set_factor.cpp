@@ -126,7 +126,8 @@ void ActiveSetFactor::unconstrainedMinimiser(const Eigen::VectorXd& gr, Eigen::V
   auto j = j_.topLeftCorner(m, m);
   auto w = w_.head(m);
   w.noalias() = j.transpose() * gr.head(m);
-  y.head(m).noalias() = -(j * w);
+  y.head(m).noalias() = j * w;
+  y.head(m) = -y.head(m);
 }
 
 void ActiveSetFactor::equalityStep(const Eigen::VectorXd& s, Eigen::VectorXd& dy,
