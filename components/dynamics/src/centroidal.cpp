@@ -21,7 +21,7 @@ void centroidalFromBaseRows(const Model& model, Data& data,
                             const Eigen::Ref<const Eigen::VectorXd>& v) {
   const SE3& base = data.oMi[0];
   const double m = model.total_mass;
-  data.com = data.Ycrb[0].com();
+  data.com = base.p + data.Ycrb[0].com();
   // Forces in the base frame -> world axes at the com: f' = R f, n' = R n + p x R f.
   const Vector3 p = base.p - data.com;
   const Matrix3 px = skew(p);
@@ -46,7 +46,6 @@ void centroidalFromBaseRows(const Model& model, Data& data,
 void computeCentroidal(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                        const Eigen::Ref<const Eigen::VectorXd>& v) {
   nonLinearEffects(model, data, q, v);
-  computeJointJacobians(model, data);
   detail::compositeRigidBody(model, data);
   detail::centroidalFromBaseRows(model, data, v);
 }

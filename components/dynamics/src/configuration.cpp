@@ -20,6 +20,8 @@ void leftJacobianCoefficients(double theta, double& a, double& b, double& c) {
   }
 }
 
+}  // namespace
+
 Vector3 log3(const Matrix3& R) {
   Eigen::Quaterniond quat(R);
   if (quat.w() < 0.0) quat.coeffs() = -quat.coeffs();
@@ -28,8 +30,6 @@ Vector3 log3(const Matrix3& R) {
   if (s < 1e-10) return 2.0 * vec / quat.w();
   return (2.0 * std::atan2(s, quat.w()) / s) * vec;
 }
-
-}  // namespace
 
 SE3 exp6(const Motion& twist) {
   const Vector3& w = twist.angular;

@@ -1,5 +1,5 @@
-// CRBA in world coordinates: composite inertias are summed in the world frame, so that every
-// entry M(j, i) is one 6-dot of joint j's world twist axis with the subtree wrench of joint i.
+// CRBA in world axes at the base origin: composite inertias are plain sums, and every entry
+// M(j, i) is one 6-dot of joint j's twist axis with the subtree wrench of joint i.
 #include "passid/dynamics/crba.hpp"
 
 #include "passid/dynamics/kinematics.hpp"
@@ -8,31 +8,37 @@ namespace passid::dynamics {
 namespace detail {
 
 void compositeRigidBody(const Model& model, Data& data) {
+  // Composite inertias and joint axes are expressed in world axes at the base origin (not the
+  // world origin), so that lever arms stay small wherever the robot stands.
   const int nb = model.nbodies();
-  for (int i = 0; i < nb; ++i) data.Ycrb[i] = model.inertia[i].transformedBy(data.oMi[i]);
+  const SE3& base = data.oMi[0];
+  for (int i = 0; i < nb; ++i)
+    data.Ycrb[i] = model.inertia[i].transformedBy(SE3{data.oMi[i].R, data.oMi[i].p - base.p});
   for (int i = nb - 1; i > 0; --i) data.Ycrb[model.parent[i]] += data.Ycrb[i];
 
   Eigen::MatrixXd& M = data.M;
-  const SE3& base = data.oMi[0];
+  auto axisAt = [&](int body) {  // joint twist axis at the base origin, world axes
+    const Vector3 w = data.oMi[body].R * model.axis[body];
+    return Motion{(data.oMi[body].p - base.p).cross(w), w};
+  };
   for (int i = nb - 1; i > 0; --i) {
     const int iv = Model::idx_v(i);
-    const Motion S{data.J.col(iv).head<3>(), data.J.col(iv).tail<3>()};
-    const Force F = data.Ycrb[i] * S;  // world wrench at the origin
+    const Force F = data.Ycrb[i] * axisAt(i);
     for (int j : model.support[i]) {
       if (j == 0) continue;
-      const int jv = Model::idx_v(j);
-      const double mji =
-          data.J.col(jv).head<3>().dot(F.linear) + data.J.col(jv).tail<3>().dot(F.angular);
-      M(jv, iv) = mji;
-      M(iv, jv) = mji;
+      const Motion Sj = axisAt(j);
+      const double mji = Sj.linear.dot(F.linear) + Sj.angular.dot(F.angular);
+      M(Model::idx_v(j), iv) = mji;
+      M(iv, Model::idx_v(j)) = mji;
     }
-    const Force Fb = base.actInv(F);
-    M.block<3, 1>(0, iv) = Fb.linear;
-    M.block<3, 1>(3, iv) = Fb.angular;
-    M.block<1, 3>(iv, 0) = Fb.linear.transpose();
-    M.block<1, 3>(iv, 3) = Fb.angular.transpose();
+    const Vector3 fl = base.R.transpose() * F.linear, fa = base.R.transpose() * F.angular;
+    M.block<3, 1>(0, iv) = fl;
+    M.block<3, 1>(3, iv) = fa;
+    M.block<1, 3>(iv, 0) = fl.transpose();
+    M.block<1, 3>(iv, 3) = fa.transpose();
   }
-  M.topLeftCorner<6, 6>() = data.Ycrb[0].transformedBy(base.inverse()).toMatrix();
+  M.topLeftCorner<6, 6>() =
+      data.Ycrb[0].transformedBy(SE3{base.R.transpose(), Vector3::Zero()}).toMatrix();
 }
 
 }  // namespace detail
@@ -40,7 +46,6 @@ void compositeRigidBody(const Model& model, Data& data) {
 const Eigen::MatrixXd& crba(const Model& model, Data& data,
                             const Eigen::Ref<const Eigen::VectorXd>& q) {
   forwardKinematics(model, data, q);
-  computeJointJacobians(model, data);
   detail::compositeRigidBody(model, data);
   return data.M;
 }

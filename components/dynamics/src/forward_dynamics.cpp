@@ -2,7 +2,6 @@
 #include "passid/dynamics/forward_dynamics.hpp"
 
 #include "passid/dynamics/crba.hpp"
-#include "passid/dynamics/kinematics.hpp"
 #include "passid/dynamics/rnea.hpp"
 
 namespace passid::dynamics {
@@ -12,7 +11,6 @@ const Eigen::VectorXd& forwardDynamics(const Model& model, Data& data,
                                        const Eigen::Ref<const Eigen::VectorXd>& v,
                                        const Eigen::Ref<const Eigen::VectorXd>& tau) {
   nonLinearEffects(model, data, q, v);
-  computeJointJacobians(model, data);
   detail::compositeRigidBody(model, data);
   data.llt.compute(data.M);
   data.rhs = tau - data.nle;

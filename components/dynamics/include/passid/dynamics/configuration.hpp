@@ -7,6 +7,8 @@
 
 namespace passid::dynamics {
 
+/// SO(3) logarithm: the rotation vector of R (robust near 0 and pi).
+Vector3 log3(const Matrix3& R);
 /// SE(3) exponential of the body twist (linear first) and its inverse.
 SE3 exp6(const Motion& twist);
 Motion log6(const SE3& M);

@@ -6,12 +6,12 @@
 
 namespace passid::dynamics {
 
-/// M(q) into data.M (full, symmetric); also fills data.J and the composite inertias data.Ycrb.
+/// M(q) into data.M (full, symmetric); also fills the composite inertias data.Ycrb.
 const Eigen::MatrixXd& crba(const Model& model, Data& data,
                             const Eigen::Ref<const Eigen::VectorXd>& q);
 
 namespace detail {
-/// CRBA from the placements data.oMi and the joint Jacobian data.J already computed.
+/// CRBA from the placements data.oMi already computed.
 void compositeRigidBody(const Model& model, Data& data);
 }  // namespace detail
 
