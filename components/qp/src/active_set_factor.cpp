@@ -30,19 +30,28 @@ bool ActiveSetFactor::initialise(Eigen::MatrixXd& hr, int m, double pd_tol) {
   if (llt.info() != Eigen::Success) return false;
   const double dmin = h.diagonal().minCoeff();
   if (!(dmin * dmin > pd_tol * dmax)) return false;
-  // J = L^{-T}, upper triangular: column i of J^T = L^{-1} e_i only has rows i..m-1, so each
-  // column is a triangular solve on the trailing block (m^3/6 instead of m^3/2 operations).
-  auto j = j_.topLeftCorner(m, m);
-  auto& jt = r_mat_;  // scratch; R is empty at this point
+  // X = L^{-1} (lower triangular), column by column with axpy sweeps over the columns of L;
+  // then J = X^T. Each column only touches rows i..m-1: m^3/6 multiply-adds in all.
+  auto x = r_mat_.topLeftCorner(m, m);  // scratch; R is empty at this point
+  auto inv_diag = d_.head(m);
+  inv_diag = h.diagonal().cwiseInverse();
   for (int i = 0; i < m; ++i) {
-    auto col = jt.col(i).segment(i, m - i);
-    col.setZero();
-    col[0] = 1.0;
-    h.bottomRightCorner(m - i, m - i).triangularView<Eigen::Lower>().solveInPlace(col);
+    double* xc = x.col(i).data();
+    for (int r = i; r < m; ++r) xc[r] = 0.0;
+    xc[i] = 1.0;
+    for (int k = i; k < m; ++k) {
+      const double v = xc[k] * inv_diag[k];
+      xc[k] = v;
+      if (v == 0.0) continue;
+      const double* lc = h.col(k).data();
+      for (int r = k + 1; r < m; ++r) xc[r] -= v * lc[r];
+    }
   }
+  auto j = j_.topLeftCorner(m, m);
   for (int i = 0; i < m; ++i) {
-    j.col(i).head(i + 1) = jt.row(i).segment(0, i + 1).transpose();
-    j.col(i).tail(m - i - 1).setZero();
+    double* jc = j.col(i).data();
+    for (int r = 0; r <= i; ++r) jc[r] = x(i, r);
+    for (int r = i + 1; r < m; ++r) jc[r] = 0.0;
   }
   return true;
 }

@@ -19,7 +19,7 @@ void EqualityReduction::resize(int n, int p) {
   position_.resize(n);
   const int kmax = std::min(n, p);
   // T and d are sized for the largest possible rank; blocks of them are used.
-  t_.resize(kmax, n);
+  tt_.resize(n, kmax);
   d_.resize(kmax);
   hp_.resize(n, n);
   hz_.resize(n, n);
@@ -80,10 +80,11 @@ bool EqualityReduction::factor(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
   for (int s = 0; s < n_; ++s) position_[colperm_[s]] = s;
   const int m = n_ - k_;
   if (k_ > 0) {
+    // at_ holds U11^T (lower) and U12^T: T^T = U12^T U11^{-T}, i.e. T^T U11^T = U12^T.
     auto u11t = at_.topLeftCorner(k_, k_);
-    auto t = t_.topLeftCorner(k_, m);
-    t = at_.bottomLeftCorner(m, k_).transpose();
-    u11t.transpose().triangularView<Eigen::Upper>().solveInPlace(t);
+    auto tt = tt_.topLeftCorner(m, k_);
+    tt = at_.bottomLeftCorner(m, k_);
+    u11t.triangularView<Eigen::Lower>().solveInPlace<Eigen::OnTheRight>(tt);
     auto d = d_.head(k_);
     d = c_.head(k_);
     u11t.transpose().triangularView<Eigen::Upper>().solveInPlace(d);
@@ -111,26 +112,26 @@ void EqualityReduction::reduce(const Eigen::MatrixXd& H, const Eigen::VectorXd& 
     gr = work_n_;
     return;
   }
-  auto t = t_.topLeftCorner(k, m);
+  auto tt = tt_.topLeftCorner(m, k);
   auto hz = hz_.topLeftCorner(n, m);
   // Hp Z = Hp_N - Hp_B T, then Z^T Hp Z = (Hp Z)_N - T^T (Hp Z)_B.
   hz = hp_.rightCols(m);
-  hz.noalias() -= hp_.leftCols(k) * t;
+  hz.noalias() -= hp_.leftCols(k) * tt.transpose();
   hr = hz.bottomRows(m);
-  hr.noalias() -= t.transpose() * hz.topRows(k);
+  hr.noalias() -= tt * hz.topRows(k);
   // gp + Hp [d; 0], projected.
   work_n_.noalias() += hp_.leftCols(k) * d_.head(k);
   gr = work_n_.tail(m);
-  gr.noalias() -= t.transpose() * work_n_.head(k);
+  gr.noalias() -= tt * work_n_.head(k);
 }
 
-void EqualityReduction::expand(const Eigen::VectorXd& y, Eigen::VectorXd& x) const {
+void EqualityReduction::expand(const Eigen::VectorXd& y, Eigen::VectorXd& x) {
   const int k = k_, m = n_ - k_;
   for (int s = 0; s < m; ++s) x[colperm_[k + s]] = y[s];
   if (k == 0) return;
-  for (int s = 0; s < k; ++s) {
-    x[colperm_[s]] = d_[s] - t_.row(s).head(m).dot(y.head(m));
-  }
+  auto xb = work_k_.head(k);
+  xb.noalias() = tt_.topLeftCorner(m, k).transpose() * y.head(m);
+  for (int s = 0; s < k; ++s) x[colperm_[s]] = d_[s] - xb[s];
 }
 
 void EqualityReduction::reduceNormal(const Eigen::Ref<const Eigen::VectorXd>& c,
@@ -140,7 +141,7 @@ void EqualityReduction::reduceNormal(const Eigen::Ref<const Eigen::VectorXd>& c,
   if (k == 0) return;
   auto ck = work_k_.head(k);
   for (int s = 0; s < k; ++s) ck[s] = c[colperm_[s]];
-  out.head(m).noalias() -= t_.topLeftCorner(k, m).transpose() * ck;
+  out.head(m).noalias() -= tt_.topLeftCorner(m, k) * ck;
 }
 
 void EqualityReduction::reduceUnit(int j, Eigen::Ref<Eigen::VectorXd> out) const {
@@ -150,7 +151,7 @@ void EqualityReduction::reduceUnit(int j, Eigen::Ref<Eigen::VectorXd> out) const
     out.head(m).setZero();
     out[s - k] = 1.0;
   } else {
-    out.head(m) = -t_.row(s).head(m).transpose();
+    out.head(m) = -tt_.col(s).head(m);
   }
 }
 

@@ -32,7 +32,7 @@ class EqualityReduction {
   const Eigen::VectorXd& reducedGradient() const { return gr_; }
 
   // x (original order) = P_c [d - T y; y].
-  void expand(const Eigen::VectorXd& y, Eigen::VectorXd& x) const;
+  void expand(const Eigen::VectorXd& y, Eigen::VectorXd& x);
   // Reduced normal Z^T c of an original-order vector c.
   void reduceNormal(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::VectorXd> out);
   // Reduced normal Z^T e_j of the unit vector of original variable j.
@@ -48,7 +48,7 @@ class EqualityReduction {
   Eigen::VectorXi rowperm_;    // rowperm_[j] = original equality row at permuted row j
   Eigen::VectorXi colperm_;    // colperm_[s] = original variable at permuted position s
   Eigen::VectorXi position_;   // position_[j] = permuted position of original variable j
-  Eigen::MatrixXd t_;          // k x (n - k)
+  Eigen::MatrixXd tt_;         // (n - k) x k: T^T, rows of T contiguous
   Eigen::VectorXd d_;          // k
   Eigen::MatrixXd hp_;         // n x n
   Eigen::MatrixXd hz_;         // n x (n - k): Hp Z
