@@ -17,16 +17,16 @@ void compositeRigidBody(const Model& model, Data& data) {
   for (int i = nb - 1; i > 0; --i) data.Ycrb[model.parent[i]] += data.Ycrb[i];
 
   Eigen::MatrixXd& M = data.M;
-  auto axisAt = [&](int body) {  // joint twist axis at the base origin, world axes
-    const Vector3 w = data.oMi[body].R * model.axis[body];
-    return Motion{(data.oMi[body].p - base.p).cross(w), w};
-  };
+  for (int i = 1; i < nb; ++i) {  // joint twist axes at the base origin, world axes
+    const Vector3 w = data.oMi[i].R * model.axis[i];
+    data.S[i] = Motion{(data.oMi[i].p - base.p).cross(w), w};
+  }
   for (int i = nb - 1; i > 0; --i) {
     const int iv = Model::idx_v(i);
-    const Force F = data.Ycrb[i] * axisAt(i);
+    const Force F = data.Ycrb[i] * data.S[i];
     for (int j : model.support[i]) {
       if (j == 0) continue;
-      const Motion Sj = axisAt(j);
+      const Motion& Sj = data.S[j];
       const double mji = Sj.linear.dot(F.linear) + Sj.angular.dot(F.angular);
       M(Model::idx_v(j), iv) = mji;
       M(iv, Model::idx_v(j)) = mji;

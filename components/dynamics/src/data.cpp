@@ -10,6 +10,7 @@ Data::Data(const Model& model)
       a(model.nbodies()),
       a_gf(model.nbodies()),
       f(model.nbodies()),
+      S(model.nbodies()),
       Ycrb(model.nbodies()),
       oMf(model.frames.size()),
       M(Eigen::MatrixXd::Zero(model.nv, model.nv)),

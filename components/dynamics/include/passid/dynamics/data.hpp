@@ -20,6 +20,7 @@ struct Data {
   std::vector<Motion> a;      ///< body spatial acceleration in the body frame (drift when a = 0)
   std::vector<Motion> a_gf;   ///< acceleration with gravity folded in (RNEA workspace)
   std::vector<Force> f;       ///< body wrench (RNEA workspace)
+  std::vector<Motion> S;      ///< joint twist axes, world axes at the base origin (CRBA)
   std::vector<Inertia> Ycrb;  ///< subtree inertia, world axes at the base origin (CRBA)
 
   // Per frame.

@@ -145,13 +145,17 @@ struct Inertia {
 
   /// This inertia (given in frame b) expressed in frame a, with aMb = M.
   Inertia transformedBy(const SE3& M) const {
+    // I' = R I R^T - [p]x[h']x - [h']x[p]x - m [p]x^2 with h' = R h, written with outer
+    // products ([a]x[b]x = b a^T - (a.b) 1).
     const Vector3 hy = M.R * first_moment;
-    const Matrix3 px = skew(M.p);
-    const Matrix3 hx = skew(hy);
+    const Vector3& p = M.p;
     Inertia out;
     out.mass = mass;
-    out.first_moment = hy + mass * M.p;
-    out.rotational = M.R * rotational * M.R.transpose() - (hx * px + px * hx) - mass * px * px;
+    out.first_moment = hy + mass * p;
+    const Vector3 hm = hy + mass * p;  // h' + m p, so that -p h'^T - h' p^T - m p p^T ...
+    out.rotational.noalias() = M.R * rotational * M.R.transpose();
+    out.rotational.noalias() -= p * hm.transpose() + hy * p.transpose();
+    out.rotational.diagonal().array() += 2.0 * hy.dot(p) + mass * p.squaredNorm();
     return out;
   }
 
