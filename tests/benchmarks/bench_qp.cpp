@@ -237,7 +237,7 @@ void runController(benchmark::State& state, bool warm) {
   // One pass over the ring first, so that the warm start of tick 0 comes from tick kTicks-1.
   for (const Problem& p : ticks) solver.solve(p, settings);
   std::size_t k = 0;
-  double active = 0.0, iterations = 0.0, solves = 0.0;
+  double active = 0.0, iterations = 0.0, solves = 0.0, no_dual_step = 0.0;
   for (auto _ : state) {
     const Status status = solver.solve(ticks[k], settings);
     if (status != Status::Optimal) {
@@ -247,11 +247,14 @@ void runController(benchmark::State& state, bool warm) {
     const auto& r = solver.result();
     active += static_cast<double>((r.active_ineq.array() != 0).count());
     iterations += r.iterations + r.warm_start_size;
+    no_dual_step += r.iterations == 0 ? 1.0 : 0.0;
     solves += 1.0;
     k = (k + 1) % ticks.size();
   }
   state.counters["active"] = active / std::max(solves, 1.0);
   state.counters["changes"] = iterations / std::max(solves, 1.0);
+  // Share of solves where the seeded active set was already optimal (no dual iteration).
+  state.counters["seed_optimal"] = no_dual_step / std::max(solves, 1.0);
 }
 
 void BM_QpControllerCold(benchmark::State& state) {

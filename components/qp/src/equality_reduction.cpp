@@ -7,49 +7,68 @@
 
 namespace passid::qp {
 
-void EqualityReduction::resize(int n, int p) {
-  n_ = n;
-  p_ = p;
+void EqualityReduction::resize(int n_max, int p_max) {
+  n_max_ = n_max;
+  p_max_ = p_max;
+  n_ = n_max;
+  p_ = 0;
   k_ = 0;
-  at_.resize(n, p);
-  c_.resize(p);
-  row_scale_.resize(p);
-  rowperm_.resize(p);
-  colperm_.resize(n);
-  position_.resize(n);
-  const int kmax = std::min(n, p);
-  // T and d are sized for the largest possible rank; blocks of them are used.
-  tt_.resize(n, kmax);
+  at_.resize(n_max, p_max);
+  c_.resize(p_max);
+  row_scale_.resize(p_max);
+  rowperm_.resize(p_max);
+  colperm_.resize(n_max);
+  position_.resize(n_max);
+  const int kmax = std::min(n_max, p_max);
+  tt_.resize(n_max, kmax);
   d_.resize(kmax);
-  hp_.resize(n, n);
-  hz_.resize(n, n);
-  hr_.resize(n, n);
-  gr_.resize(n);
-  work_n_.resize(n);
+  hp_.resize(n_max, n_max);
+  hz_.resize(n_max, n_max);
+  hr_.resize(n_max, n_max);
+  gr_.resize(n_max);
+  work_n_.resize(n_max);
   work_k_.resize(std::max(kmax, 1));
 }
 
-bool EqualityReduction::factor(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
-                               double rank_tol) {
+bool EqualityReduction::factor(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                               const Eigen::Ref<const Eigen::VectorXd>& b, double rank_tol) {
+  p_ = static_cast<int>(A.rows());
+  if (p_ > 0) n_ = static_cast<int>(A.cols());
+  if (n_ > n_max_ || p_ > p_max_) return false;
+  if (p_ > 0) at_.topLeftCorner(n_, p_) = A.transpose();
+  return eliminate(b, rank_tol);
+}
+
+bool EqualityReduction::factorTransposed(const Eigen::Ref<const Eigen::MatrixXd>& At,
+                                         const Eigen::Ref<const Eigen::VectorXd>& b,
+                                         double rank_tol) {
+  p_ = static_cast<int>(At.cols());
+  n_ = static_cast<int>(At.rows());
+  if (n_ > n_max_ || p_ > p_max_) return false;
+  if (p_ > 0) at_.topLeftCorner(n_, p_) = At;
+  return eliminate(b, rank_tol);
+}
+
+bool EqualityReduction::eliminate(const Eigen::Ref<const Eigen::VectorXd>& b, double rank_tol) {
   for (int s = 0; s < n_; ++s) colperm_[s] = s;
   for (int j = 0; j < p_; ++j) rowperm_[j] = j;
   k_ = 0;
   if (p_ > 0) {
-    at_ = A.transpose();
-    c_ = b;
+    auto at = at_.topLeftCorner(n_, p_);
+    c_.head(p_) = b;
     // Rows are taken in their given order; each pivots on its largest remaining coefficient
     // (partial pivoting over the variables). A row whose remaining coefficients are all below
     // rank_tol * (its own largest coefficient) is redundant and moved behind the pivots.
-    for (int j = 0; j < p_; ++j) row_scale_[j] = at_.col(j).cwiseAbs().maxCoeff();
+    for (int j = 0; j < p_; ++j) row_scale_[j] = at.col(j).cwiseAbs().maxCoeff();
     int last = p_;
     while (k_ < last) {
       const int s = k_;
       Eigen::Index pi = 0;
-      const double best = s < n_ ? at_.col(s).tail(n_ - s).cwiseAbs().maxCoeff(&pi) : 0.0;
+      const double best = s < n_ ? at.col(s).tail(n_ - s).cwiseAbs().maxCoeff(&pi) : 0.0;
       if (!(best > rank_tol * row_scale_[s])) {
         --last;
         if (last != s) {
-          at_.col(s).swap(at_.col(last));
+          at.col(s).swap(at.col(last));
           std::swap(c_[s], c_[last]);
           std::swap(rowperm_[s], rowperm_[last]);
           std::swap(row_scale_[s], row_scale_[last]);
@@ -58,16 +77,16 @@ bool EqualityReduction::factor(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
       }
       pi += s;
       if (pi != s) {
-        at_.row(s).swap(at_.row(pi));
+        at.row(s).swap(at.row(pi));
         std::swap(colperm_[s], colperm_[pi]);
       }
-      const double pivot = at_(s, s);
+      const double pivot = at(s, s);
       const int rest = n_ - s - 1;
       for (int j = s + 1; j < p_; ++j) {
-        const double f = at_(s, j) / pivot;
-        at_(s, j) = f;
+        const double f = at(s, j) / pivot;
+        at(s, j) = f;
         if (f == 0.0) continue;
-        if (rest > 0) at_.col(j).tail(rest) -= f * at_.col(s).tail(rest);
+        if (rest > 0) at.col(j).tail(rest) -= f * at.col(s).tail(rest);
         c_[j] -= f * c_[s];
       }
       k_ = s + 1;
@@ -83,7 +102,7 @@ bool EqualityReduction::factor(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
     // at_ holds U11^T (lower) and U12^T: T^T = U12^T U11^{-T}, i.e. T^T U11^T = U12^T.
     auto u11t = at_.topLeftCorner(k_, k_);
     auto tt = tt_.topLeftCorner(m, k_);
-    tt = at_.bottomLeftCorner(m, k_);
+    tt = at_.block(k_, 0, m, k_);
     u11t.triangularView<Eigen::Lower>().solveInPlace<Eigen::OnTheRight>(tt);
     auto d = d_.head(k_);
     d = c_.head(k_);
@@ -92,40 +111,44 @@ bool EqualityReduction::factor(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
   return true;
 }
 
-void EqualityReduction::reduce(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, double delta) {
+void EqualityReduction::reduce(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                               const Eigen::Ref<const Eigen::VectorXd>& g, double delta) {
   const int n = n_, k = k_, m = n_ - k_;
+  auto hp = hp_.topLeftCorner(n, n);
   for (int b = 0; b < n; ++b) {
     const int jb = colperm_[b];
     for (int a = b; a < n; ++a) {
       const int ja = colperm_[a];
       const double v = 0.5 * (H(ja, jb) + H(jb, ja));
-      hp_(a, b) = v;
-      hp_(b, a) = v;
+      hp(a, b) = v;
+      hp(b, a) = v;
     }
-    hp_(b, b) += delta;
+    hp(b, b) += delta;
   }
-  for (int s = 0; s < n; ++s) work_n_[s] = g[colperm_[s]];
+  auto w = work_n_.head(n);
+  for (int s = 0; s < n; ++s) w[s] = g[colperm_[s]];
   auto hr = hr_.topLeftCorner(m, m);
   auto gr = gr_.head(m);
   if (k == 0) {
-    hr = hp_;
-    gr = work_n_;
+    hr = hp;
+    gr = w;
     return;
   }
   auto tt = tt_.topLeftCorner(m, k);
   auto hz = hz_.topLeftCorner(n, m);
   // Hp Z = Hp_N - Hp_B T, then Z^T Hp Z = (Hp Z)_N - T^T (Hp Z)_B.
-  hz = hp_.rightCols(m);
-  hz.noalias() -= hp_.leftCols(k) * tt.transpose();
+  hz = hp.rightCols(m);
+  hz.noalias() -= hp.leftCols(k) * tt.transpose();
   hr = hz.bottomRows(m);
   hr.noalias() -= tt * hz.topRows(k);
   // gp + Hp [d; 0], projected.
-  work_n_.noalias() += hp_.leftCols(k) * d_.head(k);
-  gr = work_n_.tail(m);
-  gr.noalias() -= tt * work_n_.head(k);
+  w.noalias() += hp.leftCols(k) * d_.head(k);
+  gr = w.tail(m);
+  gr.noalias() -= tt * w.head(k);
 }
 
-void EqualityReduction::expand(const Eigen::VectorXd& y, Eigen::VectorXd& x) {
+void EqualityReduction::expand(const Eigen::Ref<const Eigen::VectorXd>& y,
+                               Eigen::Ref<Eigen::VectorXd> x) {
   const int k = k_, m = n_ - k_;
   for (int s = 0; s < m; ++s) x[colperm_[k + s]] = y[s];
   if (k == 0) return;
@@ -155,8 +178,9 @@ void EqualityReduction::reduceUnit(int j, Eigen::Ref<Eigen::VectorXd> out) const
   }
 }
 
-void EqualityReduction::multipliers(const Eigen::VectorXd& v, Eigen::VectorXd& y) {
-  y.setZero();
+void EqualityReduction::multipliers(const Eigen::Ref<const Eigen::VectorXd>& v,
+                                    Eigen::Ref<Eigen::VectorXd> y) {
+  y.head(p_).setZero();
   const int k = k_;
   if (k == 0) return;
   auto w = work_k_.head(k);

@@ -9,39 +9,43 @@ namespace passid::qp {
 // its largest remaining coefficient (rank k detected on the way; redundant rows go last). In the
 // permuted variables xp = P_c^T x = [x_B; x_N] the equalities read x_B = d - T x_N with
 // T = U11^{-1} U12, so every feasible point is x = P_c [d - T y; y] for a free y of size n - k
-// (the null-space basis Z = P_c [-T; I]). All buffers are sized by resize(); nothing allocates
-// afterwards.
+// (the null-space basis Z = P_c [-T; I]). resize() sizes every buffer for the largest n and p;
+// factor() then accepts any A up to that size. Nothing allocates after resize().
 class EqualityReduction {
  public:
-  void resize(int n, int p);
+  void resize(int n_max, int p_max);
 
   // Returns false if the equalities are inconsistent (redundant rows with a non-zero residual).
-  bool factor(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double rank_tol);
+  bool factor(const Eigen::Ref<const Eigen::MatrixXd>& A,
+              const Eigen::Ref<const Eigen::VectorXd>& b, double rank_tol);
+  // Same with A given transposed (n x p), e.g. reduced normals stored as columns.
+  bool factorTransposed(const Eigen::Ref<const Eigen::MatrixXd>& At,
+                        const Eigen::Ref<const Eigen::VectorXd>& b, double rank_tol);
 
   int n() const { return n_; }
   int rank() const { return k_; }
   int freeDim() const { return n_ - k_; }
-  // perm()[s] = original index of permuted variable s (first rank() are the pivots x_B).
-  const Eigen::VectorXi& perm() const { return colperm_; }
 
   // Hp = P_c^T ((H + H^T)/2 + delta I) P_c, Hr = Z^T Hp Z, gr = Z^T (gp + Hp xp0), xp0 = [d; 0].
-  void reduce(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, double delta);
-  const Eigen::MatrixXd& permutedHessian() const { return hp_; }
-  const Eigen::MatrixXd& reducedHessian() const { return hr_; }
+  void reduce(const Eigen::Ref<const Eigen::MatrixXd>& H,
+              const Eigen::Ref<const Eigen::VectorXd>& g, double delta);
+  // Reduced Hessian buffer (its top-left freeDim() square holds Hr) and gradient (head).
   Eigen::MatrixXd& reducedHessian() { return hr_; }
   const Eigen::VectorXd& reducedGradient() const { return gr_; }
 
   // x (original order) = P_c [d - T y; y].
-  void expand(const Eigen::VectorXd& y, Eigen::VectorXd& x);
+  void expand(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> x);
   // Reduced normal Z^T c of an original-order vector c.
   void reduceNormal(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::VectorXd> out);
   // Reduced normal Z^T e_j of the unit vector of original variable j.
   void reduceUnit(int j, Eigen::Ref<Eigen::VectorXd> out) const;
   // Equality multipliers y with A^T y = -v (v original order; redundant rows get 0).
-  void multipliers(const Eigen::VectorXd& v, Eigen::VectorXd& y);
+  void multipliers(const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> y);
 
  private:
-  int n_ = 0, p_ = 0, k_ = 0;
+  bool eliminate(const Eigen::Ref<const Eigen::VectorXd>& b, double rank_tol);
+
+  int n_ = 0, p_ = 0, k_ = 0, n_max_ = 0, p_max_ = 0;
   Eigen::MatrixXd at_;         // n x p, holds (P_r A P_c)^T overwritten by U^T (lower) and L^T
   Eigen::VectorXd c_;          // transformed right-hand side
   Eigen::VectorXd row_scale_;  // largest coefficient of each equality row

@@ -35,13 +35,16 @@ class Solver {
   void updatePrimal(const Problem& p);
   int mostViolated(const Problem& p, int& side, double tol) const;
   void seedWarmStart(const Problem& p, const Settings& s);
+  // Fast warm path: treat the seed as equalities (a second variable reduction in the reduced
+  // space), accept if the result is primal and dual feasible. False: nothing is kept.
+  bool solveOnSeed(const Problem& p, const Settings& s);
   void dropActive(int k);
   // primal = false: no iterate exists (bad data, inconsistent equalities, not convex).
   Status finish(const Problem& p, const Settings& s, Status status, int iterations,
                 bool primal = true);
 
   int n_ = -1, p_ = -1, mi_ = -1, nb_ = -1;
-  EqualityReduction eq_;
+  EqualityReduction eq_, seed_eq_;
   ActiveSetFactor f_;
   Result result_;
   Eigen::VectorXi warm_ineq_, warm_bound_;
@@ -49,6 +52,9 @@ class Solver {
   Eigen::VectorXd y_, x_, cx_, row_norm_, np_, crow_, s_act_, dy_, u_, v_, hx_;
   Eigen::VectorXi state_;  // per constraint: side when active, 0 otherwise
   Eigen::VectorXi act_id_, act_side_;
+  Eigen::MatrixXd seed_normals_;  // reduced normals of the seed, one per column
+  Eigen::VectorXd seed_rhs_, seed_y_, seed_lambda_, x0_;
+  int fast_active_ = -1;  // active-set size when solveOnSeed() succeeded, else -1
 };
 
 }  // namespace passid::qp
