@@ -1,0 +1,13 @@
+# passid_wbc: tasks, contacts, the energy tank and the passive QP controller (DDS-free).
+add_library(passid_wbc
+  src/motion_task.cpp
+  src/tasks.cpp
+  src/contact.cpp
+  src/force_task.cpp
+  src/energy_tank.cpp
+  src/controller.cpp
+  src/controller_config.cpp)
+add_library(passid::wbc ALIAS passid_wbc)
+target_include_directories(passid_wbc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+find_package(yaml-cpp REQUIRED)
+target_link_libraries(passid_wbc PUBLIC passid_dynamics passid_qp PRIVATE yaml-cpp)

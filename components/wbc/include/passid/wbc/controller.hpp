@@ -1,0 +1,145 @@
+// The passive inverse-dynamics whole-body controller (eq. 8, 41) with the global energy tank.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "passid/dynamics/data.hpp"
+#include "passid/dynamics/model.hpp"
+#include "passid/qp/solver.hpp"
+#include "passid/wbc/contact.hpp"
+#include "passid/wbc/energy_tank.hpp"
+#include "passid/wbc/force_task.hpp"
+#include "passid/wbc/tasks.hpp"
+
+namespace passid::wbc {
+
+enum class ControllerMode {
+  Passive,  ///< tank-scaled task references and the passivity constraint (eq. 41)
+  Classic,  ///< plain TSID (eq. 8): no scaling, no passivity constraint; tank only reported
+};
+enum class ContactMode {
+  Cost,        ///< contact motion tasks in the cost with their weight (Table I, default)
+  Constraint,  ///< contact accelerations as equality constraints (eq. 8)
+};
+
+struct ControllerSettings {
+  ControllerMode mode = ControllerMode::Passive;
+  ContactMode contact_mode = ContactMode::Cost;
+  double dt = 1e-3;
+  TankParameters tank;
+  double force_regularisation = 1e-5;         ///< weight of ||f||^2 (keeps the QP strictly convex)
+  double acceleration_regularisation = 1e-8;  ///< weight of ||a||^2
+  double fallback_damping = 5.0;              ///< N.m.s/rad of the fallback torque
+  qp::Settings qp;
+};
+
+enum class StepStatus {
+  Ok,        ///< QP solved; tau is the QP's
+  Fallback,  ///< QP failed (status in qp_status): tau = last good torque - D qdot, clamped
+  BadState,  ///< the state had a wrong size or a non-finite value: last good torque held
+};
+const char* to_string(StepStatus status);
+const char* to_string(ControllerMode mode);
+
+/// Every quantity of the tank stage, for telemetry (Sec. V).
+struct TankTelemetry {
+  double energy = 0.0;       ///< E_tank after this cycle
+  double energy_rate = 0.0;  ///< dE_tank applied (eq. 27, limited to [E_min, E_max])
+  double alpha = 0.0, beta = 1.0, gamma = 1.0;
+  double b_sigma = 0.0, b_phi = 0.0;  ///< eq. 25, 26 (W)
+  double s = 0.0, s_dot = 0.0;        ///< task potential S and its rate (eq. 18)
+  double lambda_dot_term = 0.0;       ///< 1/2 e^T Lambda_dot Kp e (finite differences)
+  double h = 0.0, h_dot = 0.0;        ///< H = S + E_tank, Hdot = beta gamma Sdot + dE (eq. 33)
+  double port_power = 0.0;            ///< -v^T N^T tau of the torque sent
+  double h_ext = 0.0;                 ///< H + kinetic + potential energy (eq. 35)
+  double lambda_kp_min_eig = 0.0;     ///< min eigenvalue of sym(Lambda Kp), last check
+};
+
+struct StepTimings {
+  double dynamics_us = 0.0, tank_us = 0.0, build_us = 0.0, solve_us = 0.0, total_us = 0.0;
+};
+
+struct ControllerOutput {
+  double t = 0.0;
+  Eigen::VectorXd tau;     ///< nj joint torques
+  Eigen::VectorXd a;       ///< nv accelerations of the QP
+  Eigen::VectorXd forces;  ///< all contact slots' vertex forces (contact frames)
+  StepStatus status = StepStatus::Ok;
+  qp::Status qp_status = qp::Status::Optimal;
+  int qp_iterations = 0;
+  TankTelemetry tank;
+  StepTimings timings;
+};
+
+class Controller {
+ public:
+  Controller(const dynamics::Model& model, const ControllerSettings& settings);
+  ~Controller();
+
+  // ---- Configuration (allocates; before the loop or between cycles) ----
+  SE3Task& addSE3Task(const std::string& name, const std::string& frame);
+  ComTask& addComTask(const std::string& name = "com");
+  PostureTask& addPostureTask(const std::string& name = "posture");
+  AngularMomentumTask& addAngularMomentumTask(const std::string& name = "angular_momentum");
+  Contact& addContact(const ContactConfig& config);
+  ForceTask& addForceTask(const std::string& name, const std::string& contact);
+
+  // ---- Between cycles (no allocation) ----
+  MotionTask* task(const std::string& name);
+  Contact* contact(const std::string& name);
+  ForceTask* forceTask(const std::string& name);
+  void setTaskActive(const std::string& name, bool active);
+  bool taskActive(const std::string& name) const;
+  void setForceTaskActive(const std::string& name, bool active);
+  /// Holds the contact at the frame's placement in configuration q.
+  void activateContact(const std::string& name, const Eigen::VectorXd& q);
+  void releaseContact(const std::string& name, double t, double duration);
+  void setMode(ControllerMode mode) { settings_.mode = mode; }
+  const ControllerSettings& settings() const { return settings_; }
+  EnergyTank& tank() { return tank_; }
+
+  // ---- The control step (allocation-free in steady state) ----
+  const ControllerOutput& step(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+  const ControllerOutput& output() const { return out_; }
+  const dynamics::Data& data() const { return data_; }
+  const dynamics::Model& model() const { return model_; }
+  /// The QP of the last step (for recording and benchmarks).
+  const qp::Problem& lastProblem() const { return problem_; }
+
+  /// min eigenvalue of sym(Lambda Kp) at the last step's stacked tasks (the S >= 0 condition
+  /// of Sec. V-A); heavy (an eigen-decomposition): call at a low rate, not in the loop.
+  double checkLambdaKpPositivity();
+
+ private:
+  struct Stack;
+  void allocate();
+  bool stateIsValid(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+  int stackTasks(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+  void contactJacobians();
+  void tankStage(int L, const Eigen::VectorXd& v);
+  void buildQp(int L, const Eigen::VectorXd& v);
+  void fallback(const Eigen::VectorXd& v);
+
+  const dynamics::Model& model_;
+  ControllerSettings settings_;
+  dynamics::Data data_;
+  std::vector<std::unique_ptr<MotionTask>> tasks_;
+  std::vector<bool> task_active_;
+  std::vector<std::unique_ptr<Contact>> contacts_;
+  std::vector<int> force_offset_;  // per contact, offset of its forces in f
+  std::vector<std::unique_ptr<ForceTask>> force_tasks_;
+  std::vector<bool> force_active_;
+  EnergyTank tank_;
+  qp::Solver solver_;
+  qp::Problem problem_;
+  ControllerOutput out_;
+  std::unique_ptr<Stack> stack_;
+  bool allocated_ = false, have_last_tau_ = false, warm_ = false;
+  int nf_ = 0;
+};
+
+}  // namespace passid::wbc

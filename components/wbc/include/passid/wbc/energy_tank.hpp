@@ -1,0 +1,61 @@
+// The global energy tank (Sec. V-B, eq. 27-30): valves alpha, beta, gamma and its integration.
+#pragma once
+
+#include <string>
+
+namespace passid::wbc {
+
+/// Design values of the tank (the paper's: E_max 5 J, E_min 0.1 J, P_low -1 W).
+struct TankParameters {
+  double e_max = 5.0;   ///< J
+  double e_min = 0.1;   ///< J
+  double p_low = -1.0;  ///< W, <= 0
+  double e_init = 3.0;  ///< J
+  /// Width of the smooth valve transitions: beta opens over [E_min, E_min + energy_band] and
+  /// alpha closes over [E_max - energy_band, E_max]; both over power_band of net flow.
+  double energy_band = 0.1;  ///< J
+  double power_band = 0.1;   ///< W
+
+  /// Why the parameters are unusable ("" when fine); names the field and value.
+  std::string validate() const;
+};
+
+/// The valve coefficients of one cycle.
+struct TankCoefficients {
+  double alpha = 0.0;  ///< overflow valve (1: tank full, inflow discarded), eq. 30
+  double beta = 1.0;   ///< outflow valve (0: tank empty, tasks cut), eq. 29
+  double gamma = 1.0;  ///< power-flow limiter P_low / B_sigma, eq. 28
+};
+
+/// E_tank = s^2 / 2 with the valves of eq. 27-30, smoothed by quintic smoothsteps.
+class EnergyTank {
+ public:
+  explicit EnergyTank(const TankParameters& p = {});
+
+  const TankParameters& parameters() const { return p_; }
+  /// Changes E_max, E_min, P_low (validated by the caller); keeps the stored energy.
+  void setParameters(const TankParameters& p) { p_ = p; }
+  double energy() const { return energy_; }
+  void reset() { energy_ = p_.e_init; }
+  void setEnergy(double e) { energy_ = e; }
+
+  /// gamma (eq. 28), beta (eq. 29), alpha (eq. 30) for the controllable flow B_sigma and the
+  /// uncontrollable one B_phi (both in W), with smooth transitions.
+  TankCoefficients coefficients(double b_sigma, double b_phi) const;
+  /// dE/dt = (1 - alpha)(beta gamma B_sigma - B_phi) (eq. 25-27 with E = s^2/2).
+  static double rate(const TankCoefficients& c, double b_sigma, double b_phi) {
+    return (1.0 - c.alpha) * (c.beta * c.gamma * b_sigma - b_phi);
+  }
+  /// The rate actually applied over dt: rate() limited so that E stays in [E_min, E_max]
+  /// (or does not leave further if it started outside). What the tank cannot pay is what the
+  /// passivity constraint then forbids the QP to spend.
+  double admissibleRate(double rate, double dt) const;
+  /// E += rate dt.
+  void integrate(double rate, double dt) { energy_ += rate * dt; }
+
+ private:
+  TankParameters p_;
+  double energy_;
+};
+
+}  // namespace passid::wbc

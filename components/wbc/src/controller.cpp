@@ -1,0 +1,499 @@
+// Controller::step: dynamics -> stacked tasks -> tank stage (eq. 12-33) -> QP (eq. 41) -> tau.
+#include "passid/wbc/controller.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "passid/dynamics/cycle.hpp"
+#include "passid/dynamics/energy.hpp"
+#include "passid/dynamics/kinematics.hpp"
+
+namespace passid::wbc {
+
+using namespace passid::dynamics;
+using Clock = std::chrono::steady_clock;
+
+const char* to_string(StepStatus status) {
+  switch (status) {
+    case StepStatus::Ok:
+      return "ok";
+    case StepStatus::Fallback:
+      return "fallback";
+    case StepStatus::BadState:
+      return "bad_state";
+  }
+  return "?";
+}
+
+const char* to_string(ControllerMode mode) {
+  return mode == ControllerMode::Passive ? "passive" : "classic";
+}
+
+/// Preallocated buffers of the stacked motion tasks and the tank stage.
+struct Controller::Stack {
+  int Lmax = 0;
+  Eigen::MatrixXd J, Jw;                             // stacked J, W J (Lmax x nv)
+  Eigen::VectorXd drift, e, e_dot, xd, xdd, kp, kd;  // stacked rows
+  Eigen::VectorXd w, w_cost, o;                      // tank weights, QP weights, task law o
+  std::vector<int> layout, layout_prev;              // which tasks fill the stack, in order
+  int L_prev = 0;
+  Eigen::MatrixXd K;  // J^T W J (nv x nv)
+  Eigen::LLT<Eigen::MatrixXd> llt, llt_prev;
+  Eigen::MatrixXd J_prev, Jw_prev, M_prev;
+  Eigen::MatrixXd X, JtWX, U;  // right-hand sides, J^T W X, J^+ X (5 columns)
+  Eigen::MatrixXd G;           // sum_k J_k^T T_k, nv x nf
+  Matrix6X J6;
+  Eigen::VectorXd Mv, tmp, f_prev, tau_last, tau_ws;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> Tw;  // weighted force generator of a force task
+  std::vector<Vector6> twist;                   // per contact, local twist
+};
+
+Controller::Controller(const Model& model, const ControllerSettings& settings)
+    : model_(model), settings_(settings), data_(model), tank_(settings.tank) {
+  if (const std::string why = settings.tank.validate(); !why.empty())
+    throw std::invalid_argument(why);
+  if (!(settings.dt > 0.0) || !std::isfinite(settings.dt))
+    throw std::invalid_argument("controller dt = " + std::to_string(settings.dt) + " must be > 0");
+}
+
+Controller::~Controller() = default;
+
+SE3Task& Controller::addSE3Task(const std::string& name, const std::string& frame) {
+  auto task = std::make_unique<SE3Task>(name, model_, model_.requireFrame(frame));
+  SE3Task& ref = *task;
+  tasks_.push_back(std::move(task));
+  task_active_.push_back(true);
+  allocated_ = false;
+  return ref;
+}
+
+ComTask& Controller::addComTask(const std::string& name) {
+  auto task = std::make_unique<ComTask>(name);
+  ComTask& ref = *task;
+  tasks_.push_back(std::move(task));
+  task_active_.push_back(true);
+  allocated_ = false;
+  return ref;
+}
+
+PostureTask& Controller::addPostureTask(const std::string& name) {
+  auto task = std::make_unique<PostureTask>(name, model_);
+  PostureTask& ref = *task;
+  tasks_.push_back(std::move(task));
+  task_active_.push_back(true);
+  allocated_ = false;
+  return ref;
+}
+
+AngularMomentumTask& Controller::addAngularMomentumTask(const std::string& name) {
+  auto task = std::make_unique<AngularMomentumTask>(name);
+  AngularMomentumTask& ref = *task;
+  tasks_.push_back(std::move(task));
+  task_active_.push_back(true);
+  allocated_ = false;
+  return ref;
+}
+
+Contact& Controller::addContact(const ContactConfig& config) {
+  contacts_.push_back(std::make_unique<Contact>(config, model_));
+  allocated_ = false;
+  return *contacts_.back();
+}
+
+ForceTask& Controller::addForceTask(const std::string& name, const std::string& contact_name) {
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    if (contacts_[k]->name() == contact_name) {
+      force_tasks_.push_back(std::make_unique<ForceTask>(name, static_cast<int>(k)));
+      force_active_.push_back(false);
+      return *force_tasks_.back();
+    }
+  }
+  throw std::invalid_argument("force task '" + name + "': no contact named '" + contact_name + "'");
+}
+
+MotionTask* Controller::task(const std::string& name) {
+  for (auto& t : tasks_)
+    if (t->name() == name) return t.get();
+  return nullptr;
+}
+
+Contact* Controller::contact(const std::string& name) {
+  for (auto& c : contacts_)
+    if (c->name() == name) return c.get();
+  return nullptr;
+}
+
+ForceTask* Controller::forceTask(const std::string& name) {
+  for (auto& f : force_tasks_)
+    if (f->name() == name) return f.get();
+  return nullptr;
+}
+
+void Controller::setTaskActive(const std::string& name, bool active) {
+  for (std::size_t i = 0; i < tasks_.size(); ++i)
+    if (tasks_[i]->name() == name) {
+      task_active_[i] = active;
+      return;
+    }
+  throw std::invalid_argument("no task named '" + name + "'");
+}
+
+bool Controller::taskActive(const std::string& name) const {
+  for (std::size_t i = 0; i < tasks_.size(); ++i)
+    if (tasks_[i]->name() == name) return task_active_[i];
+  return false;
+}
+
+void Controller::setForceTaskActive(const std::string& name, bool active) {
+  for (std::size_t i = 0; i < force_tasks_.size(); ++i)
+    if (force_tasks_[i]->name() == name) {
+      if (active && !force_active_[i]) force_tasks_[i]->resetIntegral();
+      force_active_[i] = active;
+      return;
+    }
+  throw std::invalid_argument("no force task named '" + name + "'");
+}
+
+void Controller::activateContact(const std::string& name, const Eigen::VectorXd& q) {
+  Contact* c = contact(name);
+  if (!c) throw std::invalid_argument("no contact named '" + name + "'");
+  forwardKinematics(model_, data_, q);
+  c->activate(framePlacement(model_, data_, c->frame()));
+}
+
+void Controller::releaseContact(const std::string& name, double t, double duration) {
+  Contact* c = contact(name);
+  if (!c) throw std::invalid_argument("no contact named '" + name + "'");
+  c->release(t, duration);
+}
+
+void Controller::allocate() {
+  const int nv = model_.nv;
+  nf_ = 0;
+  force_offset_.clear();
+  for (auto& c : contacts_) {
+    force_offset_.push_back(nf_);
+    nf_ += c->numForces();
+  }
+  stack_ = std::make_unique<Stack>();
+  Stack& s = *stack_;
+  s.Lmax = 0;
+  for (auto& t : tasks_) s.Lmax += t->fullDim();
+  s.Lmax += 6 * static_cast<int>(contacts_.size());
+  auto vec = [&](Eigen::VectorXd& x) { x = Eigen::VectorXd::Zero(s.Lmax); };
+  s.J = s.Jw = s.J_prev = s.Jw_prev = Eigen::MatrixXd::Zero(s.Lmax, nv);
+  for (Eigen::VectorXd* x :
+       {&s.drift, &s.e, &s.e_dot, &s.xd, &s.xdd, &s.kp, &s.kd, &s.w, &s.w_cost, &s.o})
+    vec(*x);
+  s.layout.reserve(tasks_.size() + contacts_.size());
+  s.layout_prev.reserve(tasks_.size() + contacts_.size());
+  s.K = s.M_prev = Eigen::MatrixXd::Zero(nv, nv);
+  s.llt = Eigen::LLT<Eigen::MatrixXd>(nv);
+  s.llt_prev = Eigen::LLT<Eigen::MatrixXd>(nv);
+  s.X = Eigen::MatrixXd::Zero(s.Lmax, 5);
+  s.JtWX = s.U = Eigen::MatrixXd::Zero(nv, 5);
+  s.G = Eigen::MatrixXd::Zero(nv, nf_);
+  s.J6 = Matrix6X::Zero(6, nv);
+  s.Mv = s.tmp = Eigen::VectorXd::Zero(nv);
+  int max_forces = 0;
+  for (auto& c : contacts_) max_forces = std::max(max_forces, c->numForces());
+  s.Tw = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, max_forces);
+  s.f_prev = Eigen::VectorXd::Zero(nf_);
+  s.tau_last = s.tau_ws = Eigen::VectorXd::Zero(model_.nj);
+  s.twist.assign(contacts_.size(), Vector6::Zero());
+
+  const int n = nv + nf_;
+  int m = model_.nj + 1;
+  for (auto& c : contacts_) m += c->numRows();
+  problem_.H = Eigen::MatrixXd::Zero(n, n);
+  problem_.g = Eigen::VectorXd::Zero(n);
+  problem_.A = Eigen::MatrixXd::Zero(6, n);
+  problem_.b = Eigen::VectorXd::Zero(6);
+  problem_.C = Eigen::MatrixXd::Zero(m, n);
+  problem_.l = Eigen::VectorXd::Zero(m);
+  problem_.u = Eigen::VectorXd::Zero(m);
+  problem_.x_lo = Eigen::VectorXd::Constant(n, -qp::kInf);
+  problem_.x_hi = Eigen::VectorXd::Constant(n, qp::kInf);
+  for (int k = 0; k < nf_ / 3; ++k) problem_.x_lo[nv + 3 * k + 2] = 0.0;  // f_z >= 0
+  solver_.resize(n, 6, m, true);
+  out_.tau = Eigen::VectorXd::Zero(model_.nj);
+  out_.a = Eigen::VectorXd::Zero(nv);
+  out_.forces = Eigen::VectorXd::Zero(nf_);
+  warm_ = false;
+  allocated_ = true;
+}
+
+bool Controller::stateIsValid(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+  if (q.size() != model_.nq || v.size() != model_.nv) return false;
+  if (!q.allFinite() || !v.allFinite()) return false;
+  return std::abs(q.segment<4>(3).norm() - 1.0) < 1e-3;
+}
+
+int Controller::stackTasks(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  Stack& s = *stack_;
+  s.layout.clear();
+  int L = 0;
+  auto add = [&](MotionTask& task, int id, bool in_cost) {
+    const int d = task.dim();
+    task.compute(model_, data_, q, v,
+                 MotionRows{s.J.middleRows(L, d), s.drift.segment(L, d), s.e.segment(L, d),
+                            s.e_dot.segment(L, d), s.xd.segment(L, d), s.xdd.segment(L, d)});
+    s.kp.segment(L, d) = task.kp();
+    s.kd.segment(L, d) = task.kd();
+    s.w.segment(L, d).setConstant(task.weight());
+    s.w_cost.segment(L, d).setConstant(in_cost ? task.weight() : 0.0);
+    s.layout.push_back(id);
+    L += d;
+  };
+  const bool contacts_in_cost = settings_.contact_mode == ContactMode::Cost;
+  for (std::size_t k = 0; k < contacts_.size(); ++k)
+    if (contacts_[k]->inQp())
+      add(contacts_[k]->motionTask(), static_cast<int>(tasks_.size() + k), contacts_in_cost);
+  for (std::size_t i = 0; i < tasks_.size(); ++i)
+    if (task_active_[i]) add(*tasks_[i], static_cast<int>(i), true);
+  // Task law o = xddot* - Jdot v - Kp e - Kd edot (eq. 4, 15).
+  s.o.head(L) = s.xdd.head(L) - s.drift.head(L) - s.kp.head(L).cwiseProduct(s.e.head(L)) -
+                s.kd.head(L).cwiseProduct(s.e_dot.head(L));
+  return L;
+}
+
+void Controller::contactJacobians() {
+  Stack& s = *stack_;
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const Contact& c = *contacts_[k];
+    frameJacobian(model_, data_, c.frame(), ReferenceFrame::Local, s.J6);
+    s.G.middleCols(force_offset_[k], c.numForces()).noalias() = s.J6.transpose() * c.generator();
+    s.twist[k] = frameVelocity(model_, data_, c.frame(), ReferenceFrame::Local).toVector();
+  }
+}
+
+void Controller::tankStage(int L, const Eigen::VectorXd& v) {
+  Stack& s = *stack_;
+  TankTelemetry& tm = out_.tank;
+  const Eigen::MatrixXd& M = data_.M;
+  // Weighted pseudo-inverse J^+ = (J^T W J)^-1 J^T W (eq. 16 with the QP's weights).
+  s.Jw.topRows(L) = s.w.head(L).asDiagonal() * s.J.topRows(L);
+  s.K.noalias() = s.J.topRows(L).transpose() * s.Jw.topRows(L);
+  s.llt.compute(s.K);
+  // Columns: e, Kp e, Kd edot, xdot*, xddot* - Jdot v.
+  s.X.col(0).head(L) = s.e.head(L);
+  s.X.col(1).head(L) = s.kp.head(L).cwiseProduct(s.e.head(L));
+  s.X.col(2).head(L) = s.kd.head(L).cwiseProduct(s.e_dot.head(L));
+  s.X.col(3).head(L) = s.xd.head(L);
+  s.X.col(4).head(L) = s.xdd.head(L) - s.drift.head(L);
+  s.U.noalias() = s.Jw.topRows(L).transpose() * s.X.topRows(L);
+  s.llt.solveInPlace(s.U);
+  s.Mv.noalias() = M * v;
+  // Bilinear forms x^T Lambda y = (J^+ x)^T M (J^+ y) (eq. 17), with J^+ xdot = v (eq. 16).
+  const auto ue = s.U.col(0), ukpe = s.U.col(1), ukde = s.U.col(2), uxd = s.U.col(3),
+             uacc = s.U.col(4);
+  s.tmp.noalias() = M * ukpe;
+  const double s_now = 0.5 * ue.dot(s.tmp);
+  const double damping = s.Mv.dot(ukde);                // xdot^T Lambda Kd edot
+  const double ref_power = uxd.dot(s.tmp);              // xdot*^T Lambda Kp e
+  const double inertial = s.Mv.dot(uacc);               // xdot^T Lambda (xddot* - Jdot v)
+  const double edot_kp_e = s.Mv.dot(ukpe) - ref_power;  // edot^T Lambda Kp e
+  // 1/2 e^T Lambda_dot Kp e by finite differences of Lambda over one cycle (same tasks).
+  double lambda_dot = 0.0;
+  if (L == s.L_prev && s.layout == s.layout_prev) {
+    s.JtWX.leftCols<2>().noalias() =
+        s.Jw_prev.topRows(L).transpose() * s.X.topRows(L).leftCols<2>();
+    s.llt_prev.solveInPlace(s.JtWX.leftCols<2>());
+    s.tmp.noalias() = s.M_prev * s.JtWX.col(1);
+    const double s_prev = 0.5 * s.JtWX.col(0).dot(s.tmp);
+    lambda_dot = (s_now - s_prev) / settings_.dt;
+  }
+  // Contact and force-task power with the previous cycle's forces.
+  double contact_power = 0.0, force_task_power = 0.0;
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const Contact& c = *contacts_[k];
+    Vector6 wrench;
+    wrench.noalias() = c.generator() * s.f_prev.segment(force_offset_[k], c.numForces());
+    const double p = s.twist[k].dot(wrench);
+    bool has_force_task = false;
+    for (std::size_t i = 0; i < force_tasks_.size(); ++i)
+      if (force_active_[i] && force_tasks_[i]->contact() == static_cast<int>(k))
+        has_force_task = true;
+    (has_force_task ? force_task_power : contact_power) += p;
+  }
+  tm.b_sigma = damping + ref_power - lambda_dot - inertial + force_task_power;  // eq. 25
+  tm.b_phi = v.dot(data_.nle) - contact_power;                                  // eq. 26
+  tm.s = s_now;
+  tm.lambda_dot_term = lambda_dot;
+  tm.s_dot = edot_kp_e + lambda_dot;  // eq. 18
+  TankCoefficients c = tank_.coefficients(tm.b_sigma, tm.b_phi);
+  tm.alpha = c.alpha;
+  tm.beta = c.beta;
+  tm.gamma = c.gamma;
+  tm.energy_rate = tank_.admissibleRate(EnergyTank::rate(c, tm.b_sigma, tm.b_phi), settings_.dt);
+  tm.h_dot = c.beta * c.gamma * tm.s_dot + tm.energy_rate;  // eq. 33
+
+  // Keep this cycle's matrices for the next Lambda_dot.
+  s.Jw_prev.topRows(L) = s.Jw.topRows(L);
+  s.llt_prev = s.llt;
+  s.M_prev = M;
+  s.L_prev = L;
+  s.layout_prev = s.layout;
+}
+
+void Controller::buildQp(int L, const Eigen::VectorXd& v) {
+  Stack& s = *stack_;
+  const int nv = model_.nv, nj = model_.nj;
+  const bool passive = settings_.mode == ControllerMode::Passive;
+  const double scale = passive ? out_.tank.beta * out_.tank.gamma : 1.0;  // eq. 31, 41
+  qp::Problem& P = problem_;
+  const Eigen::MatrixXd& M = data_.M;
+  const Eigen::VectorXd& h = data_.nle;
+
+  // Cost: sum_i lambda_i ||O_i y - beta gamma o_i||^2 (eq. 41) + regularisation.
+  P.H.setZero();
+  P.g.setZero();
+  s.Jw.topRows(L) = s.w_cost.head(L).asDiagonal() * s.J.topRows(L);
+  P.H.topLeftCorner(nv, nv).noalias() = s.J.topRows(L).transpose() * s.Jw.topRows(L);
+  P.g.head(nv).noalias() = s.Jw.topRows(L).transpose() * s.o.head(L);
+  P.g.head(nv) *= -scale;
+  P.H.diagonal().head(nv).array() += settings_.acceleration_regularisation;
+  P.H.diagonal().tail(nf_).array() += settings_.force_regularisation;
+  for (std::size_t i = 0; i < force_tasks_.size(); ++i) {
+    if (!force_active_[i]) continue;
+    ForceTask& ft = *force_tasks_[i];
+    const Contact& c = *contacts_[ft.contact()];
+    if (!c.inQp()) continue;
+    const Vector6 o_f = ft.update(settings_.dt);  // eq. 6
+    const int off = nv + force_offset_[ft.contact()], nc = c.numForces();
+    const Eigen::MatrixXd& T = c.generator();
+    const Vector6 wm = ft.weight() * ft.mask();
+    s.Tw.leftCols(nc) = wm.asDiagonal() * T;
+    P.H.block(off, off, nc, nc).noalias() += T.transpose() * s.Tw.leftCols(nc);
+    P.g.segment(off, nc).noalias() -= scale * (T.transpose() * wm.cwiseProduct(o_f));
+  }
+
+  // Floating-base rows of eq. 2: M_u a - (J_c^T T)_u f = -h_u.
+  P.A.leftCols(nv) = M.topRows<6>();
+  P.A.rightCols(nf_) = -s.G.topRows<6>();
+  P.b = -h.head<6>();
+
+  // Torque bounds: tau = M_j a + h_j - G_j f in [-tau_max, tau_max].
+  P.C.topLeftCorner(nj, nv) = M.bottomRows(nj);
+  P.C.block(0, nv, nj, nf_) = -s.G.bottomRows(nj);
+  P.l.head(nj) = -model_.effort_limit - h.tail(nj);
+  P.u.head(nj) = model_.effort_limit - h.tail(nj);
+  int row = nj;
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const Contact& c = *contacts_[k];
+    const int r = c.numRows();
+    P.C.middleRows(row, r).leftCols(nv).setZero();
+    c.writeRows(P.C.block(row, nv + force_offset_[k], r, c.numForces()), P.l.segment(row, r),
+                P.u.segment(row, r));
+    row += r;
+  }
+  // Passivity (eq. 41): Hdot <= -qdot^T tau  <=>  qdot^T (M_j a - G_j f) <= -Hdot - qdot^T h_j.
+  const auto qdot = v.tail(nj);
+  P.C.row(row).head(nv).noalias() = qdot.transpose() * M.bottomRows(nj);
+  P.C.row(row).tail(nf_).noalias() = -(qdot.transpose() * s.G.bottomRows(nj));
+  P.l[row] = -qp::kInf;
+  P.u[row] = passive ? -out_.tank.h_dot - qdot.dot(h.tail(nj)) : qp::kInf;
+}
+
+void Controller::fallback(const Eigen::VectorXd& v) {
+  Stack& s = *stack_;
+  const int nj = model_.nj;
+  if (have_last_tau_) {
+    out_.tau = s.tau_last;
+  } else {
+    out_.tau = data_.nle.tail(nj);  // gravity and velocity terms as if the base were fixed
+  }
+  if (v.size() == model_.nv && v.allFinite()) out_.tau -= settings_.fallback_damping * v.tail(nj);
+  out_.tau = out_.tau.cwiseMax(-model_.effort_limit).cwiseMin(model_.effort_limit);
+  if (!out_.tau.allFinite()) out_.tau.setZero();
+}
+
+const ControllerOutput& Controller::step(double t, const Eigen::VectorXd& q,
+                                         const Eigen::VectorXd& v) {
+  if (!allocated_) allocate();
+  Stack& s = *stack_;
+  const auto t0 = Clock::now();
+  out_.t = t;
+  if (!stateIsValid(q, v)) {
+    out_.status = StepStatus::BadState;
+    if (have_last_tau_) out_.tau = s.tau_last;
+    return out_;
+  }
+  for (auto& c : contacts_) c->update(t);
+
+  computeCycleTerms(model_, data_, q, v);
+  contactJacobians();
+  const int L = stackTasks(q, v);
+  const auto t1 = Clock::now();
+
+  tankStage(L, v);
+  const auto t2 = Clock::now();
+
+  buildQp(L, v);
+  const auto t3 = Clock::now();
+
+  qp::Settings qs = settings_.qp;
+  qs.warm_start = warm_;
+  const qp::Status status = solver_.solve(problem_, qs);
+  const auto t4 = Clock::now();
+  out_.qp_status = status;
+  out_.qp_iterations = solver_.result().iterations;
+
+  const int nv = model_.nv, nj = model_.nj;
+  bool ok = status == qp::Status::Optimal;
+  if (ok) {
+    const Eigen::VectorXd& y = solver_.result().x;
+    out_.a = y.head(nv);
+    out_.forces = y.tail(nf_);
+    // tau from eq. 2.
+    s.tau_ws.noalias() = data_.M.bottomRows(nj) * out_.a;
+    s.tau_ws += data_.nle.tail(nj);
+    s.tau_ws.noalias() -= s.G.bottomRows(nj) * out_.forces;
+    ok = s.tau_ws.allFinite();
+  }
+  if (ok) {
+    out_.tau = s.tau_ws.cwiseMax(-model_.effort_limit).cwiseMin(model_.effort_limit);
+    s.tau_last = out_.tau;
+    s.f_prev = out_.forces;
+    have_last_tau_ = true;
+    warm_ = true;
+    out_.status = StepStatus::Ok;
+  } else {
+    fallback(v);
+    warm_ = false;
+    out_.status = StepStatus::Fallback;
+  }
+
+  // Tank bookkeeping with the torque actually sent.
+  TankTelemetry& tm = out_.tank;
+  tank_.integrate(tm.energy_rate, settings_.dt);
+  tm.energy = tank_.energy();
+  tm.port_power = -v.tail(nj).dot(out_.tau);
+  tm.h = tm.s + tm.energy;
+  tm.h_ext = tm.h + kineticEnergy(model_, data_) + potentialEnergy(model_, data_);  // eq. 35
+
+  const auto t5 = Clock::now();
+  auto us = [](auto a, auto b) { return std::chrono::duration<double, std::micro>(b - a).count(); };
+  out_.timings = {us(t0, t1), us(t1, t2), us(t2, t3), us(t3, t4), us(t0, t5)};
+  return out_;
+}
+
+double Controller::checkLambdaKpPositivity() {
+  if (!stack_ || stack_->L_prev == 0) return 0.0;
+  Stack& s = *stack_;
+  const int L = s.L_prev;
+  // Lambda = J^+T M J^+ with J^+ = K^-1 (W J)^T.
+  Eigen::MatrixXd Jp = s.Jw_prev.topRows(L).transpose();
+  s.llt_prev.solveInPlace(Jp);
+  const Eigen::MatrixXd Lambda = Jp.transpose() * s.M_prev * Jp;
+  const Eigen::MatrixXd LK = Lambda * s.kp.head(L).asDiagonal();
+  const Eigen::MatrixXd sym = 0.5 * (LK + LK.transpose());
+  const double min_eig =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(sym).eigenvalues().minCoeff();
+  out_.tank.lambda_kp_min_eig = min_eig;
+  return min_eig;
+}
+
+}  // namespace passid::wbc

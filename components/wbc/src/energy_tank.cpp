@@ -1,0 +1,49 @@
+// Valve logic of the energy tank (eq. 28-30) with smoothstep transitions, and its integration.
+#include "passid/wbc/energy_tank.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "passid/wbc/smoothstep.hpp"
+
+namespace passid::wbc {
+
+std::string TankParameters::validate() const {
+  auto finite = [](double x) { return std::isfinite(x); };
+  if (!finite(e_max) || !finite(e_min) || !finite(p_low) || !finite(e_init) ||
+      !finite(energy_band) || !finite(power_band))
+    return "tank parameters must be finite";
+  if (!(e_min > 0.0)) return "tank.e_min = " + std::to_string(e_min) + " must be > 0";
+  if (!(e_max > e_min))
+    return "tank.e_max = " + std::to_string(e_max) + " must be > e_min = " + std::to_string(e_min);
+  if (!(p_low <= 0.0)) return "tank.p_low = " + std::to_string(p_low) + " must be <= 0";
+  if (!(e_init >= e_min && e_init <= e_max))
+    return "tank.e_init = " + std::to_string(e_init) + " must be in [e_min, e_max]";
+  if (!(energy_band > 0.0) || !(power_band > 0.0)) return "tank bands must be > 0";
+  return {};
+}
+
+EnergyTank::EnergyTank(const TankParameters& p) : p_(p), energy_(p.e_init) {}
+
+TankCoefficients EnergyTank::coefficients(double b_sigma, double b_phi) const {
+  TankCoefficients c;
+  // eq. 28: limit the power drawn from the tank to P_low (continuous at B_sigma = P_low).
+  c.gamma = (b_sigma < p_.p_low && p_.p_low <= 0.0) ? p_.p_low / b_sigma : 1.0;
+  // eq. 29: close the outflow when the tank is empty and the net flow drains it.
+  const double empty = 1.0 - smoothstep((energy_ - p_.e_min) / p_.energy_band);
+  const double draining = smoothstep(-(c.gamma * b_sigma - b_phi) / p_.power_band);
+  c.beta = 1.0 - empty * draining;
+  // eq. 30: discard the inflow when the tank is full and the net flow fills it.
+  const double full = smoothstep((energy_ - (p_.e_max - p_.energy_band)) / p_.energy_band);
+  const double filling = smoothstep((c.beta * c.gamma * b_sigma - b_phi) / p_.power_band);
+  c.alpha = full * filling;
+  return c;
+}
+
+double EnergyTank::admissibleRate(double rate, double dt) const {
+  const double floor = std::min(energy_, p_.e_min);
+  const double ceiling = std::max(energy_, p_.e_max);
+  return std::clamp(rate, (floor - energy_) / dt, (ceiling - energy_) / dt);
+}
+
+}  // namespace passid::wbc
