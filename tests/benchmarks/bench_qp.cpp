@@ -229,6 +229,19 @@ const std::vector<Problem>& controllerTicks() {
   return ticks;
 }
 
+// Same-size copy: no allocation, every byte written (as the QP builder would).
+void copyInto(const Problem& from, Problem& to) {
+  to.H = from.H;
+  to.g = from.g;
+  to.A = from.A;
+  to.b = from.b;
+  to.C = from.C;
+  to.l = from.l;
+  to.u = from.u;
+  to.x_lo = from.x_lo;
+  to.x_hi = from.x_hi;
+}
+
 void runController(benchmark::State& state, bool warm) {
   const std::vector<Problem>& ticks = controllerTicks();
   Solver solver(kN, kNeq, 130, false);
@@ -238,8 +251,14 @@ void runController(benchmark::State& state, bool warm) {
   for (const Problem& p : ticks) solver.solve(p, settings);
   std::size_t k = 0;
   double active = 0.0, iterations = 0.0, solves = 0.0, no_dual_step = 0.0;
+  // The controller's QP builder writes the matrices right before each solve, so the data is
+  // cache-resident then; copying the tick into the live problem (untimed) reproduces that.
+  Problem live = ticks[0];
   for (auto _ : state) {
-    const Status status = solver.solve(ticks[k], settings);
+    state.PauseTiming();
+    copyInto(ticks[k], live);
+    state.ResumeTiming();
+    const Status status = solver.solve(live, settings);
     if (status != Status::Optimal) {
       state.SkipWithError(passid::qp::to_string(status));
       break;

@@ -135,12 +135,16 @@ void EqualityReduction::reduce(const Eigen::Ref<const Eigen::MatrixXd>& H,
     return;
   }
   auto tt = tt_.topLeftCorner(m, k);
-  auto hz = hz_.topLeftCorner(n, m);
-  // Hp Z = Hp_N - Hp_B T, then Z^T Hp Z = (Hp Z)_N - T^T (Hp Z)_B.
-  hz = hp.rightCols(m);
-  hz.noalias() -= hp.leftCols(k) * tt.transpose();
-  hr = hz.bottomRows(m);
-  hr.noalias() -= tt * hz.topRows(k);
+  // Z^T Hp Z = Hp_NN - Hp_NB T - T^T Hp_BN + T^T Hp_BB T = Hp_NN + T^T E + E^T T with
+  // E^T = 1/2 T^T Hp_BB - Hp_NB: a symmetric rank-2k update, lower triangle only.
+  auto et = hz_.topLeftCorner(m, k);
+  et.noalias() = tt * hp.topLeftCorner(k, k);
+  et *= 0.5;
+  et -= hp.block(k, 0, m, k);
+  hr.triangularView<Eigen::Lower>() = hp.bottomRightCorner(m, m);
+  hr.triangularView<Eigen::Lower>() += tt * et.transpose();
+  hr.triangularView<Eigen::Lower>() += et * tt.transpose();
+  hr.triangularView<Eigen::StrictlyUpper>() = hr.transpose();
   // gp + Hp [d; 0], projected.
   w.noalias() += hp.leftCols(k) * d_.head(k);
   gr = w.tail(m);
