@@ -154,5 +154,45 @@ TEST(QpAllocation, SolveDoesNotAllocateOnceSized) {
   EXPECT_EQ(solver.solve(nan, cold), Status::BadInput);
 }
 
+TEST(QpAllocation, SmallAndDegenerateShapesDoNotAllocate) {
+  // Shapes that turn products into matrix-vector or scalar cases (one equality, one free
+  // variable, no rows, more equalities than half the variables).
+  struct Shape {
+    int n, eq, ineq;
+    bool bounds;
+  };
+  const Shape shapes[] = {{3, 2, 1, true},   {6, 5, 3, false},    {10, 1, 5, true},
+                          {20, 0, 40, true}, {12, 11, 30, false}, {40, 30, 0, true},
+                          {5, 0, 0, false}};
+  std::mt19937 rng(111);
+  for (const Shape& shape : shapes) {
+    std::vector<Problem> problems;
+    for (int t = 0; t < 10; ++t) {
+      test::RandomSpec spec;
+      spec.n = shape.n;
+      spec.n_eq = shape.eq;
+      spec.n_ineq = shape.ineq;
+      spec.bounds = shape.bounds;
+      problems.push_back(test::randomProblem(rng, spec));
+    }
+    Solver solver(shape.n, shape.eq, shape.ineq, shape.bounds);
+    Settings warm;
+    warm.warm_start = true;
+    for (const Problem& p : problems) solver.solve(p);
+    long allocations = 0;
+    int optimal = 0;
+    {
+      CountingWindow window;
+      for (const Problem& p : problems) {
+        optimal += solver.solve(p) == Status::Optimal;
+        optimal += solver.solve(p, warm) == Status::Optimal;
+      }
+      allocations = window.count();
+    }
+    EXPECT_EQ(optimal, 20) << "n=" << shape.n;
+    EXPECT_EQ(allocations, 0) << "n=" << shape.n << " eq=" << shape.eq << " ineq=" << shape.ineq;
+  }
+}
+
 }  // namespace
 }  // namespace passid::qp
