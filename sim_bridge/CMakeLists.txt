@@ -28,11 +28,20 @@ foreach(lib BulletDynamics BulletCollision LinearMath)
   list(APPEND passid_bullet_libraries ${PASSID_BULLET_${lib}_LIBRARY})
 endforeach()
 
+find_package(yaml-cpp REQUIRED)
+
 add_library(passid_sim_bridge_core
-  src/multibody_builder.cpp)
+  src/multibody_builder.cpp
+  src/robot_geometry.cpp
+  src/plant_config.cpp
+  src/plant.cpp
+  src/plant_colliders.cpp
+  src/plant_world.cpp
+  src/plant_sensors.cpp)
 add_library(passid::sim_bridge_core ALIAS passid_sim_bridge_core)
 target_include_directories(passid_sim_bridge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(passid_sim_bridge_core SYSTEM PUBLIC ${passid_bullet_include_dir})
 # PUBLIC: every translation unit that sees a Bullet header must agree on btScalar.
 target_compile_definitions(passid_sim_bridge_core PUBLIC BT_USE_DOUBLE_PRECISION)
-target_link_libraries(passid_sim_bridge_core PUBLIC passid_dynamics ${passid_bullet_libraries})
+target_link_libraries(passid_sim_bridge_core PUBLIC passid_dynamics ${passid_bullet_libraries}
+  PRIVATE urdfdom::urdfdom_model yaml-cpp)

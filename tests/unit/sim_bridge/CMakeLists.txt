@@ -1,0 +1,7 @@
+# The Bullet plant of TALOS (sim_bridge): standing, momentum, model consistency, F/T, world, config.
+if(NOT TARGET passid_sim_bridge_core)
+  return()
+endif()
+passid_add_test(test_sim_plant
+  SOURCES test_standing.cpp test_free_floating.cpp test_force_torque.cpp test_config.cpp
+  LIBS passid_sim_bridge_core passid_dynamics)
