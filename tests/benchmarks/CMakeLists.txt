@@ -19,3 +19,4 @@ endfunction()
 
 passid_add_benchmark(bench_dynamics LIBS passid_dynamics)
 passid_add_benchmark(bench_qp LIBS passid_qp)
+passid_add_benchmark(bench_sim LIBS passid_sim_bridge_core passid_dynamics)
