@@ -54,6 +54,8 @@ void Contact::release(double t, double duration) {
     max_now_ = 0.0;
     return;
   }
+  // Ramp from the current bound, so a repeated release never raises it again.
+  release_from_ = max_now_;
   state_ = State::Releasing;
   release_t0_ = t;
   release_duration_ = duration;
@@ -67,7 +69,7 @@ bool Contact::update(double t) {
     max_now_ = 0.0;
     return true;
   }
-  max_now_ = config_.max_normal_force * (1.0 - std::max(0.0, s));
+  max_now_ = release_from_ * (1.0 - std::max(0.0, s));
   return false;
 }
 

@@ -49,6 +49,7 @@ class Reader {
       if (required) fail(field, "missing");
       return fallback;
     }
+    if (!n.IsScalar()) fail(field, "'" + YAML::Dump(n) + "' is not a single word");
     return n.as<std::string>();
   }
 
@@ -73,7 +74,8 @@ class Reader {
       return out;
     }
     if (!n.IsSequence() || static_cast<int>(n.size()) != size)
-      fail(field, "needs a number or a list of " + std::to_string(size) + " numbers");
+      fail(field, "'" + YAML::Dump(n) + "' is not a number or a list of " + std::to_string(size) +
+                      " numbers");
     for (int i = 0; i < size; ++i) {
       double x;
       try {

@@ -3,23 +3,32 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "passid/wbc/smoothstep.hpp"
 
 namespace passid::wbc {
 
 std::string TankParameters::validate() const {
-  auto finite = [](double x) { return std::isfinite(x); };
-  if (!finite(e_max) || !finite(e_min) || !finite(p_low) || !finite(e_init) ||
-      !finite(energy_band) || !finite(power_band))
-    return "tank parameters must be finite";
+  const std::pair<const char*, double> fields[] = {{"e_max", e_max},
+                                                   {"e_min", e_min},
+                                                   {"p_low", p_low},
+                                                   {"e_init", e_init},
+                                                   {"energy_band", energy_band},
+                                                   {"power_band", power_band}};
+  for (const auto& [field, value] : fields)
+    if (!std::isfinite(value))
+      return std::string("tank.") + field + " = " + std::to_string(value) + " must be finite";
   if (!(e_min > 0.0)) return "tank.e_min = " + std::to_string(e_min) + " must be > 0";
   if (!(e_max > e_min))
     return "tank.e_max = " + std::to_string(e_max) + " must be > e_min = " + std::to_string(e_min);
   if (!(p_low <= 0.0)) return "tank.p_low = " + std::to_string(p_low) + " must be <= 0";
   if (!(e_init >= e_min && e_init <= e_max))
     return "tank.e_init = " + std::to_string(e_init) + " must be in [e_min, e_max]";
-  if (!(energy_band > 0.0) || !(power_band > 0.0)) return "tank bands must be > 0";
+  if (!(energy_band > 0.0))
+    return "tank.energy_band = " + std::to_string(energy_band) + " must be > 0";
+  if (!(power_band > 0.0))
+    return "tank.power_band = " + std::to_string(power_band) + " must be > 0";
   return {};
 }
 

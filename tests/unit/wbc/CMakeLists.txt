@@ -1,2 +1,3 @@
 #Unit and closed - loop tests of components / wbc.
 passid_add_test(test_wbc SOURCES test_closed_loop.cpp LIBS passid_wbc)
+passid_add_test(test_wbc_units SOURCES test_energy_tank.cpp test_tasks.cpp test_contact.cpp test_controller_config.cpp LIBS passid_wbc)

@@ -47,7 +47,8 @@ class Contact {
 
   /// Holds the contact at `placement` (usually the frame's current placement).
   void activate(const dynamics::SE3& placement);
-  /// Starts ramping the maximum normal force to 0 over `duration` from time t.
+  /// Starts ramping the maximum normal force linearly from its current value to 0 over
+  /// `duration` from time t (a repeated release continues from the current bound).
   void release(double t, double duration);
   /// Advances the ramp; returns true when the release ended at this call (contact now inactive).
   bool update(double t);
@@ -67,7 +68,7 @@ class Contact {
   Eigen::MatrixXd T_;
   SE3Task task_;
   State state_ = State::Inactive;
-  double max_now_ = 0.0, release_t0_ = 0.0, release_duration_ = 0.0;
+  double max_now_ = 0.0, release_from_ = 0.0, release_t0_ = 0.0, release_duration_ = 0.0;
 };
 
 }  // namespace passid::wbc
