@@ -36,8 +36,11 @@ struct Controller::Stack {
   int Lmax = 0;
   Eigen::MatrixXd J, Jw;                             // stacked J, W J (Lmax x nv)
   Eigen::VectorXd drift, e, e_dot, xd, xdd, kp, kd;  // stacked rows
-  Eigen::VectorXd w, w_cost, o;                      // tank weights, QP weights, task law o
-  std::vector<int> layout, layout_prev;              // which tasks fill the stack, in order
+  Eigen::VectorXd w, w_cost, o, wo;                  // tank weights, QP weights, task law o
+  std::vector<int> sel;                  // per row: selected velocity coordinate, or -1 (dense row)
+  int L_dense = 0;                       // rows [0, L_dense) are dense, [L_dense, L) selection rows
+  int L_contacts = 0;                    // rows [0, L_contacts) are the contacts' motion tasks
+  std::vector<int> layout, layout_prev;  // which tasks fill the stack, in order
   int L_prev = 0;
   Eigen::MatrixXd K;  // J^T W J (nv x nv)
   Eigen::LLT<Eigen::MatrixXd> llt, llt_prev;
@@ -185,8 +188,9 @@ void Controller::allocate() {
   auto vec = [&](Eigen::VectorXd& x) { x = Eigen::VectorXd::Zero(s.Lmax); };
   s.J = s.Jw = s.J_prev = s.Jw_prev = Eigen::MatrixXd::Zero(s.Lmax, nv);
   for (Eigen::VectorXd* x :
-       {&s.drift, &s.e, &s.e_dot, &s.xd, &s.xdd, &s.kp, &s.kd, &s.w, &s.w_cost, &s.o})
+       {&s.drift, &s.e, &s.e_dot, &s.xd, &s.xdd, &s.kp, &s.kd, &s.w, &s.w_cost, &s.o, &s.wo})
     vec(*x);
+  s.sel.assign(s.Lmax, -1);
   s.layout.reserve(tasks_.size() + contacts_.size());
   s.layout_prev.reserve(tasks_.size() + contacts_.size());
   s.K = s.M_prev = Eigen::MatrixXd::Zero(nv, nv);
@@ -244,6 +248,7 @@ int Controller::stackTasks(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
     s.kd.segment(L, d) = task.kd();
     s.w.segment(L, d).setConstant(task.weight());
     s.w_cost.segment(L, d).setConstant(in_cost ? task.weight() : 0.0);
+    for (int k = 0; k < d; ++k) s.sel[L + k] = task.selectedCoordinate(k);
     s.layout.push_back(id);
     L += d;
   };
@@ -251,12 +256,36 @@ int Controller::stackTasks(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   for (std::size_t k = 0; k < contacts_.size(); ++k)
     if (contacts_[k]->inQp())
       add(contacts_[k]->motionTask(), static_cast<int>(tasks_.size() + k), contacts_in_cost);
-  for (std::size_t i = 0; i < tasks_.size(); ++i)
-    if (task_active_[i]) add(*tasks_[i], static_cast<int>(i), true);
+  s.L_contacts = L;
+  // Dense tasks first, then the selection tasks (posture), whose rows skip the dense products.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = 0; i < tasks_.size(); ++i) {
+      const bool selection = tasks_[i]->dim() > 0 && tasks_[i]->selectedCoordinate(0) >= 0;
+      if (task_active_[i] && selection == (pass == 1)) add(*tasks_[i], static_cast<int>(i), true);
+    }
+    if (pass == 0) s.L_dense = L;
+  }
   // Task law o = xddot* - Jdot v - Kp e - Kd edot (eq. 4, 15).
   s.o.head(L) = s.xdd.head(L) - s.drift.head(L) - s.kp.head(L).cwiseProduct(s.e.head(L)) -
                 s.kd.head(L).cwiseProduct(s.e_dot.head(L));
   return L;
+}
+
+void Controller::weightedNormal(int L, Eigen::Ref<Eigen::MatrixXd> K) {
+  Stack& s = *stack_;
+  const int Ld = s.L_dense;
+  s.Jw.topRows(Ld) = s.w.head(Ld).asDiagonal() * s.J.topRows(Ld);
+  K.noalias() = s.J.topRows(Ld).transpose() * s.Jw.topRows(Ld);
+  for (int r = Ld; r < L; ++r) K(s.sel[r], s.sel[r]) += s.w[r];
+}
+
+void Controller::weightedTransposeProduct(int L, const Eigen::MatrixXd& Jw,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                          Eigen::Ref<Eigen::MatrixXd> out) const {
+  const Stack& s = *stack_;
+  const int Ld = s.L_dense;
+  out.noalias() = Jw.topRows(Ld).transpose() * X.topRows(Ld);
+  for (int r = Ld; r < L; ++r) out.row(s.sel[r]) += s.w[r] * X.row(r);
 }
 
 void Controller::contactJacobians() {
@@ -274,8 +303,7 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v) {
   TankTelemetry& tm = out_.tank;
   const Eigen::MatrixXd& M = data_.M;
   // Weighted pseudo-inverse J^+ = (J^T W J)^-1 J^T W (eq. 16 with the QP's weights).
-  s.Jw.topRows(L) = s.w.head(L).asDiagonal() * s.J.topRows(L);
-  s.K.noalias() = s.J.topRows(L).transpose() * s.Jw.topRows(L);
+  weightedNormal(L, s.K);
   s.llt.compute(s.K);
   // Columns: e, Kp e, Kd edot, xdot*, xddot* - Jdot v.
   s.X.col(0).head(L) = s.e.head(L);
@@ -283,7 +311,7 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v) {
   s.X.col(2).head(L) = s.kd.head(L).cwiseProduct(s.e_dot.head(L));
   s.X.col(3).head(L) = s.xd.head(L);
   s.X.col(4).head(L) = s.xdd.head(L) - s.drift.head(L);
-  s.U.noalias() = s.Jw.topRows(L).transpose() * s.X.topRows(L);
+  weightedTransposeProduct(L, s.Jw, s.X, s.U);
   s.llt.solveInPlace(s.U);
   s.Mv.noalias() = M * v;
   // Bilinear forms x^T Lambda y = (J^+ x)^T M (J^+ y) (eq. 17), with J^+ xdot = v (eq. 16).
@@ -298,8 +326,7 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v) {
   // 1/2 e^T Lambda_dot Kp e by finite differences of Lambda over one cycle (same tasks).
   double lambda_dot = 0.0;
   if (L == s.L_prev && s.layout == s.layout_prev) {
-    s.JtWX.leftCols<2>().noalias() =
-        s.Jw_prev.topRows(L).transpose() * s.X.topRows(L).leftCols<2>();
+    weightedTransposeProduct(L, s.Jw_prev, s.X.leftCols<2>(), s.JtWX.leftCols<2>());
     s.llt_prev.solveInPlace(s.JtWX.leftCols<2>());
     s.tmp.noalias() = s.M_prev * s.JtWX.col(1);
     const double s_prev = 0.5 * s.JtWX.col(0).dot(s.tmp);
@@ -331,7 +358,7 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v) {
   tm.h_dot = c.beta * c.gamma * tm.s_dot + tm.energy_rate;  // eq. 33
 
   // Keep this cycle's matrices for the next Lambda_dot.
-  s.Jw_prev.topRows(L) = s.Jw.topRows(L);
+  s.Jw_prev.topRows(s.L_dense) = s.Jw.topRows(s.L_dense);
   s.llt_prev = s.llt;
   s.M_prev = M;
   s.L_prev = L;
@@ -350,9 +377,14 @@ void Controller::buildQp(int L, const Eigen::VectorXd& v) {
   // Cost: sum_i lambda_i ||O_i y - beta gamma o_i||^2 (eq. 41) + regularisation.
   P.H.setZero();
   P.g.setZero();
-  s.Jw.topRows(L) = s.w_cost.head(L).asDiagonal() * s.J.topRows(L);
-  P.H.topLeftCorner(nv, nv).noalias() = s.J.topRows(L).transpose() * s.Jw.topRows(L);
-  P.g.head(nv).noalias() = s.Jw.topRows(L).transpose() * s.o.head(L);
+  // H_aa = J^T W_cost J: the tank's J^T W J, less the contact rows when they are constraints.
+  P.H.topLeftCorner(nv, nv) = s.K;
+  if (settings_.contact_mode == ContactMode::Constraint && s.L_contacts > 0)
+    P.H.topLeftCorner(nv, nv).noalias() -=
+        s.J.topRows(s.L_contacts).transpose() * s.Jw.topRows(s.L_contacts);
+  s.wo.head(L) = s.w_cost.head(L).cwiseProduct(s.o.head(L));
+  P.g.head(nv).noalias() = s.J.topRows(s.L_dense).transpose() * s.wo.head(s.L_dense);
+  for (int r = s.L_dense; r < L; ++r) P.g[s.sel[r]] += s.wo[r];
   P.g.head(nv) *= -scale;
   P.H.diagonal().head(nv).array() += settings_.acceleration_regularisation;
   P.H.diagonal().tail(nf_).array() += settings_.force_regularisation;
@@ -485,7 +517,7 @@ double Controller::checkLambdaKpPositivity() {
   Stack& s = *stack_;
   const int L = s.L_prev;
   // Lambda = J^+T M J^+ with J^+ = K^-1 (W J)^T.
-  Eigen::MatrixXd Jp = s.Jw_prev.topRows(L).transpose();
+  Eigen::MatrixXd Jp = (s.w.head(L).asDiagonal() * s.J.topRows(L)).transpose();
   s.llt_prev.solveInPlace(Jp);
   const Eigen::MatrixXd Lambda = Jp.transpose() * s.M_prev * Jp;
   const Eigen::MatrixXd LK = Lambda * s.kp.head(L).asDiagonal();

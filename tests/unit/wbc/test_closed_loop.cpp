@@ -13,31 +13,107 @@ namespace {
 using testing::halfSitting;
 using testing::talos;
 
-TEST(ClosedLoop, BalancesInHalfSittingForTenSeconds) {
-  const dynamics::Model& m = talos();
-  const Eigen::VectorXd q0 = halfSitting();
-  auto controller = buildControllerFromYaml(m, testing::controllerConfig(), q0);
-  testing::RigidContactPlant plant(m, q0, {"left_sole_link", "right_sole_link"});
-  dynamics::Data d(m);
-  dynamics::forwardKinematics(m, d, q0);
-  const dynamics::Vector3 com0 = dynamics::centerOfMass(m, d);
-  double worst_com = 0.0, worst_passivity = -1e9;
+/// What a closed-loop run measured.
+struct RunResult {
+  double worst_com_error = 0.0;     ///< |com - com reference| (m)
+  double worst_passivity = -1e300;  ///< max over cycles of Hdot - (-v^T N^T tau) (W)
   int fallbacks = 0;
-  for (int k = 0; k < 10000; ++k) {
-    const ControllerOutput& out = controller->step(k * 1e-3, plant.q(), plant.v());
-    if (out.status != StepStatus::Ok) ++fallbacks;
-    worst_passivity = std::max(worst_passivity, out.tank.h_dot - out.tank.port_power);
+  int torque_bound_cycles = 0;      ///< cycles with an active torque bound
+  int passivity_active_cycles = 0;  ///< cycles with the passivity row active
+  double min_energy = 1e300, max_energy = -1e300;
+  std::vector<Eigen::VectorXd> q;  ///< every 10th configuration
+};
+
+/// Runs `seconds` of closed loop with a lateral CoM sinusoid of `amplitude` (m) at `hz`.
+RunResult run(Controller& c, const dynamics::Model& m, double seconds, double amplitude,
+              double hz) {
+  const Eigen::VectorXd q0 = halfSitting();
+  testing::RigidContactPlant plant(m, q0, {"left_sole_link", "right_sole_link"});
+  auto& com = static_cast<ComTask&>(*c.task("com"));
+  const dynamics::Vector3 com0 = com.referencePosition();
+  dynamics::Data d(m);
+  RunResult r;
+  const int steps = static_cast<int>(seconds * 1000);
+  const int nj = m.nj, passivity_row = static_cast<int>(c.lastProblem().C.rows()) - 1;
+  for (int k = 0; k < steps; ++k) {
+    const double t = k * 1e-3, w = 2.0 * M_PI * hz;
+    const dynamics::Vector3 ref = com0 + dynamics::Vector3(0.0, amplitude * std::sin(w * t), 0.0);
+    com.setReference(ref, dynamics::Vector3(0.0, amplitude * w * std::cos(w * t), 0.0),
+                     dynamics::Vector3(0.0, -amplitude * w * w * std::sin(w * t), 0.0));
+    const ControllerOutput& out = c.step(t, plant.q(), plant.v());
+    if (out.status != StepStatus::Ok) ++r.fallbacks;
+    r.worst_passivity = std::max(r.worst_passivity, out.tank.h_dot - out.tank.port_power);
+    r.min_energy = std::min(r.min_energy, out.tank.energy);
+    r.max_energy = std::max(r.max_energy, out.tank.energy);
+    const Eigen::VectorXi& active = c.solverResult().active_ineq;
+    if (active.head(nj).cwiseAbs().sum() > 0) ++r.torque_bound_cycles;
+    if (active[passivity_row] != 0) ++r.passivity_active_cycles;
     plant.step(out.tau, 1e-3);
     dynamics::forwardKinematics(m, d, plant.q());
-    worst_com = std::max(worst_com, (dynamics::centerOfMass(m, d) - com0).norm());
-    if (k % 1000 == 0)
-      printf("t=%.1f com err %.2e E=%.3f a=%.2f b=%.2f g=%.2f Bs=%.3f Bp=%.3f it=%d %.1fus\n",
-             k * 1e-3, worst_com, out.tank.energy, out.tank.alpha, out.tank.beta, out.tank.gamma,
-             out.tank.b_sigma, out.tank.b_phi, out.qp_iterations, out.timings.total_us);
+    if (k > 500)
+      r.worst_com_error = std::max(r.worst_com_error, (dynamics::centerOfMass(m, d) - ref).norm());
+    if (k % 10 == 0) r.q.push_back(plant.q());
   }
-  EXPECT_EQ(fallbacks, 0);
-  EXPECT_LT(worst_com, 5e-3);
-  EXPECT_LT(worst_passivity, 1e-6);
+  return r;
+}
+
+TEST(ClosedLoop, BalancesInHalfSittingForTenSeconds) {
+  const dynamics::Model& m = talos();
+  auto c = buildControllerFromYaml(m, testing::controllerConfig(), halfSitting());
+  const RunResult r = run(*c, m, 10.0, 0.0, 0.0);
+  EXPECT_EQ(r.fallbacks, 0);
+  EXPECT_LT(r.worst_com_error, 1e-3);
+  EXPECT_LT(r.worst_passivity, 1e-6);
+  EXPECT_GE(r.min_energy, c->settings().tank.e_min - 1e-12);
+  EXPECT_LE(r.max_energy, c->settings().tank.e_max + 1e-12);
+}
+
+TEST(ClosedLoop, TracksACentreOfMassSinusoid) {
+  const dynamics::Model& m = talos();
+  auto c = buildControllerFromYaml(m, testing::controllerConfig(), halfSitting());
+  const RunResult r = run(*c, m, 8.0, 0.02, 0.25);  // +-2 cm sideways at 0.25 Hz
+  EXPECT_EQ(r.fallbacks, 0);
+  EXPECT_LT(r.worst_com_error, 3e-3);
+  EXPECT_LT(r.worst_passivity, 1e-6) << "eq. 34 violated";
+  EXPECT_GE(r.min_energy, c->settings().tank.e_min - 1e-12);
+  EXPECT_LE(r.max_energy, c->settings().tank.e_max + 1e-12);
+}
+
+/// With torque limits that bind, the passivity constraint still holds at every cycle.
+TEST(ClosedLoop, PassivityHoldsWhenTorqueBoundsAreActive) {
+  dynamics::Model m = talos();
+  for (const char* j : {"leg_left_4_joint", "leg_right_4_joint"})
+    m.effort_limit[m.jointId(j).value()] = 60.0;  // the QP's own split asks ~80 of one knee
+  auto c = buildControllerFromYaml(m, testing::controllerConfig(), halfSitting());
+  const RunResult r = run(*c, m, 3.0, 0.02, 0.25);
+  EXPECT_EQ(r.fallbacks, 0);
+  EXPECT_GT(r.torque_bound_cycles, 100) << "the torque bounds were meant to bind";
+  EXPECT_LT(r.worst_passivity, 1e-6) << "eq. 34 violated with active torque bounds";
+}
+
+/// With a tank that never binds, the passive and classic controllers move the robot alike. The
+/// passivity row sits at equality by construction (the tank's accounting is the power of the
+/// tasks' least-squares solution), so the two differ by what the row trims from the QP optimum
+/// (force regularisation, previous-cycle contact forces in B_phi): a fraction of a milliradian.
+TEST(ClosedLoop, ClassicMatchesPassiveWhenTheTankNeverBinds) {
+  const dynamics::Model& m = talos();
+  auto passive = buildControllerFromYaml(m, testing::controllerConfig(), halfSitting());
+  auto classic = buildControllerFromYaml(m, testing::controllerConfig(), halfSitting());
+  classic->setMode(ControllerMode::Classic);
+  TankParameters big;
+  big.e_max = 1e6;
+  big.e_init = 5e5;
+  big.p_low = -1e6;
+  passive->tank().setParameters(big);
+  passive->tank().reset();
+  const RunResult a = run(*passive, m, 4.0, 0.02, 0.25);
+  const RunResult b = run(*classic, m, 4.0, 0.02, 0.25);
+  ASSERT_EQ(a.q.size(), b.q.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.q.size(); ++k) worst = std::max(worst, (a.q[k] - b.q[k]).norm());
+  EXPECT_LT(worst, 1e-3);
+  printf("passive vs classic: max |dq| = %.3e, passivity row active in %d cycles\n", worst,
+         a.passivity_active_cycles);
 }
 
 }  // namespace

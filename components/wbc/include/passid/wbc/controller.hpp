@@ -107,8 +107,9 @@ class Controller {
   const ControllerOutput& output() const { return out_; }
   const dynamics::Data& data() const { return data_; }
   const dynamics::Model& model() const { return model_; }
-  /// The QP of the last step (for recording and benchmarks).
+  /// The QP of the last step (for recording and benchmarks) and its result.
   const qp::Problem& lastProblem() const { return problem_; }
+  const qp::Result& solverResult() const { return solver_.result(); }
 
   /// min eigenvalue of sym(Lambda Kp) at the last step's stacked tasks (the S >= 0 condition
   /// of Sec. V-A); heavy (an eigen-decomposition): call at a low rate, not in the loop.
@@ -120,6 +121,10 @@ class Controller {
   bool stateIsValid(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
   int stackTasks(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
   void contactJacobians();
+  void weightedNormal(int L, Eigen::Ref<Eigen::MatrixXd> K);  // J^T W J
+  void weightedTransposeProduct(int L, const Eigen::MatrixXd& Jw,
+                                const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                Eigen::Ref<Eigen::MatrixXd> out) const;  // J^T W X
   void tankStage(int L, const Eigen::VectorXd& v);
   void buildQp(int L, const Eigen::VectorXd& v);
   void fallback(const Eigen::VectorXd& v);

@@ -40,6 +40,13 @@ class MotionTask {
   const Eigen::VectorXd& kpFull() const { return kp_full_; }
   const Eigen::VectorXd& kdFull() const { return kd_full_; }
 
+  /// The full-row indices kept by the mask, in output order.
+  const std::vector<int>& rows() const { return rows_; }
+  /// For tasks whose Jacobian rows each select one velocity coordinate (the posture task):
+  /// that coordinate for masked row k, or -1 for dense tasks. Lets the controller skip their
+  /// rows in dense products.
+  virtual int selectedCoordinate(int /*k*/) const { return -1; }
+
   /// Writes the masked rows. `data` holds computeCycleTerms of the current state.
   virtual void compute(const dynamics::Model& model, const dynamics::Data& data,
                        const Eigen::VectorXd& q, const Eigen::VectorXd& v, MotionRows rows) = 0;

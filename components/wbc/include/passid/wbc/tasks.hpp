@@ -51,6 +51,7 @@ class PostureTask : public MotionTask {
   PostureTask(std::string name, const dynamics::Model& model);
   void setReference(const Eigen::VectorXd& q_joints);
   const Eigen::VectorXd& reference() const { return ref_; }
+  int selectedCoordinate(int k) const override { return 6 + rowIndex()[k]; }
   void compute(const dynamics::Model& model, const dynamics::Data& data, const Eigen::VectorXd& q,
                const Eigen::VectorXd& v, MotionRows rows) override;
 

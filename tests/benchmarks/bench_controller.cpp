@@ -1,0 +1,78 @@
+// Google Benchmark of one full control step (force-scenario task set) on TALOS in closed loop.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "passid/dynamics/urdf_loader.hpp"
+#include "passid/wbc/controller_config.hpp"
+#include "rigid_contact_plant.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using namespace passid;
+
+/// BM_ControllerStep: state in -> torque out with 2 foot contacts, the hand contact and its
+/// force task, CoM (sinusoid), waist, posture, AM, the tank and the QP; the rigid-contact
+/// plant closes the loop between measured steps (its time is not counted).
+void BM_ControllerStep(benchmark::State& st) {
+  const dynamics::Model& m = wbc::testing::talos();
+  const Eigen::VectorXd q0 = wbc::testing::halfSitting();
+  auto controller = wbc::buildControllerFromYaml(m, wbc::testing::controllerConfig(), q0);
+  controller->activateContact("hand", q0);
+  controller->setForceTaskActive("hand_force", true);
+  wbc::ForceTask& force = *controller->forceTask("hand_force");
+  dynamics::Vector6 ref = dynamics::Vector6::Zero();
+  ref[2] = 10.0;
+  force.setReference(ref);
+  auto& com = static_cast<wbc::ComTask&>(*controller->task("com"));
+  const dynamics::Vector3 com0 = com.referencePosition();
+  // The plant holds the tool tip too, so that the hand contact is a real one.
+  wbc::testing::RigidContactPlant plant(
+      m, q0, {"left_sole_link", "right_sole_link", "left_tool_tip_link"});
+
+  std::vector<double> samples;
+  samples.reserve(1 << 20);
+  wbc::StepTimings sum;
+  long k = 0;
+  for (auto _ : st) {
+    const double t = k * 1e-3;
+    const double w = 2.0 * M_PI * 0.5;
+    com.setReference(com0 + dynamics::Vector3(0.0, 0.03 * std::sin(w * t), 0.0),
+                     dynamics::Vector3(0.0, 0.03 * w * std::cos(w * t), 0.0),
+                     dynamics::Vector3(0.0, -0.03 * w * w * std::sin(w * t), 0.0));
+    if (k > 0) force.setMeasurement(plant.contactForces().segment<6>(12));
+    const auto a = std::chrono::steady_clock::now();
+    const wbc::ControllerOutput& out = controller->step(t, plant.q(), plant.v());
+    const auto b = std::chrono::steady_clock::now();
+    const double us = std::chrono::duration<double, std::micro>(b - a).count();
+    st.SetIterationTime(us * 1e-6);
+    samples.push_back(us);
+    sum.dynamics_us += out.timings.dynamics_us;
+    sum.tank_us += out.timings.tank_us;
+    sum.build_us += out.timings.build_us;
+    sum.solve_us += out.timings.solve_us;
+    if (out.status != wbc::StepStatus::Ok) {
+      st.SkipWithError("controller fell back");
+      break;
+    }
+    plant.step(out.tau, 1e-3);
+    ++k;
+  }
+  std::sort(samples.begin(), samples.end());
+  const double n = static_cast<double>(std::max<long>(k, 1));
+  st.counters["p99_us"] =
+      samples.empty() ? 0.0 : samples[static_cast<std::size_t>(0.99 * (samples.size() - 1))];
+  st.counters["median_us"] = samples.empty() ? 0.0 : samples[samples.size() / 2];
+  st.counters["dynamics_us"] = sum.dynamics_us / n;
+  st.counters["tank_us"] = sum.tank_us / n;
+  st.counters["build_us"] = sum.build_us / n;
+  st.counters["solve_us"] = sum.solve_us / n;
+}
+BENCHMARK(BM_ControllerStep)->UseManualTime()->Unit(benchmark::kMicrosecond)->Iterations(3000);
+
+}  // namespace
+
+BENCHMARK_MAIN();
