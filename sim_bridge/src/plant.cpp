@@ -226,15 +226,16 @@ void Plant::setState(const Eigen::Ref<const Eigen::VectorXd>& q,
 
 void Plant::reset() {
   // Half-sitting, then the base lowered or raised so that the lowest sole is on the ground.
-  Eigen::VectorXd q = q_half_sitting_;
+  // (Idempotent: halfSitting() is this placed configuration.)
   if (config_.ground.enabled) {
-    dynamics::forwardKinematics(model_, data_, q);
+    dynamics::forwardKinematics(model_, data_, q_half_sitting_);
     double lowest = std::numeric_limits<double>::infinity();
     for (const auto& name : config_.sole_frames)
       lowest =
           std::min(lowest, dynamics::framePlacement(model_, data_, *model_.frameId(name)).p.z());
-    q[2] += config_.ground.height - lowest;
+    q_half_sitting_[2] += config_.ground.height - lowest;
   }
+  const Eigen::VectorXd q = q_half_sitting_;
   // The world as configured.
   for (auto& b : bodies_) extractBody(*b);
   bodies_.clear();

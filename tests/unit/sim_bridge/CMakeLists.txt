@@ -3,5 +3,5 @@ if(NOT TARGET passid_sim_bridge_core)
   return()
 endif()
 passid_add_test(test_sim_plant
-  SOURCES test_standing.cpp test_free_floating.cpp test_force_torque.cpp test_config.cpp
+  SOURCES test_standing.cpp test_free_floating.cpp test_force_torque.cpp test_config.cpp test_events.cpp
   LIBS passid_sim_bridge_core passid_dynamics)

@@ -73,6 +73,7 @@ class Plant {
   /// angular velocity, joint rates].
   const Eigen::VectorXd& q() const { return q_; }
   const Eigen::VectorXd& v() const { return v_; }
+  /// The reset configuration: talos.yaml's half-sitting, the lowest sole on the ground.
   const Eigen::VectorXd& halfSitting() const { return q_half_sitting_; }
   const SensorReadings& sensors() const { return readings_; }
   /// The F/T sensor index of `name` (as in the config); raises std::invalid_argument.
