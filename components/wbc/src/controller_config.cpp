@@ -156,6 +156,7 @@ std::unique_ptr<Controller> buildControllerFromYaml(const dynamics::Model& model
     const std::string f = "contacts[" + std::to_string(k) + "]";
     ContactConfig cc;
     cc.name = r.text(c, f + ".name", "", true);
+    if (controller->contact(cc.name)) r.fail(f + ".name", "'" + cc.name + "' names two contacts");
     cc.frame = r.text(c, f + ".frame", "", true);
     if (!model.frameId(cc.frame)) r.fail(f + ".frame", "no frame named '" + cc.frame + "'");
     const YAML::Node verts = c["vertices"];
@@ -195,6 +196,7 @@ std::unique_ptr<Controller> buildControllerFromYaml(const dynamics::Model& model
     const YAML::Node t = tasks[k];
     const std::string f = "tasks[" + std::to_string(k) + "]";
     const std::string name = r.text(t, f + ".name", "", true);
+    if (controller->task(name)) r.fail(f + ".name", "'" + name + "' names two tasks");
     const std::string type = r.text(t, f + ".type", "", true);
     MotionTask* task = nullptr;
     if (type == "com") {
@@ -237,6 +239,7 @@ std::unique_ptr<Controller> buildControllerFromYaml(const dynamics::Model& model
     const YAML::Node t = forces[k];
     const std::string f = "force_tasks[" + std::to_string(k) + "]";
     const std::string name = r.text(t, f + ".name", "", true);
+    if (controller->forceTask(name)) r.fail(f + ".name", "'" + name + "' names two force tasks");
     const std::string contact = r.text(t, f + ".contact", "", true);
     if (!controller->contact(contact)) r.fail(f + ".contact", "no contact named '" + contact + "'");
     ForceTask& ft = controller->addForceTask(name, contact);

@@ -1,6 +1,9 @@
 // SE(3), CoM, posture and angular-momentum tasks: errors, Jacobians and drifts (eq. 3-5).
 #include "passid/wbc/tasks.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include "passid/dynamics/configuration.hpp"
 #include "passid/dynamics/kinematics.hpp"
 
@@ -66,10 +69,32 @@ void ComTask::compute(const Model&, const Data& data, const Eigen::VectorXd&,
 }
 
 PostureTask::PostureTask(std::string name, const Model& model)
-    : MotionTask(std::move(name), model.nj), ref_(Eigen::VectorXd::Zero(model.nj)) {}
+    : MotionTask(std::move(name), model.nj),
+      ref_(Eigen::VectorXd::Zero(model.nj)),
+      ref_vel_(Eigen::VectorXd::Zero(model.nj)),
+      ref_acc_(Eigen::VectorXd::Zero(model.nj)) {}
 
-void PostureTask::setReference(const Eigen::VectorXd& q_joints) {
+void PostureTask::setReference(const Eigen::VectorXd& q_joints, const Eigen::VectorXd& v_joints,
+                               const Eigen::VectorXd& a_joints) {
+  const int nj = fullDim();
+  auto check = [&](const Eigen::VectorXd& x, const char* what, bool may_be_empty) {
+    if ((x.size() != nj && !(may_be_empty && x.size() == 0)) || !x.allFinite())
+      throw std::invalid_argument("task '" + name() + "': reference " + what + " has " +
+                                  std::to_string(x.size()) + " entries (or a non-finite one), " +
+                                  "expected " + std::to_string(nj) + " finite values");
+  };
+  check(q_joints, "position", false);
+  check(v_joints, "velocity", true);
+  check(a_joints, "acceleration", true);
   ref_ = q_joints;
+  if (v_joints.size() == 0)
+    ref_vel_.setZero();
+  else
+    ref_vel_ = v_joints;
+  if (a_joints.size() == 0)
+    ref_acc_.setZero();
+  else
+    ref_acc_ = a_joints;
 }
 
 void PostureTask::compute(const Model& model, const Data&, const Eigen::VectorXd& q,
@@ -77,13 +102,13 @@ void PostureTask::compute(const Model& model, const Data&, const Eigen::VectorXd
   const auto& idx = rowIndex();
   rows.J.setZero();
   rows.drift.setZero();
-  rows.xd_ref.setZero();
-  rows.xdd_ref.setZero();
   for (std::size_t k = 0; k < idx.size(); ++k) {
     const int j = idx[k];
     rows.J(k, 6 + j) = 1.0;
     rows.e[k] = q[7 + j] - ref_[j];
-    rows.e_dot[k] = v[6 + j];
+    rows.e_dot[k] = v[6 + j] - ref_vel_[j];
+    rows.xd_ref[k] = ref_vel_[j];
+    rows.xdd_ref[k] = ref_acc_[j];
   }
   (void)model;
 }

@@ -281,5 +281,17 @@ TEST_F(YamlVariants, BadSettings) {
   expectError(variant("active: true", "active: maybe"), {"contacts[0].active", "maybe"});
 }
 
+TEST_F(YamlVariants, DuplicateNames) {
+  // A second task named 'com' would otherwise take the first one's active flag.
+  expectError(variant("  - name: waist\n", "  - name: com\n"), {"tasks[1].name", "'com'"});
+  expectError(variant("  - name: right_foot\n", "  - name: left_foot\n"),
+              {"contacts[1].name", "'left_foot'"});
+}
+
+TEST_F(YamlVariants, MissingRequiredField) {
+  expectError(variant("    type: posture\n", ""), {"tasks[2].type", "missing"});
+  expectError(variant("    frame: base_link\n", ""), {"tasks[1].frame", "missing"});
+}
+
 }  // namespace
 }  // namespace passid::wbc

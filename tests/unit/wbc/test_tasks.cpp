@@ -258,30 +258,48 @@ TEST_F(TasksTest, ComMaskKeepsTheSelectedRows) {
 
 // ---- Posture ----
 
-TEST_F(TasksTest, PostureZeroErrorAtTheReference) {
+TEST_F(TasksTest, PostureZeroResidualAtTheReference) {
   const State s = randomState(10);
   PostureTask task("posture", m);
   ASSERT_EQ(task.fullDim(), m.nj);
   task.setGains(Eigen::VectorXd::Constant(m.nj, 80.0), Eigen::VectorXd::Constant(m.nj, 17.9));
-  task.setReference(s.q.tail(m.nj));
-  // The posture task has no reference velocity (xdot* = 0), so edot = qdot_j; at rest the
-  // residual vanishes.
-  Eigen::VectorXd v_rest = s.v;
-  v_rest.tail(m.nj).setZero();
-  const Rows r = compute(task, s.q, v_rest);
+  const Eigen::VectorXd acc = Eigen::VectorXd::LinSpaced(m.nj, -1.0, 1.0);
+  task.setReference(s.q.tail(m.nj), s.v.tail(m.nj), acc);
+  const Rows r = compute(task, s.q, s.v);
   EXPECT_LT(r.e.norm(), 1e-15);
   EXPECT_LT(r.e_dot.norm(), 1e-15);
-  EXPECT_LT(r.law(task).norm(), 1e-15);
-  EXPECT_EQ(r.xd_ref.norm(), 0.0);
+  EXPECT_EQ(r.xd_ref, s.v.tail(m.nj));
+  EXPECT_EQ(r.xdd_ref, acc);
+  EXPECT_LT((r.law(task) - acc).norm(), 1e-15);  // no drift: o = qddot_j*
+  // Position only: xdot* = 0, so edot = qdot_j.
+  task.setReference(s.q.tail(m.nj));
   const Rows moving = compute(task, s.q, s.v);
+  EXPECT_LT(moving.e.norm(), 1e-15);
   EXPECT_LT((moving.e_dot - s.v.tail(m.nj)).norm(), 1e-15);
+  EXPECT_EQ(moving.xd_ref.norm(), 0.0);
+  EXPECT_EQ(moving.xdd_ref.norm(), 0.0);
   // Off the reference: e = q_j - q_j*.
   Eigen::VectorXd ref = s.q.tail(m.nj);
   ref[3] -= 0.1;
   task.setReference(ref);
+  Eigen::VectorXd v_rest = s.v;
+  v_rest.tail(m.nj).setZero();
   const Rows off = compute(task, s.q, v_rest);
   EXPECT_NEAR(off.e[3], 0.1, 1e-15);
   EXPECT_NEAR(off.law(task)[3], -8.0, 1e-12);
+}
+
+TEST_F(TasksTest, PostureReferenceRejectsWrongSizes) {
+  PostureTask task("posture", m);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nj);
+  EXPECT_THROW(task.setReference(Eigen::VectorXd::Zero(m.nj - 1)), std::invalid_argument);
+  EXPECT_THROW(task.setReference(Eigen::VectorXd::Zero(m.nq)), std::invalid_argument);
+  EXPECT_THROW(task.setReference(q, Eigen::VectorXd::Zero(3)), std::invalid_argument);
+  EXPECT_THROW(task.setReference(q, q, Eigen::VectorXd::Zero(m.nv)), std::invalid_argument);
+  Eigen::VectorXd bad = q;
+  bad[2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(task.setReference(bad), std::invalid_argument);
+  EXPECT_NO_THROW(task.setReference(q, q, q));
 }
 
 TEST_F(TasksTest, PostureJacobianAndDriftMatchFiniteDifferences) {

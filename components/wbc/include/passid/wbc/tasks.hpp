@@ -49,14 +49,18 @@ class ComTask : public MotionTask {
 class PostureTask : public MotionTask {
  public:
   PostureTask(std::string name, const dynamics::Model& model);
-  void setReference(const Eigen::VectorXd& q_joints);
+  /// Joint positions (size nj) with optional joint velocities and accelerations (size nj, or
+  /// empty for zero); throws std::invalid_argument on a wrong size.
+  void setReference(const Eigen::VectorXd& q_joints,
+                    const Eigen::VectorXd& v_joints = Eigen::VectorXd(),
+                    const Eigen::VectorXd& a_joints = Eigen::VectorXd());
   const Eigen::VectorXd& reference() const { return ref_; }
   int selectedCoordinate(int k) const override { return 6 + rowIndex()[k]; }
   void compute(const dynamics::Model& model, const dynamics::Data& data, const Eigen::VectorXd& q,
                const Eigen::VectorXd& v, MotionRows rows) override;
 
  private:
-  Eigen::VectorXd ref_;
+  Eigen::VectorXd ref_, ref_vel_, ref_acc_;
 };
 
 /// Angular-momentum task (eq. 5): kdot = kdot* + Kp (k* - k) with k from Ag and its rate from
