@@ -4,6 +4,7 @@ add_library(passid_qp
   src/validate.cpp
   src/equality_reduction.cpp
   src/active_set_factor.cpp
+  src/row_store.cpp
   src/solver.cpp)
 add_library(passid::qp ALIAS passid_qp)
 target_include_directories(passid_qp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

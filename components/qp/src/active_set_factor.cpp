@@ -36,15 +36,13 @@ bool ActiveSetFactor::initialise(Eigen::MatrixXd& hr, int m, double pd_tol) {
   auto inv_diag = d_.head(m);
   inv_diag = h.diagonal().cwiseInverse();
   for (int i = 0; i < m; ++i) {
-    double* xc = x.col(i).data();
-    for (int r = i; r < m; ++r) xc[r] = 0.0;
+    auto xc = x.col(i);
+    xc.segment(i, m - i).setZero();
     xc[i] = 1.0;
     for (int k = i; k < m; ++k) {
       const double v = xc[k] * inv_diag[k];
       xc[k] = v;
-      if (v == 0.0) continue;
-      const double* lc = h.col(k).data();
-      for (int r = k + 1; r < m; ++r) xc[r] -= v * lc[r];
+      if (v != 0.0 && k + 1 < m) xc.tail(m - k - 1) -= v * h.col(k).tail(m - k - 1);
     }
   }
   auto j = j_.topLeftCorner(m, m);

@@ -171,6 +171,19 @@ void EqualityReduction::reduceNormal(const Eigen::Ref<const Eigen::VectorXd>& c,
   out.head(m).noalias() -= tt_.topLeftCorner(m, k) * ck;
 }
 
+void EqualityReduction::reduceSparse(const int* cols, const double* vals, int nnz,
+                                     Eigen::Ref<Eigen::VectorXd> out) {
+  const int k = k_, m = n_ - k_;
+  out.head(m).setZero();
+  for (int e = 0; e < nnz; ++e) {
+    const int s = position_[cols[e]];
+    if (s >= k)
+      out[s - k] += vals[e];
+    else
+      out.head(m) -= vals[e] * tt_.col(s).head(m);
+  }
+}
+
 void EqualityReduction::reduceUnit(int j, Eigen::Ref<Eigen::VectorXd> out) const {
   const int k = k_, m = n_ - k_;
   const int s = position_[j];

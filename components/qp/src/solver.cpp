@@ -24,6 +24,7 @@ void Solver::resize(int n, int n_eq, int n_ineq, bool bounds) {
   nb_ = bounds ? n : 0;
   const int nc = mi_ + nb_;
   eq_.resize(n, n_eq);
+  rows_.resize(n_ineq, n);
   seed_eq_.resize(n, n);
   seed_normals_.resize(n, n);
   seed_rhs_.resize(n);
@@ -34,9 +35,7 @@ void Solver::resize(int n, int n_eq, int n_ineq, bool bounds) {
   y_.resize(n);
   x_.resize(n);
   cx_.resize(n_ineq);
-  row_norm_.resize(n_ineq);
   np_.resize(n);
-  crow_.resize(n);
   s_act_.resize(n);
   dy_.resize(n);
   u_.resize(n + 1);
@@ -66,11 +65,10 @@ bool Solver::sizesMatch(const Problem& p) const {
   return p.n() == n_ && p.nEq() == p_ && p.nIneq() == mi_ && (p.hasBounds() ? n_ : 0) == nb_;
 }
 
-void Solver::normal(const Problem& p, int id, int side, Eigen::VectorXd& out) {
+void Solver::normal(int id, int side, Eigen::VectorXd& out) {
   const int m = eq_.freeDim();
   if (id < mi_) {
-    crow_ = p.C.row(id).transpose();
-    eq_.reduceNormal(crow_, out);
+    rows_.reduce(id, eq_, out);
   } else {
     eq_.reduceUnit(id - mi_, out);
   }
@@ -83,9 +81,9 @@ double Solver::slack(int id, int side, const Problem& p) const {
   return side < 0 ? x_[j] - p.x_lo[j] : p.x_hi[j] - x_[j];
 }
 
-void Solver::updatePrimal(const Problem& p) {
+void Solver::updatePrimal() {
   eq_.expand(y_, x_);
-  if (mi_ > 0) cx_.noalias() = p.C * x_;
+  if (mi_ > 0) rows_.multiply(x_, cx_);
 }
 
 int Solver::mostViolated(const Problem& p, int& side, double tol) const {
@@ -113,7 +111,7 @@ int Solver::mostViolated(const Problem& p, int& side, double tol) const {
   };
   for (int i = 0; i < mi_; ++i) {
     if (state_[i] != 0) continue;
-    consider(i, cx_[i], p.l[i], p.u[i], row_norm_[i]);
+    consider(i, cx_[i], p.l[i], p.u[i], rows_.norm(i));
   }
   for (int j = 0; j < nb_; ++j) {
     if (state_[mi_ + j] != 0) continue;
@@ -137,7 +135,7 @@ void Solver::dropActive(int k) {
 void Solver::seedWarmStart(const Problem& p, const Settings& s) {
   const int m = eq_.freeDim();
   const double dep2 = s.dependency_tol * s.dependency_tol;
-  updatePrimal(p);  // slacks at the unconstrained minimiser
+  updatePrimal();  // slacks at the unconstrained minimiser
   const int nc = mi_ + nb_;
   for (int id = 0; id < nc && f_.active() < m; ++id) {
     const int side = id < mi_ ? warm_ineq_[id] : warm_bound_[id - mi_];
@@ -146,7 +144,7 @@ void Solver::seedWarmStart(const Problem& p, const Settings& s) {
     if (id < mi_ ? (sd < 0 ? p.l[id] == -kInf : p.u[id] == kInf)
                  : (sd < 0 ? p.x_lo[id - mi_] == -kInf : p.x_hi[id - mi_] == kInf))
       continue;
-    normal(p, id, sd, np_);
+    normal(id, sd, np_);
     double dn2 = 0.0;
     const double z2 = f_.project(np_, dn2, false);
     if (!(z2 > dep2 * dn2)) continue;  // dependent on the seeds already taken
@@ -185,9 +183,8 @@ bool Solver::solveOnSeed(const Problem& p, const Settings& s) {
     double bound = 0.0, at_x0 = 0.0;
     if (id < mi_) {
       bound = sd < 0 ? p.l[id] : p.u[id];
-      crow_ = p.C.row(id).transpose();
-      at_x0 = crow_.dot(x0_);
-      if (q < m) eq_.reduceNormal(crow_, seed_normals_.col(q));
+      at_x0 = rows_.dot(id, x0_);
+      if (q < m) rows_.reduce(id, eq_, seed_normals_.col(q));
     } else {
       const int j = id - mi_;
       bound = sd < 0 ? p.x_lo[j] : p.x_hi[j];
@@ -230,7 +227,7 @@ bool Solver::solveOnSeed(const Problem& p, const Settings& s) {
     if (u_[i] < 0.0) return false;
   }
   for (int i = 0; i < q; ++i) state_[act_id_[i]] = act_side_[i];
-  updatePrimal(p);
+  updatePrimal();
   int side = 0;
   if (mostViolated(p, side, s.feasibility_tol) >= 0) {
     for (int i = 0; i < q; ++i) state_[act_id_[i]] = 0;
@@ -261,7 +258,7 @@ Status Solver::solve(const Problem& p, const Settings& s) {
   result_.equality_rank = eq_.rank();
   eq_.reduce(p.H, p.g, s.regularisation);
   const int m = eq_.freeDim();
-  if (mi_ > 0) row_norm_ = p.C.rowwise().norm();
+  if (mi_ > 0) rows_.load(p.C);
   if (s.warm_start && solveOnSeed(p, s)) return finish(p, s, Status::Optimal, 0);
   if (!f_.initialise(eq_.reducedHessian(), m, kPdTol))
     return finish(p, s, Status::NotConvex, 0, false);
@@ -274,11 +271,11 @@ Status Solver::solve(const Problem& p, const Settings& s) {
   const bool timed = s.time_limit_s > 0.0;
   int iterations = 0;
   for (;;) {
-    updatePrimal(p);
+    updatePrimal();
     int side = 0;
     const int pick = mostViolated(p, side, s.feasibility_tol);
     if (pick < 0) return finish(p, s, Status::Optimal, iterations);
-    normal(p, pick, side, np_);
+    normal(pick, side, np_);
     double sp = slack(pick, side, p);  // < 0
     double u_plus = 0.0;
     for (;;) {
@@ -340,7 +337,7 @@ Status Solver::finish(const Problem& p, const Settings& s, Status status, int it
     result_.active_bound.setZero();
     return status;
   }
-  updatePrimal(p);
+  updatePrimal();
   result_.x = x_;
   hx_.noalias() = p.H * x_;
   result_.objective = 0.5 * x_.dot(hx_) + p.g.dot(x_);

@@ -16,6 +16,7 @@ struct RandomSpec {
   double cond_log10 = 2.0;    // spread of Hessian eigenvalues
   bool redundant_eq = false;  // append a linear combination of the equality rows
   double equal_rows = 0.0;    // fraction of rows of C with l == u
+  double sparse_rows = 0.0;   // fraction of rows of C with only 1..3 nonzeros (cones, bounds)
 };
 
 // A strictly convex QP with a known feasible point; g is large enough to make constraints bind.
@@ -44,6 +45,17 @@ inline Problem randomProblem(std::mt19937& rng, const RandomSpec& spec) {
   if (p_rows > spec.n_eq) p.A.row(p_rows - 1) = 2.0 * p.A.row(0) - 0.5 * p.A.row(1);
   p.b = p.A * xf;
   p.C = randn(spec.n_ineq, n);
+  std::uniform_int_distribution<int> column(0, n - 1);
+  for (int i = 0; i < spec.n_ineq; ++i) {
+    if (!(unit(rng) < spec.sparse_rows)) continue;
+    const Eigen::RowVectorXd full = p.C.row(i);
+    p.C.row(i).setZero();
+    const int keep = 1 + static_cast<int>(3 * unit(rng));
+    for (int e = 0; e < keep; ++e) {
+      const int j = column(rng);
+      p.C(i, j) = full[j];
+    }
+  }
   const Eigen::VectorXd cx = p.C * xf;
   p.l.resize(spec.n_ineq);
   p.u.resize(spec.n_ineq);

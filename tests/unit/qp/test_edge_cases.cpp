@@ -299,6 +299,40 @@ TEST(QpResize, ChangingDimensionsBetweenSolves) {
   }
 }
 
+TEST(QpSparseRows, PatternChangesBetweenSolvesAreSeen) {
+  // Sparse rows keep their pattern between solves when it is unchanged; here the counts stay
+  // the same but the positions move, and a fresh solver must give the same answers.
+  std::mt19937 rng(71);
+  test::RandomSpec spec;
+  spec.n = 30;
+  spec.n_eq = 4;
+  spec.n_ineq = 60;
+  spec.sparse_rows = 1.0;
+  Solver reused;
+  Settings warm;
+  warm.warm_start = true;
+  Problem base;
+  for (int t = 0; t < 30; ++t) {
+    if (t % 2 == 0) base = test::randomProblem(rng, spec);
+    Problem p = base;
+    if (t % 2 == 1) {  // rename the variables cyclically: same counts, moved positions
+      Eigen::PermutationMatrix<Eigen::Dynamic> perm(spec.n);
+      for (int j = 0; j < spec.n; ++j) perm.indices()[j] = (j + 1) % spec.n;
+      p.H = perm.transpose() * p.H * perm;
+      p.g = perm.transpose() * p.g;
+      p.A = p.A * perm;
+      p.C = p.C * perm;
+      p.x_lo = perm.transpose() * p.x_lo;
+      p.x_hi = perm.transpose() * p.x_hi;
+    }
+    Solver fresh;
+    ASSERT_EQ(fresh.solve(p), Status::Optimal);
+    ASSERT_EQ(reused.solve(p, t % 4 == 1 ? warm : Settings{}), Status::Optimal);
+    EXPECT_LE((reused.result().x - fresh.result().x).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LE(test::kktResidual(p, reused.result()).worst(), 1e-9);
+  }
+}
+
 TEST(QpKktCheck, DetectsAWrongSolution) {
   // The residual used everywhere above is not vacuous: a slightly wrong answer fails it.
   const Problem p = smallProblem();

@@ -25,6 +25,7 @@ void runBatch(std::mt19937& rng, int count, int n_min, int n_max, Tally& tally) 
     spec.cond_log10 = 4.0 * unit(rng);
     spec.redundant_eq = unit(rng) < 0.2;
     spec.equal_rows = unit(rng) < 0.1 ? 0.1 : 0.0;
+    spec.sparse_rows = unit(rng) < 0.5 ? 0.6 : 0.0;
     const Problem p = test::randomProblem(rng, spec);
     ASSERT_EQ(solver.solve(p), Status::Optimal)
         << "n=" << spec.n << " eq=" << spec.n_eq << " ineq=" << spec.n_ineq << " trial " << t;

@@ -37,6 +37,8 @@ class EqualityReduction {
   void expand(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> x);
   // Reduced normal Z^T c of an original-order vector c.
   void reduceNormal(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::VectorXd> out);
+  // Reduced normal Z^T c of a sparse c (nnz entries vals at original columns cols).
+  void reduceSparse(const int* cols, const double* vals, int nnz, Eigen::Ref<Eigen::VectorXd> out);
   // Reduced normal Z^T e_j of the unit vector of original variable j.
   void reduceUnit(int j, Eigen::Ref<Eigen::VectorXd> out) const;
   // Equality multipliers y with A^T y = -v (v original order; redundant rows get 0).

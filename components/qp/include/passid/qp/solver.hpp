@@ -6,6 +6,7 @@
 #include "passid/qp/active_set_factor.hpp"
 #include "passid/qp/equality_reduction.hpp"
 #include "passid/qp/problem.hpp"
+#include "passid/qp/row_store.hpp"
 
 namespace passid::qp {
 
@@ -30,9 +31,9 @@ class Solver {
   bool sizesMatch(const Problem& p) const;
   // Constraint ids: 0..n_ineq-1 rows of C, n_ineq + j the bound of variable j; side -1 lower,
   // +1 upper. The one-sided form is n^T y >= b in the reduced variables y.
-  void normal(const Problem& p, int id, int side, Eigen::VectorXd& out);
+  void normal(int id, int side, Eigen::VectorXd& out);
   double slack(int id, int side, const Problem& p) const;
-  void updatePrimal(const Problem& p);
+  void updatePrimal();
   int mostViolated(const Problem& p, int& side, double tol) const;
   void seedWarmStart(const Problem& p, const Settings& s);
   // Fast warm path: treat the seed as equalities (a second variable reduction in the reduced
@@ -45,11 +46,12 @@ class Solver {
 
   int n_ = -1, p_ = -1, mi_ = -1, nb_ = -1;
   EqualityReduction eq_, seed_eq_;
+  RowStore rows_;
   ActiveSetFactor f_;
   Result result_;
   Eigen::VectorXi warm_ineq_, warm_bound_;
 
-  Eigen::VectorXd y_, x_, cx_, row_norm_, np_, crow_, s_act_, dy_, u_, v_, hx_;
+  Eigen::VectorXd y_, x_, cx_, np_, s_act_, dy_, u_, v_, hx_;
   Eigen::VectorXi state_;  // per constraint: side when active, 0 otherwise
   Eigen::VectorXi act_id_, act_side_;
   Eigen::MatrixXd seed_normals_;  // reduced normals of the seed, one per column
