@@ -12,6 +12,7 @@ solver:                              # btMultiBodyConstraintSolver (projected Ga
   split_impulse: false               # Bullet's split impulse does not act on multibody contacts
   friction_directions: 2             # two friction rows per contact point (a full pyramid)
   warm_starting_factor: 0.85         # Bullet's default
+  residual_threshold: 0.0            # N^2 s^2; early PGS exit (0 = all iterations; see README)
 
 contact:
   collision_margin: 0.002            # m, margin of the robot's and the world's boxes/cylinders

@@ -130,6 +130,7 @@ void Plant::buildWorld() {
   info.m_warmstartingFactor = config_.solver.warm_starting_factor;
   info.m_articulatedWarmstartingFactor = config_.solver.warm_starting_factor;
   info.m_timeStep = config_.time_step;
+  info.m_leastSquaresResidualThreshold = config_.solver.residual_threshold;
   info.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_SIMD;
   if (config_.solver.friction_directions == 2)
     info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;

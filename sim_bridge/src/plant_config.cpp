@@ -209,9 +209,11 @@ PlantConfig loadPlantConfig(const std::string& path) {
   c.gravity = r.vector<3>(sim["gravity"], "simulation.gravity", c.gravity);
 
   const YAML::Node solver = root["solver"];
-  r.onlyKeys(
-      solver, "solver",
-      {"iterations", "erp2", "split_impulse", "friction_directions", "warm_starting_factor"});
+  r.onlyKeys(solver, "solver",
+             {"iterations", "erp2", "split_impulse", "friction_directions", "warm_starting_factor",
+              "residual_threshold"});
+  c.solver.residual_threshold = r.nonNegative(
+      solver["residual_threshold"], "solver.residual_threshold", c.solver.residual_threshold);
   c.solver.iterations = r.integer(solver["iterations"], "solver.iterations", c.solver.iterations);
   c.solver.erp2 = r.number(solver["erp2"], "solver.erp2", c.solver.erp2);
   c.solver.split_impulse =

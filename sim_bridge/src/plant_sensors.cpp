@@ -16,6 +16,7 @@ constexpr double kTouchDistance = 1e-3;
 void Plant::readContacts() {
   for (auto& w : ft_world_) w.setZero();
   total_contact_.setZero();
+  contact_points_ = 0;
   ground_touch_frame_ = -1;
   const double inv_dt = 1.0 / config_.time_step;
   const int nm = bt_->dispatcher.getNumManifolds();
@@ -34,6 +35,7 @@ void Plant::readContacts() {
     for (int k = 0; k < m->getNumContacts(); ++k) {
       const btManifoldPoint& p = m->getContactPoint(k);
       if (p.getDistance() > m->getContactProcessingThreshold()) continue;  // not solved
+      ++contact_points_;
       int child = side == 0 ? p.m_index0 : p.m_index1;
       if (child < 0 || child >= nchildren) child = nchildren == 1 ? 0 : -1;
       if (ground && child >= 0 && !c.child_allowed[child] && p.getDistance() < kTouchDistance)

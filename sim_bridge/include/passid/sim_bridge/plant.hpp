@@ -82,6 +82,8 @@ class Plant {
   const Vector6& forceTorqueTruth(int i) const { return ft_truth_[i]; }
   /// Total contact wrench [f; torque about the world origin] on the robot in the last step.
   const Vector6& totalContactWrench() const { return total_contact_; }
+  /// Robot contact points the solver handled in the last step.
+  int contactPointCount() const { return contact_points_; }
   /// Joint torques of the configured viscous damping and Coulomb friction in the last step.
   const Eigen::VectorXd& jointFrictionTorque() const { return friction_torque_; }
 
@@ -140,6 +142,7 @@ class Plant {
   std::vector<Vector6> ft_world_;  ///< at the world origin, world axes (accumulator)
   std::vector<Vector6> ft_truth_;
   Vector6 total_contact_ = Vector6::Zero();
+  int contact_points_ = 0;
   Eigen::Vector3d imu_velocity_prev_ = Eigen::Vector3d::Zero();
   SensorReadings readings_;
   std::optional<FallEvent> fall_;

@@ -24,6 +24,9 @@ struct SolverConfig {
   bool split_impulse = false;   ///< Bullet's split impulse (not applied to multibody contacts)
   int friction_directions = 2;  ///< 1 or 2 friction rows per contact point
   double warm_starting_factor = 0.85;
+  /// PGS stops early once an iteration changes the impulses by less than this (sum of squares,
+  /// [N^2 s^2]); 0 = always run every iteration.
+  double residual_threshold = 0.0;
 };
 
 struct ContactConfig {
