@@ -5,6 +5,38 @@
 #include <cmath>
 
 namespace passid::qp {
+namespace {
+
+// X = L^{-1} for a lower-triangular L by 2 x 2 blocks (X21 = -X22 L21 X11), so that most of
+// the m^3/6 work runs as matrix products; small blocks by column sweeps. Only the lower
+// triangle of X is written. tmp: scratch of at least m x m.
+void invertLower(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> X,
+                 Eigen::Ref<Eigen::MatrixXd> tmp) {
+  const Eigen::Index m = L.rows();
+  if (m <= 16) {
+    for (Eigen::Index i = 0; i < m; ++i) {
+      auto xc = X.col(i);
+      xc.segment(i, m - i).setZero();
+      xc[i] = 1.0;
+      for (Eigen::Index k = i; k < m; ++k) {
+        const double v = xc[k] / L(k, k);
+        xc[k] = v;
+        if (v != 0.0 && k + 1 < m) xc.tail(m - k - 1) -= v * L.col(k).tail(m - k - 1);
+      }
+    }
+    return;
+  }
+  const Eigen::Index h = m / 2, r = m - h;
+  invertLower(L.topLeftCorner(h, h), X.topLeftCorner(h, h), tmp);
+  invertLower(L.bottomRightCorner(r, r), X.bottomRightCorner(r, r), tmp);
+  auto t = tmp.topLeftCorner(r, h);
+  t.noalias() = L.bottomLeftCorner(r, h) * X.topLeftCorner(h, h).triangularView<Eigen::Lower>();
+  auto x21 = X.bottomLeftCorner(r, h);
+  x21.noalias() = X.bottomRightCorner(r, r).triangularView<Eigen::Lower>() * t;
+  x21 = -x21;
+}
+
+}  // namespace
 
 void ActiveSetFactor::resize(int m) {
   cap_ = m;
@@ -30,21 +62,9 @@ bool ActiveSetFactor::initialise(Eigen::MatrixXd& hr, int m, double pd_tol) {
   if (llt.info() != Eigen::Success) return false;
   const double dmin = h.diagonal().minCoeff();
   if (!(dmin * dmin > pd_tol * dmax)) return false;
-  // X = L^{-1} (lower triangular), column by column with axpy sweeps over the columns of L;
-  // then J = X^T. Each column only touches rows i..m-1: m^3/6 multiply-adds in all.
+  // X = L^{-1} (lower triangular), then J = X^T.
   auto x = r_mat_.topLeftCorner(m, m);  // scratch; R is empty at this point
-  auto inv_diag = d_.head(m);
-  inv_diag = h.diagonal().cwiseInverse();
-  for (int i = 0; i < m; ++i) {
-    auto xc = x.col(i);
-    xc.segment(i, m - i).setZero();
-    xc[i] = 1.0;
-    for (int k = i; k < m; ++k) {
-      const double v = xc[k] * inv_diag[k];
-      xc[k] = v;
-      if (v != 0.0 && k + 1 < m) xc.tail(m - k - 1) -= v * h.col(k).tail(m - k - 1);
-    }
-  }
+  invertLower(h, x, j_.topLeftCorner(m, m));
   auto j = j_.topLeftCorner(m, m);
   for (int i = 0; i < m; ++i) {
     double* jc = j.col(i).data();
