@@ -9,10 +9,10 @@ simulation:
 solver:                              # btMultiBodyConstraintSolver (projected Gauss-Seidel)
   iterations: 30                     # PGS sweeps per step (20-50 stand TALOS well)
   erp2: 0.2                          # fraction of the penetration corrected per step
-  split_impulse: false               # Bullet's split impulse does not act on multibody contacts
+  split_impulse: false               # multibody contacts ignore it; off: rigid boxes use erp2 too
   friction_directions: 2             # two friction rows per contact point (a full pyramid)
   warm_starting_factor: 0.85         # Bullet's default
-  residual_threshold: 0.0            # N^2 s^2; early PGS exit (0 = all iterations; see README)
+  residual_threshold: 0.0            # (m/s)^2; early PGS exit (0 = all iterations; see README)
 
 contact:
   collision_margin: 0.002            # m, margin of the robot's and the world's boxes/cylinders

@@ -21,11 +21,11 @@ class ConfigError : public std::runtime_error {
 struct SolverConfig {
   int iterations = 30;          ///< PGS iterations (btMultiBodyConstraintSolver)
   double erp2 = 0.2;            ///< contact penetration correction per step
-  bool split_impulse = false;   ///< Bullet's split impulse (not applied to multibody contacts)
+  bool split_impulse = false;   ///< Bullet's split impulse (ignored by multibody contacts)
   int friction_directions = 2;  ///< 1 or 2 friction rows per contact point
   double warm_starting_factor = 0.85;
-  /// PGS stops early once an iteration changes the impulses by less than this (sum of squares,
-  /// [N^2 s^2]); 0 = always run every iteration.
+  /// PGS stops early once no row's velocity changes by more than sqrt(this) in an iteration
+  /// (Bullet's least-squares residual, [(m/s)^2]); 0 = always run every iteration.
   double residual_threshold = 0.0;
 };
 
