@@ -63,8 +63,14 @@ bool EqualityReduction::eliminate(const Eigen::Ref<const Eigen::VectorXd>& b, do
     int last = p_;
     while (k_ < last) {
       const int s = k_;
+      // Largest magnitude: a vectorised max, then the first position holding it.
       Eigen::Index pi = 0;
-      const double best = s < n_ ? at.col(s).tail(n_ - s).cwiseAbs().maxCoeff(&pi) : 0.0;
+      double best = 0.0;
+      if (s < n_) {
+        auto col = at.col(s).tail(n_ - s);
+        best = col.cwiseAbs().maxCoeff();
+        while (std::abs(col[pi]) != best && pi + 1 < col.size()) ++pi;
+      }
       if (!(best > rank_tol * row_scale_[s])) {
         --last;
         if (last != s) {
@@ -114,16 +120,21 @@ bool EqualityReduction::eliminate(const Eigen::Ref<const Eigen::VectorXd>& b, do
 void EqualityReduction::reduce(const Eigen::Ref<const Eigen::MatrixXd>& H,
                                const Eigen::Ref<const Eigen::VectorXd>& g, double delta) {
   const int n = n_, k = k_, m = n_ - k_;
+  // Lower triangle of Hp from the lower triangle of H (the only part read), plus the upper
+  // triangle of the small pivot block Hp_BB, which enters a general product.
   auto hp = hp_.topLeftCorner(n, n);
   for (int b = 0; b < n; ++b) {
     const int jb = colperm_[b];
+    double* out = hp.col(b).data();
     for (int a = b; a < n; ++a) {
       const int ja = colperm_[a];
-      const double v = 0.5 * (H(ja, jb) + H(jb, ja));
-      hp(a, b) = v;
-      hp(b, a) = v;
+      out[a] = ja >= jb ? H(ja, jb) : H(jb, ja);
     }
-    hp(b, b) += delta;
+    out[b] += delta;
+  }
+  if (k > 1) {
+    auto hbb = hp.topLeftCorner(k, k);
+    hbb.triangularView<Eigen::StrictlyUpper>() = hbb.transpose();
   }
   auto w = work_n_.head(n);
   for (int s = 0; s < n; ++s) w[s] = g[colperm_[s]];
@@ -144,7 +155,6 @@ void EqualityReduction::reduce(const Eigen::Ref<const Eigen::MatrixXd>& H,
   hr.triangularView<Eigen::Lower>() = hp.bottomRightCorner(m, m);
   hr.triangularView<Eigen::Lower>() += tt * et.transpose();
   hr.triangularView<Eigen::Lower>() += et * tt.transpose();
-  hr.triangularView<Eigen::StrictlyUpper>() = hr.transpose();
   // gp + Hp [d; 0], projected.
   w.noalias() += hp.leftCols(k) * d_.head(k);
   gr = w.tail(m);

@@ -339,10 +339,8 @@ Status Solver::finish(const Problem& p, const Settings& s, Status status, int it
   }
   updatePrimal();
   result_.x = x_;
-  hx_.noalias() = p.H * x_;
+  hx_.noalias() = p.H.selfadjointView<Eigen::Lower>() * x_;
   result_.objective = 0.5 * x_.dot(hx_) + p.g.dot(x_);
-  hx_.noalias() += p.H.transpose() * x_;
-  hx_ *= 0.5;
   result_.z_ineq.setZero();
   result_.z_bound.setZero();
   for (int j = 0; j < q; ++j) {

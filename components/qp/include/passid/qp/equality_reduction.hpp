@@ -26,10 +26,11 @@ class EqualityReduction {
   int rank() const { return k_; }
   int freeDim() const { return n_ - k_; }
 
-  // Hp = P_c^T ((H + H^T)/2 + delta I) P_c, Hr = Z^T Hp Z, gr = Z^T (gp + Hp xp0), xp0 = [d; 0].
+  // Hp = P_c^T (H + delta I) P_c, Hr = Z^T Hp Z, gr = Z^T (gp + Hp xp0), xp0 = [d; 0]. Only the
+  // lower triangle of H is read (H symmetric), only the lower triangle of Hr is written.
   void reduce(const Eigen::Ref<const Eigen::MatrixXd>& H,
               const Eigen::Ref<const Eigen::VectorXd>& g, double delta);
-  // Reduced Hessian buffer (its top-left freeDim() square holds Hr) and gradient (head).
+  // Reduced Hessian buffer (lower triangle of its top-left freeDim() square) and gradient.
   Eigen::MatrixXd& reducedHessian() { return hr_; }
   const Eigen::VectorXd& reducedGradient() const { return gr_; }
 

@@ -11,7 +11,7 @@ namespace passid::qp {
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // min 1/2 x^T H x + g^T x  s.t.  A x = b,  l <= C x <= u,  x_lo <= x <= x_hi.
-// H: only its symmetric part (H + H^T)/2 is used. A, C may have zero rows. l, u may hold
+// H: symmetric; only its lower triangle is read. A, C may have zero rows. l, u may hold
 // -inf / +inf (one-sided rows); x_lo, x_hi are either both empty (no bounds) or of size n.
 struct Problem {
   Eigen::MatrixXd H;
