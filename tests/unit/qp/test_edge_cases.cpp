@@ -333,6 +333,27 @@ TEST(QpSparseRows, PatternChangesBetweenSolvesAreSeen) {
   }
 }
 
+TEST(QpHessian, OnlyTheLowerTriangleIsRead) {
+  std::mt19937 rng(77);
+  Solver solver;
+  for (int t = 0; t < 20; ++t) {
+    test::RandomSpec spec;
+    spec.n = 10 + t;
+    spec.n_eq = t % 4;
+    spec.n_ineq = 2 * spec.n;
+    const Problem p = test::randomProblem(rng, spec);
+    ASSERT_EQ(solver.solve(p), Status::Optimal);
+    const Eigen::VectorXd x = solver.result().x;
+    const double f = solver.result().objective;
+    Problem q = p;
+    q.H.triangularView<Eigen::StrictlyUpper>().setConstant(1e6);  // garbage above the diagonal
+    ASSERT_EQ(solver.solve(q), Status::Optimal);
+    EXPECT_LE((solver.result().x - x).cwiseAbs().maxCoeff(),
+              1e-9 * (1.0 + x.cwiseAbs().maxCoeff()));
+    EXPECT_NEAR(solver.result().objective, f, 1e-9 * (1.0 + std::abs(f)));
+  }
+}
+
 TEST(QpKktCheck, DetectsAWrongSolution) {
   // The residual used everywhere above is not vacuous: a slightly wrong answer fails it.
   const Problem p = smallProblem();
