@@ -51,99 +51,88 @@ const States& states() {
 const char* kControllerFrames[] = {"left_sole_link",     "right_sole_link", "wrist_left_ft_link",
                                    "left_tool_tip_link", "base_link",       "torso_2_link"};
 
-void BM_Rnea(benchmark::State& st) {
+/// Runs `body(model, data, q, v, a)` once per iteration, cycling through the state pool.
+template <typename Body>
+void overStates(benchmark::State& st, Body body) {
   const Model& m = talos();
   Data d(m);
   const States& s = states();
   int k = 0;
   for (auto _ : st) {
-    benchmark::DoNotOptimize(rnea(m, d, s.q[k], s.v[k], s.a[k]).data());
+    body(m, d, s.q[k], s.v[k], s.a[k]);
     k = (k + 1) % States::kCount;
   }
+}
+
+using Vec = Eigen::VectorXd;
+
+void BM_Rnea(benchmark::State& st) {
+  overStates(st, [](const Model& m, Data& d, const Vec& q, const Vec& v, const Vec& a) {
+    benchmark::DoNotOptimize(rnea(m, d, q, v, a).data());
+  });
 }
 BENCHMARK(BM_Rnea);
 
 void BM_NonLinearEffects(benchmark::State& st) {
-  const Model& m = talos();
-  Data d(m);
-  const States& s = states();
-  int k = 0;
-  for (auto _ : st) {
-    benchmark::DoNotOptimize(nonLinearEffects(m, d, s.q[k], s.v[k]).data());
-    k = (k + 1) % States::kCount;
-  }
+  overStates(st, [](const Model& m, Data& d, const Vec& q, const Vec& v, const Vec&) {
+    benchmark::DoNotOptimize(nonLinearEffects(m, d, q, v).data());
+  });
 }
 BENCHMARK(BM_NonLinearEffects);
 
 void BM_Crba(benchmark::State& st) {
-  const Model& m = talos();
-  Data d(m);
-  const States& s = states();
-  int k = 0;
-  for (auto _ : st) {
-    benchmark::DoNotOptimize(crba(m, d, s.q[k]).data());
-    k = (k + 1) % States::kCount;
-  }
+  overStates(st, [](const Model& m, Data& d, const Vec& q, const Vec&, const Vec&) {
+    benchmark::DoNotOptimize(crba(m, d, q).data());
+  });
 }
 BENCHMARK(BM_Crba);
 
 void BM_ForwardDynamics(benchmark::State& st) {
-  const Model& m = talos();
-  Data d(m);
-  const States& s = states();
-  int k = 0;
-  for (auto _ : st) {
-    benchmark::DoNotOptimize(forwardDynamics(m, d, s.q[k], s.v[k], s.a[k]).data());
-    k = (k + 1) % States::kCount;
-  }
+  overStates(st, [](const Model& m, Data& d, const Vec& q, const Vec& v, const Vec& a) {
+    benchmark::DoNotOptimize(forwardDynamics(m, d, q, v, a).data());
+  });
 }
 BENCHMARK(BM_ForwardDynamics);
 
+/// Frame Jacobians (LOCAL) and drifts of the six controller frames, as the controller reads them.
+void frameTerms(const Model& m, const Data& d, const std::vector<int>& frames, Matrix6X& J) {
+  for (int f : frames) {
+    frameJacobian(m, d, f, ReferenceFrame::Local, J);
+    benchmark::DoNotOptimize(J.data());
+    Motion drift = frameDrift(m, d, f, ReferenceFrame::Local);
+    benchmark::DoNotOptimize(drift);
+  }
+}
+
+std::vector<int> controllerFrames() {
+  std::vector<int> frames;
+  for (const char* f : kControllerFrames) frames.push_back(talos().requireFrame(f));
+  return frames;
+}
+
 /// Six frame Jacobians (LOCAL) and their drifts, after forward kinematics and joint Jacobians.
 void BM_FrameJacobians(benchmark::State& st) {
-  const Model& m = talos();
-  Data d(m);
-  const States& s = states();
-  std::vector<int> frames;
-  for (const char* f : kControllerFrames) frames.push_back(m.requireFrame(f));
-  Matrix6X J(6, m.nv);
-  int k = 0;
-  for (auto _ : st) {
-    forwardKinematics(m, d, s.q[k], s.v[k]);
+  const std::vector<int> frames = controllerFrames();
+  Matrix6X J(6, talos().nv);
+  overStates(st, [&](const Model& m, Data& d, const Vec& q, const Vec& v, const Vec&) {
+    forwardKinematics(m, d, q, v);
     computeJointJacobians(m, d);
-    for (int f : frames) {
-      frameJacobian(m, d, f, ReferenceFrame::Local, J);
-      benchmark::DoNotOptimize(J.data());
-      Motion drift = frameDrift(m, d, f, ReferenceFrame::Local);
-      benchmark::DoNotOptimize(drift);
-    }
-    k = (k + 1) % States::kCount;
-  }
+    frameTerms(m, d, frames, J);
+  });
 }
 BENCHMARK(BM_FrameJacobians);
 
 /// What the controller computes per cycle: kinematics, M, h, 6 frame Jacobians and drifts,
 /// CoM + Jacobian + drift, Ag and dAg*v.
 void BM_CycleDynamics(benchmark::State& st) {
-  const Model& m = talos();
-  Data d(m);
-  const States& s = states();
-  std::vector<int> frames;
-  for (const char* f : kControllerFrames) frames.push_back(m.requireFrame(f));
-  Matrix6X J(6, m.nv);
-  int k = 0;
-  for (auto _ : st) {
-    computeCycleTerms(m, d, s.q[k], s.v[k]);
-    for (int f : frames) {
-      frameJacobian(m, d, f, ReferenceFrame::Local, J);
-      benchmark::DoNotOptimize(J.data());
-      Motion drift = frameDrift(m, d, f, ReferenceFrame::Local);
-      benchmark::DoNotOptimize(drift);
-    }
+  const std::vector<int> frames = controllerFrames();
+  Matrix6X J(6, talos().nv);
+  overStates(st, [&](const Model& m, Data& d, const Vec& q, const Vec& v, const Vec&) {
+    computeCycleTerms(m, d, q, v);
+    frameTerms(m, d, frames, J);
     benchmark::DoNotOptimize(d.M.data());
     benchmark::DoNotOptimize(d.Ag.data());
-    k = (k + 1) % States::kCount;
-  }
+  });
 }
 BENCHMARK(BM_CycleDynamics);
 

@@ -1,29 +1,9 @@
 // The control step performs no heap allocation in steady state (counting operator new).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "../allocation_counter.hpp"
 #include "rigid_contact_plant.hpp"
 #include "test_support.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace passid::wbc {
 namespace {
@@ -44,21 +24,20 @@ TEST(StepAllocation, ForceScenarioStepDoesNotAllocate) {
   long allocations = 0;
   for (int k = 20; k < 220; ++k) {
     c->forceTask("hand_force")->setMeasurement(plant.contactForces().segment<6>(12));
-    g_counting = true;
-    const long before = g_allocations.load();
-    const ControllerOutput& out = c->step(k * 1e-3, plant.q(), plant.v());
-    allocations += g_allocations.load() - before;
-    g_counting = false;
-    ASSERT_EQ(out.status, StepStatus::Ok);
-    plant.step(out.tau, 1e-3);  // the plant allocates; not counted
+    const ControllerOutput* out = nullptr;
+    {
+      passid::testing::AllocationWindow window;
+      out = &c->step(k * 1e-3, plant.q(), plant.v());
+      allocations += window.count();
+    }
+    ASSERT_EQ(out->status, StepStatus::Ok);
+    plant.step(out->tau, 1e-3);  // the plant allocates; not counted
   }
   EXPECT_EQ(allocations, 0) << "heap allocations in 200 control steps";
   // The counter works: building a Data allocates.
-  g_counting = true;
-  const long before = g_allocations.load();
+  passid::testing::AllocationWindow window;
   { dynamics::Data other(m); }
-  EXPECT_GT(g_allocations.load(), before);
-  g_counting = false;
+  EXPECT_GT(window.count(), 0);
 }
 
 }  // namespace
