@@ -49,6 +49,8 @@ struct Controller::Stack {
   Eigen::MatrixXd G;           // sum_k J_k^T T_k, nv x nf
   Matrix6X J6;
   Eigen::VectorXd Mv, tmp, f_prev, tau_last, tau_ws;
+  Eigen::VectorXd p_force, p_contact;  // contact power per unit force: force-task / other contacts
+  double b_sigma_free = 0.0, v_h = 0.0, rate_floor = 0.0;
   Eigen::Matrix<double, 6, Eigen::Dynamic> Tw;  // weighted force generator of a force task
   std::vector<Vector6> twist;                   // per contact, local twist
 };
@@ -204,12 +206,12 @@ void Controller::allocate() {
   int max_forces = 0;
   for (auto& c : contacts_) max_forces = std::max(max_forces, c->numForces());
   s.Tw = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, max_forces);
-  s.f_prev = Eigen::VectorXd::Zero(nf_);
+  s.f_prev = s.p_force = s.p_contact = Eigen::VectorXd::Zero(nf_);
   s.tau_last = s.tau_ws = Eigen::VectorXd::Zero(model_.nj);
   s.twist.assign(contacts_.size(), Vector6::Zero());
 
   const int n = nv + nf_;
-  int m = model_.nj + 1;
+  int m = model_.nj + 2;  // torque rows, contact rows, two passivity rows
   for (auto& c : contacts_) m += c->numRows();
   problem_.H = Eigen::MatrixXd::Zero(n, n);
   problem_.g = Eigen::VectorXd::Zero(n);
@@ -332,21 +334,24 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v) {
     const double s_prev = 0.5 * s.JtWX.col(0).dot(s.tmp);
     lambda_dot = (s_now - s_prev) / settings_.dt;
   }
-  // Contact and force-task power with the previous cycle's forces.
-  double contact_power = 0.0, force_task_power = 0.0;
+  // Contact powers are linear in the forces: (J_k v)^T T_k f_k = p^T f. The force task's
+  // contact counts in B_sigma (eq. 25), the others in B_phi (eq. 26).
+  s.p_force.setZero();
+  s.p_contact.setZero();
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
     const Contact& c = *contacts_[k];
-    Vector6 wrench;
-    wrench.noalias() = c.generator() * s.f_prev.segment(force_offset_[k], c.numForces());
-    const double p = s.twist[k].dot(wrench);
     bool has_force_task = false;
     for (std::size_t i = 0; i < force_tasks_.size(); ++i)
       if (force_active_[i] && force_tasks_[i]->contact() == static_cast<int>(k))
         has_force_task = true;
-    (has_force_task ? force_task_power : contact_power) += p;
+    (has_force_task ? s.p_force : s.p_contact).segment(force_offset_[k], c.numForces()).noalias() =
+        c.generator().transpose() * s.twist[k];
   }
-  tm.b_sigma = damping + ref_power - lambda_dot - inertial + force_task_power;  // eq. 25
-  tm.b_phi = v.dot(data_.nle) - contact_power;                                  // eq. 26
+  s.b_sigma_free = damping + ref_power - lambda_dot - inertial;  // eq. 25 without the force term
+  s.v_h = v.dot(data_.nle);
+  // The valves are set with the previous cycle's forces (the QP has not chosen this cycle's).
+  tm.b_sigma = s.b_sigma_free + s.p_force.dot(s.f_prev);
+  tm.b_phi = s.v_h - s.p_contact.dot(s.f_prev);
   tm.s = s_now;
   tm.lambda_dot_term = lambda_dot;
   tm.s_dot = edot_kp_e + lambda_dot;  // eq. 18
@@ -354,8 +359,9 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v) {
   tm.alpha = c.alpha;
   tm.beta = c.beta;
   tm.gamma = c.gamma;
+  s.rate_floor = tank_.admissibleRate(-qp::kInf, settings_.dt);
   tm.energy_rate = tank_.admissibleRate(EnergyTank::rate(c, tm.b_sigma, tm.b_phi), settings_.dt);
-  tm.h_dot = c.beta * c.gamma * tm.s_dot + tm.energy_rate;  // eq. 33
+  tm.h_dot = c.beta * c.gamma * tm.s_dot + tm.energy_rate;  // eq. 33 (re-evaluated after the QP)
 
   // Keep this cycle's matrices for the next Lambda_dot.
   s.Jw_prev.topRows(s.L_dense) = s.Jw.topRows(s.L_dense);
@@ -421,12 +427,21 @@ void Controller::buildQp(int L, const Eigen::VectorXd& v) {
                 P.u.segment(row, r));
     row += r;
   }
-  // Passivity (eq. 41): Hdot <= -qdot^T tau  <=>  qdot^T (M_j a - G_j f) <= -Hdot - qdot^T h_j.
+  // Passivity (eq. 41): Hdot(f) <= -qdot^T tau(y), with the tank's flows evaluated at the QP's
+  // own forces, so that eq. 34 holds for the torque actually sent:
+  //   Hdot = bg Sdot + clamp(dE(f), floor, ceiling), dE(f) = (1 - alpha)(bg B_sigma(f) - B_phi(f)),
+  // enforced as two rows, bg Sdot + dE(f) <= P and bg Sdot + floor <= P (clamp <= max).
   const auto qdot = v.tail(nj);
+  const TankTelemetry& tm = out_.tank;
+  const double bg = tm.beta * tm.gamma, open = 1.0 - tm.alpha;
   P.C.row(row).head(nv).noalias() = qdot.transpose() * M.bottomRows(nj);
   P.C.row(row).tail(nf_).noalias() = -(qdot.transpose() * s.G.bottomRows(nj));
-  P.l[row] = -qp::kInf;
-  P.u[row] = passive ? -out_.tank.h_dot - qdot.dot(h.tail(nj)) : qp::kInf;
+  P.C.row(row + 1) = P.C.row(row);
+  P.C.row(row).tail(nf_) += open * (bg * s.p_force + s.p_contact).transpose();
+  P.l[row] = P.l[row + 1] = -qp::kInf;
+  P.u[row] = passive ? -qdot.dot(h.tail(nj)) - bg * tm.s_dot - open * (bg * s.b_sigma_free - s.v_h)
+                     : qp::kInf;
+  P.u[row + 1] = passive ? -qdot.dot(h.tail(nj)) - bg * tm.s_dot - s.rate_floor : qp::kInf;
 }
 
 void Controller::fallback(const Eigen::VectorXd& v) {
@@ -498,8 +513,15 @@ const ControllerOutput& Controller::step(double t, const Eigen::VectorXd& q,
     out_.status = StepStatus::Fallback;
   }
 
-  // Tank bookkeeping with the torque actually sent.
+  // Tank bookkeeping with the forces and torque actually chosen (eq. 25-27, 33).
   TankTelemetry& tm = out_.tank;
+  if (ok) {
+    tm.b_sigma = s.b_sigma_free + s.p_force.dot(out_.forces);
+    tm.b_phi = s.v_h - s.p_contact.dot(out_.forces);
+    const TankCoefficients c{tm.alpha, tm.beta, tm.gamma};
+    tm.energy_rate = tank_.admissibleRate(EnergyTank::rate(c, tm.b_sigma, tm.b_phi), settings_.dt);
+    tm.h_dot = tm.beta * tm.gamma * tm.s_dot + tm.energy_rate;
+  }
   tank_.integrate(tm.energy_rate, settings_.dt);
   tm.energy = tank_.energy();
   tm.port_power = -v.tail(nj).dot(out_.tau);

@@ -34,7 +34,7 @@ RunResult run(Controller& c, const dynamics::Model& m, double seconds, double am
   dynamics::Data d(m);
   RunResult r;
   const int steps = static_cast<int>(seconds * 1000);
-  const int nj = m.nj, passivity_row = static_cast<int>(c.lastProblem().C.rows()) - 1;
+  const int nj = m.nj, passivity_row = static_cast<int>(c.lastProblem().C.rows()) - 2;
   for (int k = 0; k < steps; ++k) {
     const double t = k * 1e-3, w = 2.0 * M_PI * hz;
     const dynamics::Vector3 ref = com0 + dynamics::Vector3(0.0, amplitude * std::sin(w * t), 0.0);
@@ -92,9 +92,8 @@ TEST(ClosedLoop, PassivityHoldsWhenTorqueBoundsAreActive) {
 }
 
 /// With a tank that never binds, the passive and classic controllers move the robot alike. The
-/// passivity row sits at equality by construction (the tank's accounting is the power of the
-/// tasks' least-squares solution), so the two differ by what the row trims from the QP optimum
-/// (force regularisation, previous-cycle contact forces in B_phi): a fraction of a milliradian.
+/// passivity row is active by construction (it reads v^T M (a - J^+ o) <= 0 then), so the two
+/// differ by what it trims from the QP optimum: a fraction of a milliradian.
 TEST(ClosedLoop, ClassicMatchesPassiveWhenTheTankNeverBinds) {
   const dynamics::Model& m = talos();
   auto passive = buildControllerFromYaml(m, testing::controllerConfig(), halfSitting());
