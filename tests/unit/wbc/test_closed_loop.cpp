@@ -34,7 +34,7 @@ RunResult run(Controller& c, const dynamics::Model& m, double seconds, double am
   dynamics::Data d(m);
   RunResult r;
   const int steps = static_cast<int>(seconds * 1000);
-  const int nj = m.nj, passivity_row = static_cast<int>(c.lastProblem().C.rows()) - 2;
+  const int nj = m.nj;
   for (int k = 0; k < steps; ++k) {
     const double t = k * 1e-3, w = 2.0 * M_PI * hz;
     const dynamics::Vector3 ref = com0 + dynamics::Vector3(0.0, amplitude * std::sin(w * t), 0.0);
@@ -47,6 +47,7 @@ RunResult run(Controller& c, const dynamics::Model& m, double seconds, double am
     r.max_energy = std::max(r.max_energy, out.tank.energy);
     const Eigen::VectorXi& active = c.solverResult().active_ineq;
     if (active.head(nj).cwiseAbs().sum() > 0) ++r.torque_bound_cycles;
+    const auto passivity_row = active.size() - 2;  // the main passivity row (eq. 41)
     if (active[passivity_row] != 0) ++r.passivity_active_cycles;
     plant.step(out.tau, 1e-3);
     dynamics::forwardKinematics(m, d, plant.q());
