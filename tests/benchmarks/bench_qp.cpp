@@ -247,8 +247,18 @@ void runController(benchmark::State& state, bool warm) {
   Solver solver(kN, kNeq, 130, false);
   Settings settings;
   settings.warm_start = warm;
-  // One pass over the ring first, so that the warm start of tick 0 comes from tick kTicks-1.
-  for (const Problem& p : ticks) solver.solve(p, settings);
+  // One pass over the ring first, so that the warm start of tick 0 comes from tick kTicks-1;
+  // every solution of that pass must match an independent cold solve.
+  Solver reference(kN, kNeq, 130, false);
+  for (const Problem& p : ticks) {
+    solver.solve(p, settings);
+    reference.solve(p);
+    const double gap = (solver.result().x - reference.result().x).cwiseAbs().maxCoeff();
+    if (gap > 1e-8 * (1.0 + reference.result().x.cwiseAbs().maxCoeff())) {
+      state.SkipWithError("warm and cold solutions differ");
+      return;
+    }
+  }
   std::size_t k = 0;
   double active = 0.0, iterations = 0.0, solves = 0.0, no_dual_step = 0.0;
   // The controller's QP builder writes the matrices right before each solve, so the data is
