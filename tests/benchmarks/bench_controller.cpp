@@ -36,6 +36,7 @@ void BM_ControllerStep(benchmark::State& st) {
   std::vector<double> samples;
   samples.reserve(1 << 20);
   wbc::StepTimings sum;
+  double iterations = 0.0;
   long k = 0;
   for (auto _ : st) {
     const double t = k * 1e-3;
@@ -54,6 +55,7 @@ void BM_ControllerStep(benchmark::State& st) {
     sum.tank_us += out.timings.tank_us;
     sum.build_us += out.timings.build_us;
     sum.solve_us += out.timings.solve_us;
+    iterations += out.qp_iterations;
     if (out.status != wbc::StepStatus::Ok) {
       st.SkipWithError("controller fell back");
       break;
@@ -70,6 +72,7 @@ void BM_ControllerStep(benchmark::State& st) {
   st.counters["tank_us"] = sum.tank_us / n;
   st.counters["build_us"] = sum.build_us / n;
   st.counters["solve_us"] = sum.solve_us / n;
+  st.counters["qp_iterations"] = iterations / n;
 }
 BENCHMARK(BM_ControllerStep)->UseManualTime()->Unit(benchmark::kMicrosecond)->Iterations(3000);
 
