@@ -76,6 +76,59 @@ void BM_ControllerStep(benchmark::State& st) {
 }
 BENCHMARK(BM_ControllerStep)->UseManualTime()->Unit(benchmark::kMicrosecond)->Iterations(3000);
 
+/// 400 consecutive QPs of the controller (force-scenario task set, closed loop), recorded once.
+const std::vector<qp::Problem>& recordedQps() {
+  static const std::vector<qp::Problem> qps = [] {
+    const dynamics::Model& m = wbc::testing::talos();
+    const Eigen::VectorXd q0 = wbc::testing::halfSitting();
+    auto controller = wbc::buildControllerFromYaml(m, wbc::testing::controllerConfig(), q0);
+    controller->activateContact("hand", q0);
+    controller->setForceTaskActive("hand_force", true);
+    dynamics::Vector6 ref = dynamics::Vector6::Zero();
+    ref[2] = 10.0;
+    controller->forceTask("hand_force")->setReference(ref);
+    wbc::testing::RigidContactPlant plant(
+        m, q0, {"left_sole_link", "right_sole_link", "left_tool_tip_link"});
+    std::vector<qp::Problem> out;
+    for (int k = 0; k < 600; ++k) {
+      if (k > 0)
+        controller->forceTask("hand_force")->setMeasurement(plant.contactForces().segment<6>(12));
+      const wbc::ControllerOutput& o = controller->step(k * 1e-3, plant.q(), plant.v());
+      if (k >= 200) out.push_back(controller->lastProblem());
+      plant.step(o.tau, 1e-3);
+    }
+    return out;
+  }();
+  return qps;
+}
+
+/// BM_QpRecorded: the solver on the recorded sequence, warm-started from the previous tick as
+/// in the controller (state.range(0) = 1) or cold (0).
+void BM_QpRecorded(benchmark::State& st) {
+  const std::vector<qp::Problem>& qps = recordedQps();
+  const bool warm = st.range(0) == 1;
+  qp::Solver solver;
+  qp::Settings settings;
+  qp::Problem live = qps.front();
+  solver.solve(live, settings);
+  std::size_t k = 0;
+  double iterations = 0.0;
+  long n = 0;
+  for (auto _ : st) {
+    st.PauseTiming();
+    live = qps[k];
+    st.ResumeTiming();
+    settings.warm_start = warm;
+    if (solver.solve(live, settings) != qp::Status::Optimal)
+      st.SkipWithError("recorded QP not solved");
+    iterations += solver.result().iterations;
+    ++n;
+    k = (k + 1) % qps.size();
+  }
+  st.counters["iterations"] = n ? iterations / n : 0.0;
+}
+BENCHMARK(BM_QpRecorded)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

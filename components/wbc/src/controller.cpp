@@ -482,7 +482,7 @@ const ControllerOutput& Controller::step(double t, const Eigen::VectorXd& q,
   const auto t3 = Clock::now();
 
   qp::Settings qs = settings_.qp;
-  qs.warm_start = warm_;
+  qs.warm_start = warm_ && settings_.qp_warm_start;
   const qp::Status status = solver_.solve(problem_, qs);
   const auto t4 = Clock::now();
   out_.qp_status = status;

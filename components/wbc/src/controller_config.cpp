@@ -135,6 +135,7 @@ std::unique_ptr<Controller> buildControllerFromYaml(const dynamics::Model& model
   s.acceleration_regularisation =
       r.nonNegative(root, "acceleration_regularisation", s.acceleration_regularisation);
   s.fallback_damping = r.nonNegative(root, "fallback_damping", s.fallback_damping);
+  s.qp_warm_start = r.flag(root, "qp_warm_start", s.qp_warm_start);
   if (const YAML::Node t = root["tank"]) {
     s.tank.e_max = r.number(t, "tank.e_max", s.tank.e_max);
     s.tank.e_min = r.number(t, "tank.e_min", s.tank.e_min);
