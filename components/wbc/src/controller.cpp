@@ -65,40 +65,29 @@ Controller::Controller(const Model& model, const ControllerSettings& settings)
 
 Controller::~Controller() = default;
 
-SE3Task& Controller::addSE3Task(const std::string& name, const std::string& frame) {
-  auto task = std::make_unique<SE3Task>(name, model_, model_.requireFrame(frame));
-  SE3Task& ref = *task;
+template <typename T>
+T& Controller::adopt(std::unique_ptr<T> task) {
+  T& ref = *task;
   tasks_.push_back(std::move(task));
   task_active_.push_back(true);
   allocated_ = false;
   return ref;
+}
+
+SE3Task& Controller::addSE3Task(const std::string& name, const std::string& frame) {
+  return adopt(std::make_unique<SE3Task>(name, model_, model_.requireFrame(frame)));
 }
 
 ComTask& Controller::addComTask(const std::string& name) {
-  auto task = std::make_unique<ComTask>(name);
-  ComTask& ref = *task;
-  tasks_.push_back(std::move(task));
-  task_active_.push_back(true);
-  allocated_ = false;
-  return ref;
+  return adopt(std::make_unique<ComTask>(name));
 }
 
 PostureTask& Controller::addPostureTask(const std::string& name) {
-  auto task = std::make_unique<PostureTask>(name, model_);
-  PostureTask& ref = *task;
-  tasks_.push_back(std::move(task));
-  task_active_.push_back(true);
-  allocated_ = false;
-  return ref;
+  return adopt(std::make_unique<PostureTask>(name, model_));
 }
 
 AngularMomentumTask& Controller::addAngularMomentumTask(const std::string& name) {
-  auto task = std::make_unique<AngularMomentumTask>(name);
-  AngularMomentumTask& ref = *task;
-  tasks_.push_back(std::move(task));
-  task_active_.push_back(true);
-  allocated_ = false;
-  return ref;
+  return adopt(std::make_unique<AngularMomentumTask>(name));
 }
 
 Contact& Controller::addContact(const ContactConfig& config) {

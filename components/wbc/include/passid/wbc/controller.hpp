@@ -34,7 +34,7 @@ struct ControllerSettings {
   double force_regularisation = 1e-5;         ///< weight of ||f||^2 (keeps the QP strictly convex)
   double acceleration_regularisation = 1e-8;  ///< weight of ||a||^2
   double fallback_damping = 5.0;              ///< N.m.s/rad of the fallback torque
-  bool qp_warm_start = true;  ///< seed each QP with the previous cycle's active set
+  bool qp_warm_start = true;                  ///< seed each QP with the previous cycle's active set
   qp::Settings qp;
 };
 
@@ -118,6 +118,8 @@ class Controller {
 
  private:
   struct Stack;
+  template <typename T>
+  T& adopt(std::unique_ptr<T> task);  // takes ownership of a new, active motion task
   void allocate();
   bool stateIsValid(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
   int stackTasks(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
