@@ -34,7 +34,7 @@ struct ControllerSettings {
   double force_regularisation = 1e-5;         ///< weight of ||f||^2 (keeps the QP strictly convex)
   double acceleration_regularisation = 1e-8;  ///< weight of ||a||^2
   double fallback_damping = 5.0;              ///< N.m.s/rad of the fallback torque
-  bool qp_warm_start = true;                  ///< seed each QP with the previous cycle's active set
+  bool qp_warm_start = false;  ///< seed each QP with the previous active set (slower here)
   qp::Settings qp;
 };
 
