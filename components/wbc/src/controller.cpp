@@ -6,8 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "passid/dynamics/configuration.hpp"
 #include "passid/dynamics/cycle.hpp"
-#include "passid/dynamics/energy.hpp"
 #include "passid/dynamics/kinematics.hpp"
 
 namespace passid::wbc {
@@ -218,12 +218,6 @@ void Controller::allocate() {
   out_.forces = Eigen::VectorXd::Zero(nf_);
   warm_ = false;
   allocated_ = true;
-}
-
-bool Controller::stateIsValid(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
-  if (q.size() != model_.nq || v.size() != model_.nv) return false;
-  if (!q.allFinite() || !v.allFinite()) return false;
-  return std::abs(q.segment<4>(3).norm() - 1.0) < 1e-3;
 }
 
 int Controller::stackTasks(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
@@ -452,7 +446,7 @@ const ControllerOutput& Controller::step(double t, const Eigen::VectorXd& q,
   Stack& s = *stack_;
   const auto t0 = Clock::now();
   out_.t = t;
-  if (!stateIsValid(q, v)) {
+  if (!dynamics::checkState(model_, q, v).empty()) {  // wrong size, NaN, bad quaternion
     out_.status = StepStatus::BadState;
     if (have_last_tau_) out_.tau = s.tau_last;
     return out_;
@@ -515,7 +509,8 @@ const ControllerOutput& Controller::step(double t, const Eigen::VectorXd& q,
   tm.energy = tank_.energy();
   tm.port_power = -v.tail(nj).dot(out_.tau);
   tm.h = tm.s + tm.energy;
-  tm.h_ext = tm.h + kineticEnergy(model_, data_) + potentialEnergy(model_, data_);  // eq. 35
+  // eq. 35: H + kinetic (1/2 v^T M v, with this cycle's M v) + potential (-m g^T com) energy.
+  tm.h_ext = tm.h + 0.5 * v.dot(s.Mv) - model_.total_mass * model_.gravity.dot(data_.com);
 
   const auto t5 = Clock::now();
   auto us = [](auto a, auto b) { return std::chrono::duration<double, std::micro>(b - a).count(); };

@@ -11,6 +11,26 @@
 namespace passid::sim_bridge {
 namespace {
 
+/// A free 10 cm cube of `mass` 1 mm beyond the tool tip at half-sitting, one face flush with the
+/// tip's end face (the tool axis is -z of the tip frame), removed at `remove_at`.
+BoxConfig blockOnTheTool(const PlantConfig& config, double mass, double remove_at) {
+  Plant probe(config);
+  dynamics::Data data(probe.model());
+  dynamics::forwardKinematics(probe.model(), data, probe.q());
+  const dynamics::SE3 tip = dynamics::framePlacement(
+      probe.model(), data, probe.model().requireFrame("left_tool_tip_link"));
+  BoxConfig block;
+  block.name = "block";
+  block.size = Eigen::Vector3d::Constant(0.1);
+  block.mass = mass;
+  block.friction = 0.5;
+  block.position = tip.p - tip.R.col(2) * (0.001 + 0.05);
+  const Eigen::Quaterniond r(tip.R);
+  block.quaternion_xyzw << r.x(), r.y(), r.z(), r.w();
+  block.remove_at = remove_at;
+  return block;
+}
+
 // Gravity off, no ground, the robot floating at half-sitting with its joints held by a PD. A
 // free 1 kg block sits 1 mm beyond the tool tip on the tool axis and is pushed with a constant
 // 20 N towards the tool; the robot is pushed away and turns, the block hits, slides and rolls
@@ -23,23 +43,7 @@ TEST(SimPlantForceTorque, FloatingRobotWristReadingIsTheBlockForceAndTheMomentum
   config.ground.enabled = false;
   config.gravity.setZero();
   const double push = 20.0, block_mass = 1.0, remove_at = 1.5;
-  {
-    Plant probe(config);  // where the tool tip is at half-sitting
-    dynamics::Data data(probe.model());
-    dynamics::forwardKinematics(probe.model(), data, probe.q());
-    const dynamics::SE3 tip = dynamics::framePlacement(
-        probe.model(), data, probe.model().requireFrame("left_tool_tip_link"));
-    BoxConfig block;
-    block.name = "block";
-    block.size = Eigen::Vector3d::Constant(0.1);
-    block.mass = block_mass;
-    block.friction = 0.5;
-    block.position = tip.p - tip.R.col(2) * (0.001 + 0.05);  // the tool axis is -z of the tip frame
-    const Eigen::Quaterniond r(tip.R);
-    block.quaternion_xyzw << r.x(), r.y(), r.z(), r.w();
-    block.remove_at = remove_at;
-    config.boxes.push_back(block);
-  }
+  config.boxes.push_back(blockOnTheTool(config, block_mass, remove_at));
   Plant plant(config);
   const dynamics::Model& model = plant.model();
   dynamics::Data data(model);
@@ -92,23 +96,7 @@ TEST(SimPlantForceTorque, FloatingRobotWristReadingIsTheBlockForceAndTheMomentum
 TEST(SimPlantForceTorque, WristReadsTheToolForceOnAPushedBlockAndZeroOnceItIsRemoved) {
   PlantConfig config = loadPlantConfig(test::defaultPlantConfig());
   const double push = 20.0, block_mass = 1.0, remove_at = 1.5;
-  {
-    Plant probe(config);
-    dynamics::Data data(probe.model());
-    dynamics::forwardKinematics(probe.model(), data, probe.q());
-    const dynamics::SE3 tip = dynamics::framePlacement(
-        probe.model(), data, probe.model().requireFrame("left_tool_tip_link"));
-    BoxConfig block;
-    block.name = "block";
-    block.size = Eigen::Vector3d::Constant(0.1);
-    block.mass = block_mass;
-    block.friction = 0.5;
-    block.position = tip.p - tip.R.col(2) * (0.001 + 0.05);
-    const Eigen::Quaterniond r(tip.R);
-    block.quaternion_xyzw << r.x(), r.y(), r.z(), r.w();
-    block.remove_at = remove_at;
-    config.boxes.push_back(block);
-  }
+  config.boxes.push_back(blockOnTheTool(config, block_mass, remove_at));
   Plant plant(config);
   const dynamics::Model& model = plant.model();
   dynamics::Data data(model);

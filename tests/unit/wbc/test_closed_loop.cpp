@@ -116,5 +116,22 @@ TEST(ClosedLoop, ClassicMatchesPassiveWhenTheTankNeverBinds) {
          a.passivity_active_cycles);
 }
 
+/// A state with NaN or a wrong size never produces a NaN torque: the last good one is held.
+TEST(ClosedLoop, BadStateHoldsTheLastGoodTorque) {
+  const dynamics::Model& m = talos();
+  auto c = buildControllerFromYaml(m, testing::controllerConfig(), halfSitting());
+  const Eigen::VectorXd q = halfSitting(), v = Eigen::VectorXd::Zero(m.nv);
+  const Eigen::VectorXd good = c->step(0.0, q, v).tau;
+  ASSERT_EQ(c->output().status, StepStatus::Ok);
+  Eigen::VectorXd v_nan = v;
+  v_nan[10] = std::nan("");
+  const ControllerOutput& out = c->step(0.001, q, v_nan);
+  EXPECT_EQ(out.status, StepStatus::BadState);
+  EXPECT_TRUE(out.tau.allFinite());
+  EXPECT_EQ(out.tau, good);
+  EXPECT_EQ(c->step(0.002, q.head(10), v).status, StepStatus::BadState);
+  EXPECT_EQ(c->step(0.003, q, v).status, StepStatus::Ok);
+}
+
 }  // namespace
 }  // namespace passid::wbc

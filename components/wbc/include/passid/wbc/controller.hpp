@@ -121,7 +121,6 @@ class Controller {
   template <typename T>
   T& adopt(std::unique_ptr<T> task);  // takes ownership of a new, active motion task
   void allocate();
-  bool stateIsValid(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
   int stackTasks(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
   void contactJacobians();
   void weightedNormal(int L, Eigen::Ref<Eigen::MatrixXd> K);  // J^T W J
