@@ -39,6 +39,10 @@ find_package(urdfdom REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# The DDS types (idl/) join when the DDS runtime does.
+if(NOT PASSID_COMPONENTS OR "dds" IN_LIST PASSID_COMPONENTS)
+  add_subdirectory(idl)
+endif()
 add_subdirectory(components)
 foreach(part sim_bridge services)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

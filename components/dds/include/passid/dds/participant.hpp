@@ -1,0 +1,66 @@
+// One DDS participant per component: the XML profiles, the namespace, topics, publisher, subscriber.
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+namespace passid::dds {
+
+/// A DDS set-up error: the message names the profile, file, topic or value at fault.
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ParticipantOptions {
+  std::string name;                    ///< component name (participant name: passid_<name>)
+  int domain = 0;                      ///< DDS domain id
+  std::string ns = "/talos";           ///< topic namespace
+  std::string profiles_file;           ///< empty: defaultProfilesFile()
+  std::string participant_profile = "passid_localhost";
+  std::string discovery_server;        ///< "ip:port": client of this Fast DDS discovery server
+};
+
+/// $PASSID_DDS_PROFILES if set, else the source tree's config/dds/passid_profiles.xml.
+std::string defaultProfilesFile();
+/// The DDS topic name of `topic` under namespace ns ("/talos", "robot_state" -> "talos/robot_state").
+std::string topicName(const std::string& ns, const std::string& topic);
+
+class Participant {
+ public:
+  explicit Participant(ParticipantOptions options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+  const ParticipantOptions& options() const { return options_; }
+
+  /// The topic `name` (relative to the namespace) of type PST, registering the type once.
+  template <class PST>
+  eprosima::fastdds::dds::Topic* topic(const std::string& name) {
+    return topic(name, eprosima::fastdds::dds::TypeSupport(new PST()));
+  }
+
+ private:
+  eprosima::fastdds::dds::Topic* topic(const std::string& name,
+                                       eprosima::fastdds::dds::TypeSupport type);
+
+  ParticipantOptions options_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::mutex mutex_;
+};
+
+}  // namespace passid::dds

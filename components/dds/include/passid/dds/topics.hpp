@@ -1,0 +1,25 @@
+// The names of passid's topics and of their QoS profiles (config/dds/passid_profiles.xml).
+#pragma once
+
+namespace passid::dds::topics {
+
+// topic names, relative to the namespace (the DESIGN's contract)
+inline constexpr const char* kRobotDescription = "robot_description";
+inline constexpr const char* kRobotState = "robot_state";
+inline constexpr const char* kJointCommand = "joint_command";
+inline constexpr const char* kReferences = "references";
+inline constexpr const char* kExternalPlan = "external_plan";
+inline constexpr const char* kTankState = "tank_state";
+inline constexpr const char* kControllerStatus = "controller_status";
+inline constexpr const char* kPassivityReport = "passivity_report";
+inline constexpr const char* kParameterRequest = "parameter_request";
+inline constexpr const char* kParameterEvent = "parameter_event";
+inline constexpr const char* kEvents = "events";
+
+// QoS profile names (data_writer / data_reader profiles of the XML file)
+inline constexpr const char* kTelemetryProfile = "telemetry";
+inline constexpr const char* kRobotStateRecorderProfile = "robot_state_recorder";
+inline constexpr const char* kJointCommandRecorderProfile = "joint_command_recorder";
+inline constexpr const char* kTelemetryRecorderProfile = "telemetry_recorder";
+
+}  // namespace passid::dds::topics

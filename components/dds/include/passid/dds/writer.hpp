@@ -1,0 +1,71 @@
+// A typed DDS data writer with its QoS from a named profile, and its matched-reader count.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <string>
+#include <thread>
+
+#include "passid/dds/participant.hpp"
+
+namespace passid::dds {
+
+template <class PST>
+class Writer {
+ public:
+  using Sample = typename PST::type;
+
+  /// topic is relative to the participant's namespace; profile names a data_writer profile.
+  Writer(Participant& participant, const std::string& topic, const std::string& profile)
+      : participant_(participant), topic_name_(topic) {
+    auto* t = participant.topic<PST>(topic);
+    writer_ = participant.publisher()->create_datawriter_with_profile(t, profile, &listener_,
+                                                                     matchedMask());
+    if (writer_ == nullptr)
+      throw DdsError("dds: cannot create a writer on topic '" + topic + "' with profile '" +
+                     profile + "' (is the profile in " + participant.options().profiles_file + "?)");
+  }
+  ~Writer() {
+    writer_->set_listener(nullptr);
+    participant_.publisher()->delete_datawriter(writer_);
+  }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  /// Publishes a copy of the sample; false when DDS refused it.
+  bool write(const Sample& sample) {
+    return writer_->write(const_cast<Sample*>(&sample));
+  }
+  int matched() const { return listener_.matched.load(); }
+  /// Waits until at least n readers matched; false on timeout.
+  bool waitForReaders(int n, std::chrono::milliseconds timeout) const {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (matched() < n) {
+      if (std::chrono::steady_clock::now() > end) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+  }
+  eprosima::fastdds::dds::DataWriter* get() const { return writer_; }
+  const std::string& topic() const { return topic_name_; }
+
+ private:
+  static eprosima::fastdds::dds::StatusMask matchedMask() {
+    return eprosima::fastdds::dds::StatusMask::publication_matched();
+  }
+  struct Listener : eprosima::fastdds::dds::DataWriterListener {
+    std::atomic<int> matched{0};
+    void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                                const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {
+      matched.store(s.current_count);
+    }
+  };
+  Participant& participant_;
+  std::string topic_name_;
+  Listener listener_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+};
+
+}  // namespace passid::dds

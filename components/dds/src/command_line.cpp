@@ -1,0 +1,16 @@
+// addComponentOptions: one spelling of the common options for every component.
+#include "passid/dds/command_line.hpp"
+
+namespace passid::dds {
+
+void addComponentOptions(CLI::App& app, ComponentOptions& options) {
+  app.add_option("--config", options.config, "YAML configuration (a scenario file)")->required();
+  app.add_option("--domain", options.dds.domain, "DDS domain id (0..232)")->capture_default_str();
+  app.add_option("--namespace", options.dds.ns, "topic namespace")->capture_default_str();
+  app.add_option("--dds-profiles", options.dds.profiles_file,
+                 "Fast DDS XML profiles file (default: $PASSID_DDS_PROFILES or config/dds)");
+  app.add_option("--discovery-server", options.dds.discovery_server,
+                 "ip:port of a Fast DDS discovery server (multi-host); default: localhost only");
+}
+
+}  // namespace passid::dds

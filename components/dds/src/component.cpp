@@ -1,0 +1,59 @@
+// Component::run: the lifecycle walk with clean signal handling.
+#include "passid/dds/component.hpp"
+
+#include <chrono>
+#include <exception>
+#include <iostream>
+
+#include "passid/dds/shutdown_signal.hpp"
+
+namespace passid::dds {
+
+const char* to_string(LifecycleState state) {
+  switch (state) {
+    case LifecycleState::Unconfigured: return "unconfigured";
+    case LifecycleState::Inactive: return "inactive";
+    case LifecycleState::Active: return "active";
+    case LifecycleState::Finalized: return "finalized";
+  }
+  return "?";
+}
+
+int Component::run() {
+  ShutdownSignal::install();
+  try {
+    configure();
+    state_ = LifecycleState::Inactive;
+    activate();
+    state_ = LifecycleState::Active;
+  } catch (const std::exception& e) {
+    std::cerr << "passid-" << name_ << ": " << e.what() << "\n";
+    try {
+      shutdown();
+    } catch (...) {
+    }
+    state_ = LifecycleState::Finalized;
+    return 1;
+  }
+  int code = 0;
+  try {
+    while (!ShutdownSignal::waitFor(std::chrono::milliseconds(100))) {
+      if (!spinOnce()) break;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "passid-" << name_ << ": " << e.what() << "\n";
+    code = 1;
+  }
+  try {
+    deactivate();
+    state_ = LifecycleState::Inactive;
+    shutdown();
+  } catch (const std::exception& e) {
+    std::cerr << "passid-" << name_ << ": while stopping: " << e.what() << "\n";
+    code = 1;
+  }
+  state_ = LifecycleState::Finalized;
+  return code;
+}
+
+}  // namespace passid::dds

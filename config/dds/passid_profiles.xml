@@ -1,0 +1,254 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!-- passid's Fast DDS profiles: localhost-only participants and one profile per topic (README.md). -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <!-- shared memory between the components of one host -->
+      <transport_descriptor>
+        <transport_id>passid_shm</transport_id>
+        <type>SHM</type>
+        <segment_size>4194304</segment_size>
+      </transport_descriptor>
+      <!-- UDP bound to the loopback address only: nothing leaves the machine -->
+      <transport_descriptor>
+        <transport_id>passid_udp_localhost</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+        <maxInitialPeersRange>32</maxInitialPeersRange>
+      </transport_descriptor>
+      <!-- UDP on every interface, for the multi-host (discovery server) profile -->
+      <transport_descriptor>
+        <transport_id>passid_udp_any</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <!-- Default: shared memory + UDPv4 on 127.0.0.1, unicast discovery to the loopback peers,
+         no multicast anywhere (this machine's lo has no multicast flag). -->
+    <participant profile_name="passid_localhost" is_default_profile="true">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>passid_shm</transport_id>
+          <transport_id>passid_udp_localhost</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>10</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+            <initialAnnouncements>
+              <count>10</count>
+              <period><nanosec>100000000</nanosec></period>
+            </initialAnnouncements>
+          </discovery_config>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+        <defaultUnicastLocatorList>
+          <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+        </defaultUnicastLocatorList>
+      </rtps>
+    </participant>
+
+    <!-- Across hosts: a client of a Fast DDS discovery server (fast-discovery-server, started by
+         the launcher); the server's address and port come from the command line
+         (--discovery-server ip:port), which fills the remote server list of this profile. -->
+    <participant profile_name="passid_discovery_client">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>passid_shm</transport_id>
+          <transport_id>passid_udp_any</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <leaseDuration><sec>10</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+            <clientAnnouncementPeriod><nanosec>200000000</nanosec></clientAnnouncementPeriod>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- ===== topics: a data_writer and a data_reader profile each, named after the topic ===== -->
+
+    <!-- robot_description: reliable, transient-local, the last one kept for late joiners -->
+    <data_writer profile_name="robot_description">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="robot_description">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_reader>
+
+    <!-- robot_state (1 kHz, plain type: data sharing on one host). The writer keeps a short
+         history and never blocks; the controller reads the newest, recorders keep all. -->
+    <data_writer profile_name="robot_state">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <deadline><period><sec>1</sec></period></deadline>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="robot_state">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <deadline><period><sec>1</sec></period></deadline>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
+    </data_reader>
+    <data_reader profile_name="robot_state_recorder">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    </data_reader>
+
+    <!-- joint_command (1 kHz, plain): the controller's liveliness is watched by the plant -->
+    <data_writer profile_name="joint_command">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <deadline><period><sec>1</sec></period></deadline>
+        <liveliness>
+          <kind>AUTOMATIC_LIVELINESS_QOS</kind>
+          <lease_duration><sec>1</sec></lease_duration>
+          <announcement_period><nanosec>250000000</nanosec></announcement_period>
+        </liveliness>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="joint_command">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <deadline><period><sec>1</sec></period></deadline>
+        <liveliness>
+          <kind>AUTOMATIC_LIVELINESS_QOS</kind>
+          <lease_duration><sec>1</sec></lease_duration>
+        </liveliness>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
+    </data_reader>
+    <data_reader profile_name="joint_command_recorder">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    </data_reader>
+
+    <!-- references: a plan in parts, all kept for late joiners -->
+    <data_writer profile_name="references">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="references">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    </data_reader>
+
+    <!-- telemetry (tank_state, controller_status): writers keep a history and never block, so
+         a recorder may read reliably; external tools may read best-effort. -->
+    <data_writer profile_name="telemetry">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="telemetry">
+      <qos>
+        <reliability><kind>BEST_EFFORT_RELIABILITY_QOS</kind></reliability>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_reader>
+    <data_reader profile_name="telemetry_recorder">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    </data_reader>
+
+    <!-- passivity_report: reliable -->
+    <data_writer profile_name="passivity_report">
+      <qos><reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="passivity_report">
+      <qos><reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    </data_reader>
+
+    <!-- parameter_request: reliable, volatile -->
+    <data_writer profile_name="parameter_request">
+      <qos><reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="parameter_request">
+      <qos><reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+    </data_reader>
+
+    <!-- parameter_event: keyed by (component, name); the last event of each kept for late joiners -->
+    <data_writer profile_name="parameter_event">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="parameter_event">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_reader>
+
+    <!-- events: reliable, transient-local, a history for late joiners -->
+    <data_writer profile_name="events">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="events">
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+    </data_reader>
+  </profiles>
+</dds>
