@@ -82,15 +82,15 @@
     <!-- robot_description: reliable, transient-local, the last one kept for late joiners -->
     <data_writer profile_name="robot_description">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="robot_description">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_reader>
@@ -99,8 +99,8 @@
          history and never blocks; the controller reads the newest, recorders keep all. -->
     <data_writer profile_name="robot_state">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>1</sec></period></deadline>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
@@ -109,7 +109,7 @@
     </data_writer>
     <data_reader profile_name="robot_state">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <reliability><kind>RELIABLE</kind></reliability>
         <deadline><period><sec>1</sec></period></deadline>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
@@ -117,7 +117,7 @@
     </data_reader>
     <data_reader profile_name="robot_state_recorder">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <reliability><kind>RELIABLE</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
@@ -126,10 +126,10 @@
     <!-- joint_command (1 kHz, plain): the controller's liveliness is watched by the plant -->
     <data_writer profile_name="joint_command">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <reliability><kind>RELIABLE</kind></reliability>
         <deadline><period><sec>1</sec></period></deadline>
         <liveliness>
-          <kind>AUTOMATIC_LIVELINESS_QOS</kind>
+          <kind>AUTOMATIC</kind>
           <lease_duration><sec>1</sec></lease_duration>
           <announcement_period><nanosec>250000000</nanosec></announcement_period>
         </liveliness>
@@ -140,10 +140,10 @@
     </data_writer>
     <data_reader profile_name="joint_command">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <reliability><kind>RELIABLE</kind></reliability>
         <deadline><period><sec>1</sec></period></deadline>
         <liveliness>
-          <kind>AUTOMATIC_LIVELINESS_QOS</kind>
+          <kind>AUTOMATIC</kind>
           <lease_duration><sec>1</sec></lease_duration>
         </liveliness>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
@@ -152,7 +152,7 @@
     </data_reader>
     <data_reader profile_name="joint_command_recorder">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <reliability><kind>RELIABLE</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
@@ -161,15 +161,15 @@
     <!-- references: a plan in parts, all kept for late joiners -->
     <data_writer profile_name="references">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="references">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
     </data_reader>
@@ -178,7 +178,7 @@
          a recorder may read reliably; external tools may read best-effort. -->
     <data_writer profile_name="telemetry">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <reliability><kind>RELIABLE</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
@@ -186,14 +186,14 @@
     </data_writer>
     <data_reader profile_name="telemetry">
       <qos>
-        <reliability><kind>BEST_EFFORT_RELIABILITY_QOS</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_reader>
     <data_reader profile_name="telemetry_recorder">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <reliability><kind>RELIABLE</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
@@ -201,36 +201,36 @@
 
     <!-- passivity_report: reliable -->
     <data_writer profile_name="passivity_report">
-      <qos><reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="passivity_report">
-      <qos><reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
     </data_reader>
 
     <!-- parameter_request: reliable, volatile -->
     <data_writer profile_name="parameter_request">
-      <qos><reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="parameter_request">
-      <qos><reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
     </data_reader>
 
     <!-- parameter_event: keyed by (component, name); the last event of each kept for late joiners -->
     <data_writer profile_name="parameter_event">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="parameter_event">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_reader>
@@ -238,15 +238,15 @@
     <!-- events: reliable, transient-local, a history for late joiners -->
     <data_writer profile_name="events">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="events">
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
     </data_reader>

@@ -1,0 +1,171 @@
+// The DDS runtime over the real localhost profile: discovery, typed topics, parameters.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "passid/dds/parameter_server.hpp"
+#include "passid/dds/participant.hpp"
+#include "passid/dds/reader.hpp"
+#include "passid/dds/topics.hpp"
+#include "passid/dds/writer.hpp"
+#include "passid_msgs/EventsPubSubTypes.h"
+#include "passid_msgs/ParametersPubSubTypes.h"
+#include "passid_msgs/RobotPubSubTypes.h"
+
+namespace pd = passid::dds;
+namespace pm = passid::msg;
+using namespace std::chrono_literals;
+
+namespace {
+// Each test its own domain: tests running side by side cannot hear each other.
+pd::ParticipantOptions options(const std::string& name, int domain) {
+  pd::ParticipantOptions o;
+  o.name = name;
+  o.domain = domain;
+  return o;
+}
+
+template <class F>
+bool waitUntil(F&& f, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (!f()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(5ms);
+  }
+  return true;
+}
+}  // namespace
+
+TEST(DdsRuntime, TopicNamesCarryTheNamespace) {
+  EXPECT_EQ(pd::topicName("/talos", "robot_state"), "talos/robot_state");
+  EXPECT_EQ(pd::topicName("/a/b/", "x"), "a/b/x");
+  EXPECT_EQ(pd::topicName("", "x"), "x");
+}
+
+TEST(DdsRuntime, BadProfileOrDomainIsAClearError) {
+  auto o = options("bad", 180);
+  o.participant_profile = "no_such_profile";
+  try {
+    pd::Participant p(o);
+    FAIL();
+  } catch (const pd::DdsError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_profile"), std::string::npos);
+  }
+  o = options("bad", 999);
+  EXPECT_THROW(pd::Participant p(o), pd::DdsError);
+  o = options("bad", 180);
+  o.profiles_file = "/nonexistent.xml";
+  EXPECT_THROW(pd::Participant p(o), pd::DdsError);
+}
+
+TEST(DdsRuntime, PlainStateCrossesBetweenTwoParticipants) {
+  pd::Participant a(options("a", 181)), b(options("b", 181));
+  std::mutex m;
+  std::vector<uint64_t> seqs;
+  double last_q5 = 0.0;
+  pd::Reader<pm::RobotStatePubSubType> reader(
+      b, pd::topics::kRobotState, pd::topics::kRobotStateRecorderProfile,
+      [&](const pm::RobotState& s, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> l(m);
+        seqs.push_back(s.seq());
+        last_q5 = s.q()[5];
+      });
+  pd::Writer<pm::RobotStatePubSubType> writer(a, pd::topics::kRobotState,
+                                                pd::topics::kRobotState);
+  ASSERT_TRUE(writer.waitForReaders(1, 10s));
+  ASSERT_TRUE(reader.waitForWriters(1, 10s));
+  pm::RobotState s;
+  for (uint64_t k = 0; k < 50; ++k) {
+    s.seq(k);
+    s.q()[5] = 0.1 * static_cast<double>(k);
+    ASSERT_TRUE(writer.write(s));
+    std::this_thread::sleep_for(1ms);
+  }
+  ASSERT_TRUE(waitUntil([&] { std::lock_guard<std::mutex> l(m); return seqs.size() == 50; }, 5s));
+  std::lock_guard<std::mutex> l(m);
+  for (uint64_t k = 0; k < 50; ++k) EXPECT_EQ(seqs[k], k);
+  EXPECT_DOUBLE_EQ(last_q5, 4.9);
+}
+
+TEST(DdsRuntime, ParametersAreValidatedAppliedAndReadableByLateJoiners) {
+  pd::Participant server_side(options("server", 182)), tool(options("tool", 182));
+  pd::ParameterServer params(server_side, "controller");
+  std::vector<double> kp{50.0, 50.0, 50.0};
+  pd::ParameterSpec spec;
+  spec.name = "tasks.com.kp";
+  spec.size = 3;
+  spec.min_value = 0.0;
+  spec.max_value = 1e4;
+  spec.unit = "1/s^2";
+  params.declare(
+      spec,
+      [&](const std::vector<double>& v, const std::string&, std::string&) {
+        kp = v;
+        return std::string();
+      },
+      [&] { return kp; });
+  params.start();
+
+  std::mutex m;
+  std::vector<pm::ParameterEvent> events;
+  pd::Reader<pm::ParameterEventPubSubType> late(
+      tool, pd::topics::kParameterEvent, pd::topics::kParameterEvent,
+      [&](const pm::ParameterEvent& e, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> l(m);
+        events.push_back(e);
+      });
+  // the late joiner reads the declared value (transient-local)
+  ASSERT_TRUE(waitUntil([&] { std::lock_guard<std::mutex> l(m); return !events.empty(); }, 10s));
+  {
+    std::lock_guard<std::mutex> l(m);
+    EXPECT_EQ(events[0].kind(), pm::PARAM_DECLARED);
+    ASSERT_EQ(events[0].values().size(), 3u);
+    EXPECT_EQ(events[0].values()[0], 50.0);
+  }
+  pd::Writer<pm::ParameterRequestPubSubType> requests(tool, pd::topics::kParameterRequest,
+                                                       pd::topics::kParameterRequest);
+  ASSERT_TRUE(requests.waitForReaders(1, 10s));
+  std::this_thread::sleep_for(200ms);
+  auto send = [&](unsigned id, const std::string& name, std::vector<double> v) {
+    pm::ParameterRequest r;
+    r.request_id(id);
+    r.component_name("controller");
+    r.name(name);
+    r.values(v);
+    ASSERT_TRUE(requests.write(r));
+  };
+  send(1, "tasks.com.kp", {60.0, 61.0, 62.0});
+  send(2, "tasks.com.kp", {std::nan("")});
+  send(3, "tasks.com.kp", {-1.0});
+  send(4, "tasks.com.kp", {1.0, 2.0});
+  send(5, "no.such", {1.0});
+  auto verdict = [&](unsigned id) -> const pm::ParameterEvent* {
+    for (const auto& e : events)
+      if (e.request_id() == id) return &e;
+    return nullptr;
+  };
+  // invalid ones are answered at once; the valid one waits for applyPending (between cycles)
+  ASSERT_TRUE(waitUntil([&] { std::lock_guard<std::mutex> l(m); return verdict(5) != nullptr; }, 5s));
+  {
+    std::lock_guard<std::mutex> l(m);
+    for (unsigned id : {2u, 3u, 4u, 5u}) {
+      ASSERT_NE(verdict(id), nullptr) << id;
+      EXPECT_EQ(verdict(id)->kind(), pm::PARAM_REJECTED) << id;
+      EXPECT_FALSE(verdict(id)->reason().to_string().empty());
+    }
+    EXPECT_NE(verdict(2)->reason().to_string().find("not finite"), std::string::npos);
+    EXPECT_NE(verdict(5)->reason().to_string().find("unknown"), std::string::npos);
+    EXPECT_EQ(verdict(1), nullptr);
+  }
+  EXPECT_EQ(kp[0], 50.0);
+  ASSERT_TRUE(waitUntil([&] { return params.applyPending(1.5) == 1; }, 5s));
+  EXPECT_EQ(kp, (std::vector<double>{60.0, 61.0, 62.0}));
+  ASSERT_TRUE(waitUntil([&] { std::lock_guard<std::mutex> l(m); return verdict(1) != nullptr; }, 5s));
+  std::lock_guard<std::mutex> l(m);
+  EXPECT_EQ(verdict(1)->kind(), pm::PARAM_ACCEPTED);
+  EXPECT_EQ(verdict(1)->values()[2], 62.0);
+  EXPECT_DOUBLE_EQ(verdict(1)->t(), 1.5);
+}
