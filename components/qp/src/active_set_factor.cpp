@@ -54,6 +54,7 @@ void ActiveSetFactor::resize(int m) {
 bool ActiveSetFactor::initialise(Eigen::MatrixXd& hr, int m, double pd_tol) {
   m_ = m;
   q_ = 0;
+  z_valid_ = false;
   if (m == 0) return true;
   auto h = hr.topLeftCorner(m, m);
   const double dmax = h.diagonal().maxCoeff();
@@ -74,12 +75,27 @@ bool ActiveSetFactor::initialise(Eigen::MatrixXd& hr, int m, double pd_tol) {
   return true;
 }
 
-double ActiveSetFactor::project(const Eigen::VectorXd& n, double& dnorm2, bool steps) {
+double ActiveSetFactor::project(const Eigen::VectorXd& n, double& dnorm2, bool steps,
+                                const int* idx, int nnz) {
   const int m = m_, q = q_;
   auto j = j_.topLeftCorner(m, m);
   auto d = d_.head(m);
-  d.noalias() = j.transpose() * n.head(m);
+  if (idx != nullptr) {
+    // n is zero outside idx: d = J^T n = sum_e n_e J(idx_e, :)^T, nnz row sweeps instead of m.
+    d.setZero();
+    for (int e = 0; e < nnz; ++e) {
+      const int r = idx[e];
+      const double s = n[r];
+      if (s == 0.0) continue;
+      const double* jr = j_.data() + r;
+      const Eigen::Index ld = j_.outerStride();
+      for (int c = 0; c < m; ++c) d[c] += s * jr[c * ld];
+    }
+  } else {
+    d.noalias() = j.transpose() * n.head(m);
+  }
   dnorm2 = d.squaredNorm();
+  z_valid_ = steps;
   if (!steps) return q < m ? d.tail(m - q).squaredNorm() : 0.0;
   auto z = z_.head(m);
   if (q < m) {
@@ -111,7 +127,12 @@ void ActiveSetFactor::add() {
     if (vv > 0.0) {
       auto j2 = j_.block(0, q, m, len);
       auto w = w_.head(m);
-      w.noalias() = j2 * v;
+      // w = J2 v = J2 d2 - beta J2 e1 = z - beta J(:, q) when project() computed z.
+      if (z_valid_) {
+        w = z_.head(m) - beta * j_.col(q).head(m);
+      } else {
+        w.noalias() = j2 * v;
+      }
       j2.noalias() -= (2.0 / vv) * w * v.transpose();
     }
   }
@@ -119,10 +140,12 @@ void ActiveSetFactor::add() {
   rc.head(q) = d_.head(q);
   rc[q] = beta;
   q_ = q + 1;
+  z_valid_ = false;
 }
 
 void ActiveSetFactor::drop(int k) {
   const int m = m_, q = q_;
+  z_valid_ = false;
   for (int c = k; c + 1 < q; ++c) r_mat_.col(c).head(c + 2) = r_mat_.col(c + 1).head(c + 2);
   // R(0:q, k:q-1) is now upper Hessenberg; rotate rows (c, c+1) to clear R(c+1, c).
   for (int c = k; c + 1 < q; ++c) {

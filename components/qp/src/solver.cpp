@@ -44,6 +44,7 @@ void Solver::resize(int n, int n_eq, int n_ineq, bool bounds) {
   state_.resize(nc);
   act_id_.resize(n);
   act_side_.resize(n);
+  np_idx_.resize(n);
   warm_ineq_.setZero(n_ineq);
   warm_bound_.setZero(nb_);
   result_.x.setZero(n);
@@ -67,12 +68,35 @@ bool Solver::sizesMatch(const Problem& p) const {
 
 void Solver::normal(int id, int side, Eigen::VectorXd& out) {
   const int m = eq_.freeDim();
+  np_nnz_ = -1;
   if (id < mi_) {
     rows_.reduce(id, eq_, out);
+    int len = 0;
+    if (const int* cols = rows_.sparseColumns(id, len); cols != nullptr && 4 * len <= m) {
+      np_nnz_ = len;
+      for (int e = 0; e < len; ++e) {
+        const int s = eq_.freeIndex(cols[e]);
+        if (s < 0) {
+          np_nnz_ = -1;
+          break;
+        }
+        np_idx_[e] = s;
+      }
+    }
   } else {
     eq_.reduceUnit(id - mi_, out);
+    const int s = eq_.freeIndex(id - mi_);
+    if (s >= 0) {
+      np_idx_[0] = s;
+      np_nnz_ = 1;
+    }
   }
   if (side > 0) out.head(m) = -out.head(m);
+}
+
+double Solver::project(double& dnorm2, bool steps) {
+  if (np_nnz_ >= 0) return f_.project(np_, dnorm2, steps, np_idx_.data(), np_nnz_);
+  return f_.project(np_, dnorm2, steps);
 }
 
 double Solver::slack(int id, int side, const Problem& p) const {
@@ -146,7 +170,7 @@ void Solver::seedWarmStart(const Problem& p, const Settings& s) {
       continue;
     normal(id, sd, np_);
     double dn2 = 0.0;
-    const double z2 = f_.project(np_, dn2, false);
+    const double z2 = project(dn2, false);
     if (!(z2 > dep2 * dn2)) continue;  // dependent on the seeds already taken
     const int q = f_.active();
     act_id_[q] = id;
@@ -283,7 +307,7 @@ Status Solver::solve(const Problem& p, const Settings& s) {
       if (timed && std::chrono::duration<double>(Clock::now() - start).count() > s.time_limit_s)
         return finish(p, s, Status::TimeLimit, iterations);
       double dn2 = 0.0;
-      const double z2 = f_.project(np_, dn2);
+      const double z2 = project(dn2);
       const bool dependent = !(z2 > dep2 * dn2);
       const int q = f_.active();
       const Eigen::VectorXd& r = f_.r();

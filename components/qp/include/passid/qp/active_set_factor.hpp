@@ -21,8 +21,9 @@ class ActiveSetFactor {
   int active() const { return q_; }
 
   // d = J^T n, z = J2 d2, r = R^{-1} d1 (kept inside; z and r only with steps); returns |d2|^2
-  // and sets |d|^2.
-  double project(const Eigen::VectorXd& n, double& dnorm2, bool steps = true);
+  // and sets |d|^2. With idx, n is known to be zero outside idx[0..nnz) (sparse reduced normal).
+  double project(const Eigen::VectorXd& n, double& dnorm2, bool steps = true,
+                 const int* idx = nullptr, int nnz = 0);
   const Eigen::VectorXd& z() const { return z_; }
   const Eigen::VectorXd& r() const { return r_; }
 
@@ -39,6 +40,7 @@ class ActiveSetFactor {
 
  private:
   int m_ = 0, q_ = 0, cap_ = 0;
+  bool z_valid_ = false;  // z_ = J2 d2 of the last project() (add() then reuses it)
   Eigen::MatrixXd j_, r_mat_;
   Eigen::VectorXd d_, z_, r_, w_, v_;
 };

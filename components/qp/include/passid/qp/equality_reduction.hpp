@@ -42,6 +42,11 @@ class EqualityReduction {
   void reduceSparse(const int* cols, const double* vals, int nnz, Eigen::Ref<Eigen::VectorXd> out);
   // Reduced normal Z^T e_j of the unit vector of original variable j.
   void reduceUnit(int j, Eigen::Ref<Eigen::VectorXd> out) const;
+  // Position of original variable j among the free variables y, or -1 if it is a pivot.
+  int freeIndex(int j) const {
+    const int s = position_[j];
+    return s >= k_ ? s - k_ : -1;
+  }
   // Equality multipliers y with A^T y = -v (v original order; redundant rows get 0).
   void multipliers(const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> y);
 

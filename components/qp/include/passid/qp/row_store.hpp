@@ -21,6 +21,12 @@ class RowStore {
   void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& out);
   // c_i^T x.
   double dot(int i, const Eigen::VectorXd& x) const;
+  // Sparse row i: its columns (len entries); nullptr for a packed dense row.
+  const int* sparseColumns(int i, int& len) const {
+    if (slot_[i] >= 0) return nullptr;
+    len = len_[i];
+    return ent_col_.data() + start_[i];
+  }
   // Reduced normal Z^T c_i through the equality reduction.
   void reduce(int i, EqualityReduction& eq, Eigen::Ref<Eigen::VectorXd> out);
 

@@ -31,7 +31,10 @@ class Solver {
   bool sizesMatch(const Problem& p) const;
   // Constraint ids: 0..n_ineq-1 rows of C, n_ineq + j the bound of variable j; side -1 lower,
   // +1 upper. The one-sided form is n^T y >= b in the reduced variables y.
+  // Also records in np_idx_ / np_nnz_ the nonzero positions of a sparse reduced normal (a row
+  // or bound that touches no pivot variable), -1 otherwise.
   void normal(int id, int side, Eigen::VectorXd& out);
+  double project(double& dnorm2, bool steps = true);  // f_.project(np_) using its sparsity
   double slack(int id, int side, const Problem& p) const;
   void updatePrimal();
   int mostViolated(const Problem& p, int& side, double tol) const;
@@ -56,6 +59,8 @@ class Solver {
   Eigen::VectorXi act_id_, act_side_;
   Eigen::MatrixXd seed_normals_;  // reduced normals of the seed, one per column
   Eigen::VectorXd seed_rhs_, seed_y_, seed_lambda_, x0_;
+  Eigen::VectorXi np_idx_;  // nonzero positions of np_ when it is sparse (np_nnz_ >= 0)
+  int np_nnz_ = -1;
   int fast_active_ = -1;  // active-set size when solveOnSeed() succeeded, else -1
 };
 
