@@ -24,6 +24,7 @@ void RowStore::resize(int rows, int n) {
   dense_out_.resize(rows);
   row_.resize(n);
   pattern_valid_ = false;
+  dense_count_ = sparse_rows_ = entries_ = 0;
 }
 
 bool RowStore::patternUnchanged(const Eigen::MatrixXd& C) const {
@@ -74,12 +75,15 @@ void RowStore::load(const Eigen::MatrixXd& C) {
   for (int r = 0; r < dense_count_; ++r) dense_.row(r) = C.row(dense_rows_[r]);
 }
 
-void RowStore::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+void RowStore::multiplyDense(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
   if (dense_count_ > 0) {
     auto d = dense_out_.head(dense_count_);
     d.noalias() = dense_.topRows(dense_count_) * x;
     for (int r = 0; r < dense_count_; ++r) out[dense_rows_[r]] = d[r];
   }
+}
+
+void RowStore::multiplySparse(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
   for (int s = 0; s < sparse_rows_; ++s) out[sparse_list_[s]] = 0.0;
   for (int e = 0; e < entries_; ++e) out[ent_row_[e]] += ent_val_[e] * x[ent_col_[e]];
 }

@@ -110,7 +110,7 @@ void Solver::updatePrimal() {
   if (mi_ > 0) rows_.multiply(x_, cx_);
 }
 
-int Solver::mostViolated(const Problem& p, int& side, double tol) const {
+int Solver::mostViolated(const Problem& p, int& side, double tol, Scan scan) const {
   int best = -1;
   double best_score = 0.0;
   auto consider = [&](int id, double value, double lo, double hi, double norm) {
@@ -133,9 +133,20 @@ int Solver::mostViolated(const Problem& p, int& side, double tol) const {
       }
     }
   };
-  for (int i = 0; i < mi_; ++i) {
-    if (state_[i] != 0) continue;
-    consider(i, cx_[i], p.l[i], p.u[i], rows_.norm(i));
+  auto row = [&](int i) {
+    if (state_[i] == 0) consider(i, cx_[i], p.l[i], p.u[i], rows_.norm(i));
+  };
+  if (scan == Scan::All) {
+    for (int i = 0; i < mi_; ++i) row(i);
+  } else if (mi_ == 0) {
+    if (scan == Scan::Dense) return best;
+  } else if (scan == Scan::Sparse) {
+    const int* list = rows_.sparseRows();
+    for (int k = 0; k < rows_.sparseCount(); ++k) row(list[k]);
+  } else {
+    const int* list = rows_.denseRows();
+    for (int k = 0; k < rows_.denseCount(); ++k) row(list[k]);
+    return best;
   }
   for (int j = 0; j < nb_; ++j) {
     if (state_[mi_ + j] != 0) continue;
@@ -295,9 +306,18 @@ Status Solver::solve(const Problem& p, const Settings& s) {
   const bool timed = s.time_limit_s > 0.0;
   int iterations = 0;
   for (;;) {
-    updatePrimal();
+    // Lazy dense rows: the packed dense rows of C (torque limits, passivity: mostly inactive) are
+    // evaluated only once the sparse rows and the bounds hold. Any violated constraint is a valid
+    // GI choice; the solve ends only when every row and bound holds.
+    eq_.expand(y_, x_);
     int side = 0;
-    const int pick = mostViolated(p, side, s.feasibility_tol);
+    int pick = -1;
+    if (mi_ > 0) rows_.multiplySparse(x_, cx_);
+    pick = mostViolated(p, side, s.feasibility_tol, Scan::Sparse);
+    if (pick < 0 && mi_ > 0) {
+      rows_.multiplyDense(x_, cx_);
+      pick = mostViolated(p, side, s.feasibility_tol, Scan::Dense);
+    }
     if (pick < 0) return finish(p, s, Status::Optimal, iterations);
     normal(pick, side, np_);
     double sp = slack(pick, side, p);  // < 0

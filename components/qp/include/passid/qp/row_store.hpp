@@ -18,7 +18,18 @@ class RowStore {
 
   double norm(int i) const { return norm_[i]; }
   // out = C x.
-  void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& out);
+  void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+    multiplySparse(x, out);
+    multiplyDense(x, out);
+  }
+  // The sparse rows / the packed dense rows of out = C x only.
+  void multiplySparse(const Eigen::VectorXd& x, Eigen::VectorXd& out);
+  void multiplyDense(const Eigen::VectorXd& x, Eigen::VectorXd& out);
+  bool isDense(int i) const { return slot_[i] >= 0; }
+  int denseCount() const { return dense_count_; }
+  const int* denseRows() const { return dense_rows_.data(); }
+  int sparseCount() const { return sparse_rows_; }
+  const int* sparseRows() const { return sparse_list_.data(); }
   // c_i^T x.
   double dot(int i, const Eigen::VectorXd& x) const;
   // Sparse row i: its columns (len entries); nullptr for a packed dense row.

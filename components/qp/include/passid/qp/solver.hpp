@@ -37,7 +37,8 @@ class Solver {
   double project(double& dnorm2, bool steps = true);  // f_.project(np_) using its sparsity
   double slack(int id, int side, const Problem& p) const;
   void updatePrimal();
-  int mostViolated(const Problem& p, int& side, double tol) const;
+  enum class Scan { All, Sparse, Dense };  // which constraints: all; sparse rows + bounds; dense rows
+  int mostViolated(const Problem& p, int& side, double tol, Scan scan = Scan::All) const;
   void seedWarmStart(const Problem& p, const Settings& s);
   // Fast warm path: treat the seed as equalities (a second variable reduction in the reduced
   // space), accept if the result is primal and dual feasible. False: nothing is kept.
