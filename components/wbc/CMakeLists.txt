@@ -6,7 +6,9 @@ add_library(passid_wbc
   src/force_task.cpp
   src/energy_tank.cpp
   src/controller.cpp
-  src/controller_config.cpp)
+  src/controller_config.cpp
+  src/reference_timeline.cpp
+  src/contact_loss_detector.cpp)
 add_library(passid::wbc ALIAS passid_wbc)
 target_include_directories(passid_wbc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(yaml-cpp REQUIRED)

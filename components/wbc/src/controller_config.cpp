@@ -112,6 +112,14 @@ std::unique_ptr<Controller> buildControllerFromYaml(const dynamics::Model& model
   } catch (const YAML::Exception& e) {
     throw ConfigError(path + ": not valid YAML (" + e.what() + ")");
   }
+  return buildControllerFromYamlNode(model, root, q0, path);
+}
+
+std::unique_ptr<Controller> buildControllerFromYamlNode(const dynamics::Model& model,
+                                                        const YAML::Node& root,
+                                                        const Eigen::VectorXd& q0,
+                                                        const std::string& path) {
+  if (!root.IsMap()) throw ConfigError(path + ": the controller configuration is not a map");
   const Reader r(path);
 
   ControllerSettings s;

@@ -96,6 +96,11 @@ class Controller {
   void setTaskActive(const std::string& name, bool active);
   bool taskActive(const std::string& name) const;
   void setForceTaskActive(const std::string& name, bool active);
+  bool forceTaskActive(const std::string& name) const {
+    for (std::size_t i = 0; i < force_tasks_.size(); ++i)
+      if (force_tasks_[i]->name() == name) return force_active_[i];
+    return false;
+  }
   /// Holds the contact at the frame's placement in configuration q.
   void activateContact(const std::string& name, const Eigen::VectorXd& q);
   void releaseContact(const std::string& name, double t, double duration);

@@ -7,6 +7,10 @@
 
 #include "passid/wbc/controller.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace passid::wbc {
 
 /// A bad controller configuration: the message names the file, the field and the value.
@@ -20,5 +24,10 @@ class ConfigError : public std::runtime_error {
 std::unique_ptr<Controller> buildControllerFromYaml(const dynamics::Model& model,
                                                     const std::string& path,
                                                     const Eigen::VectorXd& q0);
+/// The same from an already parsed (e.g. merged) YAML node; `source_name` names it in errors.
+std::unique_ptr<Controller> buildControllerFromYamlNode(const dynamics::Model& model,
+                                                        const YAML::Node& root,
+                                                        const Eigen::VectorXd& q0,
+                                                        const std::string& source_name);
 
 }  // namespace passid::wbc

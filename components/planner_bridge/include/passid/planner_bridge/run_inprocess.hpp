@@ -1,0 +1,64 @@
+// Runs a force-contact scenario in one process: Bullet plant + wbc controller + supervisor,
+// recording every cycle into preallocated vectors, and summarises the run.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "passid/planner_bridge/scenario.hpp"
+#include "passid/sim_bridge/plant_config.hpp"
+
+namespace passid::planner_bridge {
+
+/// One entry per control cycle (all vectors have the same length).
+struct RunSamples {
+  /// force_measured: the raw normal force at the tool tip; force_filtered: what the force
+  /// task and the detector saw.
+  std::vector<double> t, force_desired, force_measured, force_filtered, e_tank, alpha, beta, gamma,
+      base_height, port_power, h, h_dot, step_time_us;
+  std::vector<Eigen::Vector3d> com, tool_position;  ///< CoM and tool frame origin (world)
+  std::vector<int> status;                          ///< wbc::StepStatus as int
+  void reserve(std::size_t n);
+  std::size_t size() const { return t.size(); }
+};
+
+struct RunSummary {
+  std::string mode;
+  int cycles = 0;
+  bool fell = false;
+  double fall_time = -1.0;
+  std::string fall_reason;
+  double force_rms_10n = -1.0, force_rms_30n = -1.0;  ///< [N] on the plateaus, after the settle
+  double contact_loss_time = -1.0;                    ///< [s] detector fired (-1: never)
+  double contact_loss_detect_delay = -1.0;            ///< [s] after the block's removal
+  std::string contact_loss_reason;
+  double tank_min = 0.0, tank_max = 0.0;  ///< [J]
+  int passivity_violations = 0;           ///< cycles with Hdot > -v^T N^T tau + tolerance
+  double worst_passivity_excess = 0.0;    ///< [W] max(Hdot - port power)
+  int fallbacks = 0, bad_states = 0;
+  double step_time_median_us = 0.0, step_time_p99_us = 0.0;
+  double min_base_height = 0.0;
+  double wall_time_s = 0.0;
+};
+
+struct RunResult {
+  RunSummary summary;
+  RunSamples samples;
+};
+
+/// The plant configuration of a scenario: sim.config with sim.bodies added to its world.
+sim_bridge::PlantConfig scenarioPlantConfig(const Scenario& scenario);
+
+/// Runs the scenario to its duration (or until 0.5 s after a fall). The controller reads the
+/// plant's sensors: joint positions/velocities and the left wrist F/T from sensors(), the base
+/// pose and twist from the plant's ground truth (no base estimator).
+RunResult runInProcess(const Scenario& scenario);
+
+/// Writes the samples as CSV (one header line, one row per cycle).
+void writeCsv(const std::string& path, const RunSamples& samples);
+
+/// Human-readable summary, one line per figure.
+std::string describe(const RunSummary& summary);
+
+}  // namespace passid::planner_bridge
