@@ -5,38 +5,6 @@
 #include <cmath>
 
 namespace passid::qp {
-namespace {
-
-// X = L^{-1} for a lower-triangular L by 2 x 2 blocks (X21 = -X22 L21 X11), so that most of
-// the m^3/6 work runs as matrix products; small blocks by column sweeps. Only the lower
-// triangle of X is written. tmp: scratch of at least m x m.
-void invertLower(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> X,
-                 Eigen::Ref<Eigen::MatrixXd> tmp) {
-  const Eigen::Index m = L.rows();
-  if (m <= 16) {
-    for (Eigen::Index i = 0; i < m; ++i) {
-      auto xc = X.col(i);
-      xc.segment(i, m - i).setZero();
-      xc[i] = 1.0;
-      for (Eigen::Index k = i; k < m; ++k) {
-        const double v = xc[k] / L(k, k);
-        xc[k] = v;
-        if (v != 0.0 && k + 1 < m) xc.tail(m - k - 1) -= v * L.col(k).tail(m - k - 1);
-      }
-    }
-    return;
-  }
-  const Eigen::Index h = m / 2, r = m - h;
-  invertLower(L.topLeftCorner(h, h), X.topLeftCorner(h, h), tmp);
-  invertLower(L.bottomRightCorner(r, r), X.bottomRightCorner(r, r), tmp);
-  auto t = tmp.topLeftCorner(r, h);
-  t.noalias() = L.bottomLeftCorner(r, h) * X.topLeftCorner(h, h).triangularView<Eigen::Lower>();
-  auto x21 = X.bottomLeftCorner(r, h);
-  x21.noalias() = X.bottomRightCorner(r, r).triangularView<Eigen::Lower>() * t;
-  x21 = -x21;
-}
-
-}  // namespace
 
 void ActiveSetFactor::resize(int m) {
   cap_ = m;
@@ -59,18 +27,36 @@ bool ActiveSetFactor::initialise(Eigen::MatrixXd& hr, int m, double pd_tol) {
   auto h = hr.topLeftCorner(m, m);
   const double dmax = h.diagonal().maxCoeff();
   if (!(dmax > 0.0)) return false;
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(h);
-  if (llt.info() != Eigen::Success) return false;
+  // Left-looking Cholesky, one matrix-vector product per column (at the controller's m ~ 70
+  // this beats Eigen's blocked LLT, whose small GEMMs pay their packing):
+  // L(j:, j) = (H(j:, j) - L(j:, 0:j) L(j, 0:j)^T) / L(j, j).
+  auto row = w_.head(m);
+  for (int c = 0; c < m; ++c) {
+    auto col = h.col(c).tail(m - c);
+    if (c > 0) {
+      row.head(c) = h.row(c).head(c).transpose();
+      col.noalias() -= h.block(c, 0, m - c, c) * row.head(c);
+    }
+    const double d = col[0];
+    if (!(d > 0.0)) return false;
+    const double l = std::sqrt(d);
+    col[0] = l;
+    if (c + 1 < m) col.tail(m - c - 1) /= l;
+  }
   const double dmin = h.diagonal().minCoeff();
   if (!(dmin * dmin > pd_tol * dmax)) return false;
-  // X = L^{-1} (lower triangular), then J = X^T.
-  auto x = r_mat_.topLeftCorner(m, m);  // scratch; R is empty at this point
-  invertLower(h, x, j_.topLeftCorner(m, m));
+  // J = L^{-T}, upper triangular, column by column: from L^T J = I,
+  // J(0:i, i) = -J(0:i, 0:i) L(i, 0:i)^T / L(i, i) (the strictly lower part of J is zero).
   auto j = j_.topLeftCorner(m, m);
+  j.setZero();
   for (int i = 0; i < m; ++i) {
-    double* jc = j.col(i).data();
-    for (int r = 0; r <= i; ++r) jc[r] = x(i, r);
-    for (int r = i + 1; r < m; ++r) jc[r] = 0.0;
+    const double inv = 1.0 / h(i, i);
+    j(i, i) = inv;
+    if (i == 0) continue;
+    row.head(i) = h.row(i).head(i).transpose();
+    auto jc = j.col(i).head(i);
+    jc.noalias() = j.topLeftCorner(i, i) * row.head(i);
+    jc *= -inv;
   }
   return true;
 }
