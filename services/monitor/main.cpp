@@ -1,0 +1,19 @@
+// passid-monitor: the independent passivity check of a running controller, over DDS.
+#include <CLI/CLI.hpp>
+
+#include "passid/passivity_monitor/monitor_component.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "passid-monitor: checks the storage balance and the tank bounds of the "
+      "controller from robot_state, joint_command and tank_state "
+      "(components/passivity_monitor/README.md)"};
+  passid::passivity_monitor::MonitorOptions options;
+  passid::dds::addComponentOptions(app, options.common);
+  app.add_option("--set", options.sets,
+                 "override key=value (repeatable); only monitor.* keys apply here");
+  app.add_option("--summary", options.summary_file, "write the end-of-run summary as JSON");
+  CLI11_PARSE(app, argc, argv);
+  passid::passivity_monitor::MonitorComponent monitor(options);
+  return monitor.run();
+}
