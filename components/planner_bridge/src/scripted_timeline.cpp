@@ -147,12 +147,15 @@ ScriptInfo buildScriptedTimeline(const Scenario& s, const dynamics::Model& model
   const YAML::Node phases = s.planner["timeline"];
   if (!phases || !phases.IsSequence())
     throw ScenarioError(s.file + ": planner.timeline: missing or not a list");
-  double t_prev = -1e300;
-  for (std::size_t i = 0; i < phases.size(); ++i) {
+  // Phases run in time order (stable: equal times keep the file's order); each move starts
+  // from the previous one's goal.
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t i = 0; i < phases.size(); ++i)
+    order.emplace_back(Phase(s.file, phases[i], i).number("at"), i);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [at, i] : order) {
     const Phase ph(s.file, phases[i], i);
-    const double at = ph.number("at");
-    if (at < t_prev) ph.fail("at", "phases must be in time order");
-    t_prev = at;
     const std::string what = ph.text("do");
     auto event = [&](wbc::TimelineEvent::Kind kind, const std::string& name, double duration) {
       timeline.add(wbc::TimelineEvent{at, kind, name, duration});

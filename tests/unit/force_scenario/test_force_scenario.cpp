@@ -1,6 +1,9 @@
-// The force-contact scenario of Sec. VI-A on the Bullet plant, passive and classic.
+// The force-contact scenario of Sec. VI-A on the Bullet plant: passive (acceptance), classic
+// (recorded only) and a planned release of the hand contact.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 
@@ -13,13 +16,99 @@ std::string scenarioFile() {
   return std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
 }
 
-TEST(ForceScenario, Passive) {
+void maybeWriteCsv(const RunResult& r, const std::string& tag) {
+  if (const char* prefix = std::getenv("PASSID_SCENARIO_CSV"))
+    writeCsv(std::string(prefix) + "_" + tag + ".csv", r.samples);
+}
+
+bool allFinite(const RunSamples& r) {
+  for (std::size_t k = 0; k < r.size(); ++k)
+    if (!std::isfinite(r.e_tank[k]) || !std::isfinite(r.force_measured[k]) ||
+        !std::isfinite(r.base_height[k]) || !std::isfinite(r.h_dot[k]))
+      return false;
+  return true;
+}
+
+// Acceptance: no fall through 45 s, 30 N plateau tracked within 2 N RMS, the tank within its
+// bounds, Hdot <= -v^T N^T tau at every cycle, the loss detected after the block's removal.
+TEST(ForceScenario, PassiveStandsTracksTheForceAndDetectsTheLoss) {
   const Scenario s = loadScenario(scenarioFile(), {"controller.mode=passive"});
   const RunResult r = runInProcess(s);
+  const RunSummary& sum = r.summary;
+  std::cout << describe(sum);
+  maybeWriteCsv(r, "passive");
+
+  EXPECT_EQ(sum.cycles, 45000);
+  EXPECT_FALSE(sum.fell) << sum.fall_reason << " at " << sum.fall_time;
+  EXPECT_GT(sum.min_base_height, s.monitor.fall_height);
+  EXPECT_GE(sum.force_rms_10n, 0.0);
+  EXPECT_LE(sum.force_rms_10n, 2.0);
+  EXPECT_GE(sum.force_rms_30n, 0.0);
+  EXPECT_LE(sum.force_rms_30n, 2.0);
+  const double e_min = s.controller["tank"]["e_min"].as<double>();
+  const double e_max = s.controller["tank"]["e_max"].as<double>();
+  EXPECT_GE(sum.tank_min, e_min - 1e-9);
+  EXPECT_LE(sum.tank_max, e_max + 1e-9);
+  EXPECT_EQ(sum.passivity_violations, 0) << "worst excess " << sum.worst_passivity_excess << " W";
+  EXPECT_EQ(sum.fallbacks, 0);
+  EXPECT_EQ(sum.bad_states, 0);
+  ASSERT_GE(sum.contact_loss_time, 0.0) << "the contact loss was never detected";
+  EXPECT_GT(sum.contact_loss_detect_delay, 0.0);
+  EXPECT_LT(sum.contact_loss_detect_delay, 1.0);
+}
+
+// The paper's robot falls without the tank and the passivity constraint. Here: recorded and
+// printed only (4 s after the removal), with finite values.
+TEST(ForceScenario, ClassicIsRecorded) {
+  const Scenario s = loadScenario(scenarioFile(), {"controller.mode=classic", "duration=36.5"});
+  const RunResult r = runInProcess(s);
   std::cout << describe(r.summary);
-  if (const char* csv = std::getenv("PASSID_SCENARIO_CSV"))
-    writeCsv(std::string(csv) + "_passive.csv", r.samples);
+  maybeWriteCsv(r, "classic");
+  EXPECT_GT(r.summary.cycles, 0);
+  EXPECT_TRUE(allFinite(r.samples));
+}
+
+// A planned release (no block removal): from 12 s under 10 N the force reference and the hand
+// contact's normal-force bound ramp to 0 over 0.5 s; then the force task goes off and the hand
+// task lifts the tool 2 cm off the block.
+TEST(ForceScenario, PlannedReleaseRampsTheContactForceDown) {
+  Scenario s = loadScenario(scenarioFile(), {"duration=15.0", "sim.bodies.0.remove_at=100.0"});
+  YAML::Node timeline = s.planner["timeline"];
+  for (const char* phase :
+       {"{at: 12.0, do: force_ramp, duration: 0.5, to: 0.0}",
+        "{at: 12.0, do: remove_contact, name: hand, duration: 0.5}",
+        "{at: 12.5, do: deactivate_force_task, name: hand_force}",
+        "{at: 12.5, do: activate_task, name: hand_motion}",
+        "{at: 12.5, do: hand_move, duration: 1.5, above_target: 0.02, orientation: keep}"})
+    timeline.push_back(YAML::Load(phase));
+  const RunResult r = runInProcess(s);
+  std::cout << describe(r.summary);
+  maybeWriteCsv(r, "release");
   EXPECT_FALSE(r.summary.fell);
+  EXPECT_EQ(r.summary.passivity_violations, 0);
+  EXPECT_LT(r.summary.contact_loss_time, 0.0) << "a planned release is not a loss";
+  const RunSamples& rec = r.samples;
+  // Mean raw force before; peaks of the filtered force (the raw reading has single-step spikes
+  // of a few N from Bullet's contact solver).
+  double before = 0.0, ramp = 0.0, lift = 0.0, after = 0.0;
+  int n_before = 0;
+  for (std::size_t k = 0; k < rec.size(); ++k) {
+    const double t = rec.t[k], f = std::abs(rec.force_filtered[k]);
+    if (t > 11.5 && t < 12.0) {
+      before += rec.force_measured[k];
+      ++n_before;
+    }
+    if (t > 12.0 && t < 12.5) ramp = std::max(ramp, f);
+    if (t > 12.5 && t < 14.0) lift = std::max(lift, f);
+    if (t > 14.5) after = std::max(after, std::abs(rec.force_measured[k]));
+  }
+  before /= std::max(1, n_before);
+  std::cout << "release: mean force before " << before << " N, peak during the ramp " << ramp
+            << " N, during the lift " << lift << " N, after it " << after << " N\n";
+  EXPECT_NEAR(before, 10.0, 1.0);
+  EXPECT_LT(ramp, 12.0);
+  EXPECT_LT(lift, 15.0);
+  EXPECT_LT(after, 0.5);
 }
 
 }  // namespace
