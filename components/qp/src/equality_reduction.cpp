@@ -148,13 +148,26 @@ void EqualityReduction::reduce(const Eigen::Ref<const Eigen::MatrixXd>& H,
   auto tt = tt_.topLeftCorner(m, k);
   // Z^T Hp Z = Hp_NN - Hp_NB T - T^T Hp_BN + T^T Hp_BB T = Hp_NN + T^T E + E^T T with
   // E^T = 1/2 T^T Hp_BB - Hp_NB: a symmetric rank-2k update, lower triangle only.
-  auto et = hz_.topLeftCorner(m, k);
-  et.noalias() = tt * hp.topLeftCorner(k, k);
-  et *= 0.5;
-  et -= hp.block(k, 0, m, k);
   hr.triangularView<Eigen::Lower>() = hp.bottomRightCorner(m, m);
-  hr.triangularView<Eigen::Lower>() += tt * et.transpose();
-  hr.triangularView<Eigen::Lower>() += et * tt.transpose();
+  if (4 * k <= n) {
+    // One rank-2k product [T^T E^T] [E^T T^T]^T instead of two rank-k ones.
+    auto p1 = hz_.block(0, 0, m, 2 * k), p2 = hz_.block(0, 2 * k, m, 2 * k);
+    auto et = p1.rightCols(k);
+    et.noalias() = tt * hp.topLeftCorner(k, k);
+    et *= 0.5;
+    et -= hp.block(k, 0, m, k);
+    p1.leftCols(k) = tt;
+    p2.leftCols(k) = et;
+    p2.rightCols(k) = tt;
+    hr.triangularView<Eigen::Lower>() += p1 * p2.transpose();
+  } else {
+    auto et = hz_.topLeftCorner(m, k);
+    et.noalias() = tt * hp.topLeftCorner(k, k);
+    et *= 0.5;
+    et -= hp.block(k, 0, m, k);
+    hr.triangularView<Eigen::Lower>() += tt * et.transpose();
+    hr.triangularView<Eigen::Lower>() += et * tt.transpose();
+  }
   // gp + Hp [d; 0], projected.
   w.noalias() += hp.leftCols(k) * d_.head(k);
   gr = w.tail(m);
