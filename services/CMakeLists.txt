@@ -7,6 +7,20 @@ if(TARGET passid_dynamics)
     cli/model_command.cpp)
   target_link_libraries(passid PRIVATE passid_dynamics CLI11::CLI11 nlohmann_json::nlohmann_json)
   set_target_properties(passid PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  # topics, echo, param over the DDS runtime; run also needs the scenario files (planner_core)
+  if(TARGET passid_dds)
+    target_sources(passid PRIVATE cli/msg_json.cpp cli/topics_command.cpp cli/echo_command.cpp
+      cli/param_command.cpp)
+    target_link_libraries(passid PRIVATE passid_dds)
+    target_compile_definitions(passid PRIVATE PASSID_CLI_DDS)
+    if(TARGET passid_planner_core)
+      target_sources(passid PRIVATE cli/run_command.cpp cli/recorder.cpp cli/msg_csv.cpp
+        cli/child_process.cpp cli/run_folder.cpp cli/run_summary.cpp cli/plot_runner.cpp)
+      target_link_libraries(passid PRIVATE passid_planner_core)
+      target_compile_definitions(passid PRIVATE PASSID_CLI_RUN
+        PASSID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    endif()
+  endif()
 endif()
 
 # passid_add_service(<exe> <main.cpp> LIBS ...): one component executable in build/services/.

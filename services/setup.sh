@@ -10,6 +10,7 @@ packages=(
   liboctomap-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   iproute2
+  python3 python3-matplotlib
 )
 
 sudo_cmd=()

@@ -5,9 +5,11 @@ find_package(yaml-cpp REQUIRED)
 add_library(passid_planner_core
   src/scenario.cpp
   src/scripted_timeline.cpp
-  src/force_contact_supervisor.cpp)
+  src/force_contact_supervisor.cpp
+  src/run_analysis.cpp)
 add_library(passid::planner_core ALIAS passid_planner_core)
-target_include_directories(passid_planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(passid_planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${PROJECT_SOURCE_DIR}/sim_bridge/include)  # run_analysis.hpp: RunSamples (header only)
 target_link_libraries(passid_planner_core PUBLIC passid_wbc passid_dynamics yaml-cpp)
 
 # The plant comes from the top-level sim_bridge folder, added after components/: the target is

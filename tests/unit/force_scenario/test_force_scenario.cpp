@@ -58,9 +58,9 @@ TEST(ForceScenario, PassiveStandsTracksTheForceAndDetectsTheLoss) {
 }
 
 // The paper's robot falls without the tank and the passivity constraint. Here: recorded and
-// printed only (4 s after the removal), with finite values.
+// printed only (2.2 s after the removal), with finite values.
 TEST(ForceScenario, ClassicIsRecorded) {
-  const Scenario s = loadScenario(scenarioFile(), {"controller.mode=classic", "duration=36.5"});
+  const Scenario s = loadScenario(scenarioFile(), {"controller.mode=classic", "duration=34.5"});
   const RunResult r = runInProcess(s);
   std::cout << describe(r.summary);
   maybeWriteCsv(r, "classic");

@@ -1,0 +1,29 @@
+// `passid run <scenario.yaml>`: the services as child processes, a recorder, a run folder.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace passid::cli {
+
+struct RunOptions {
+  std::string scenario;
+  std::vector<std::string> sets;  ///< key.path=value overrides, passed to every service
+  std::string out;                ///< run folder ("" : runs/<name>-<UTC time>)
+  bool compare = false;           ///< passive then classic, in out/passive and out/classic
+  std::string mode = "lockstep";  ///< lockstep | realtime (the sim's)
+  int domain = 0;
+  std::string ns = "/talos";
+  bool quiet = false;
+  double stall_timeout = 60.0;  ///< [s] wall time without a new robot_state before giving up
+};
+
+/// Adds the `run` subcommand; its callback throws ExitStatus on a non-zero status (2: a bad
+/// scenario or override, 1: a service failed or is missing, 130: interrupted).
+void addRunCommand(CLI::App& app);
+
+/// The whole command; returns the exit status.
+int runCommand(const RunOptions& options);
+
+}  // namespace passid::cli

@@ -1,0 +1,56 @@
+// What the recorder keeps of a run for its summary (beside the CSV files it writes).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace passid::cli {
+
+struct StateRow {
+  std::uint64_t seq;
+  double t, base_z;
+  int flags;
+};
+struct TankRow {
+  std::uint64_t seq;
+  double t, energy, alpha, beta, gamma, port_power, h, h_dot;
+  int mode;
+};
+struct StatusRow {
+  std::uint64_t seq;
+  double t, total_us, force_desired, force_measured, com_x, com_y, com_z;
+  int step_status;
+  bool contact_lost;
+};
+struct EventRow {
+  double t;
+  std::string source, kind, text;
+  double value;
+};
+struct ReportRow {
+  double t, balance, margin;
+  std::uint64_t violations, tank_violations, samples;
+};
+
+/// Per topic: samples received, dropped by the recorder's queue, and gaps in seq (samples that
+/// never reached the recorder).
+struct TopicStats {
+  std::string topic, file;
+  std::uint64_t received = 0, dropped = 0, seq_gaps = 0, written = 0;
+};
+
+struct RecordedRun {
+  std::vector<StateRow> states;
+  std::vector<std::uint64_t> command_seqs;
+  std::vector<TankRow> tanks;
+  std::vector<StatusRow> statuses;
+  std::vector<EventRow> events;
+  std::optional<ReportRow> last_report;
+  std::vector<TopicStats> topics;
+  double real_time_factor = 0.0;  ///< sim time / wall time between the first and last state
+  double wall_time_s = 0.0;       ///< since the first state
+};
+
+}  // namespace passid::cli

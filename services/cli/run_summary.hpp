@@ -1,0 +1,44 @@
+// The summary of one `passid run`: recorded data -> planner_bridge::summarise -> summary.json.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "passid/planner_bridge/run_inprocess.hpp"
+#include "passid/planner_bridge/scenario.hpp"
+#include "passid/planner_bridge/scripted_timeline.hpp"
+#include "run_data.hpp"
+
+namespace passid::cli {
+
+/// The script of the scenario (force plateaus, target body) from its planner section, on the
+/// robot model named by the scenario, from the robot's half-sitting.
+planner_bridge::ScriptInfo scenarioScript(const planner_bridge::Scenario& scenario);
+
+/// One entry per controller_status sample, joined by seq with robot_state and tank_state
+/// (NaN where the partner is missing). base_height is the base z minus the scenario's ground.
+planner_bridge::RunSamples toRunSamples(const planner_bridge::Scenario& scenario,
+                                        const RecordedRun& run);
+
+/// Every robot_state seq (the last one excepted: its command may still be in flight when the
+/// run stops) against the joint_command seqs: states without a command, and extra commands.
+struct CommandCheck {
+  std::uint64_t states = 0, missing = 0, duplicate = 0;
+};
+CommandCheck checkCommandsPerState(const RecordedRun& run);
+
+/// summary.json: fell, fall_time (null when standing), force_rms_10n/30n, contact-loss delay,
+/// tank_min/max, passivity_violations (the monitor's, from monitor_json or the last
+/// PassivityReport; -1 when neither came), step times, real_time_factor, mode, samples,
+/// dropped_samples, commands_per_state, duration, topics, end reason.
+nlohmann::json summaryJson(const planner_bridge::Scenario& scenario, const RecordedRun& run,
+                           const std::string& monitor_json, const std::string& end_reason);
+
+/// A few lines for the terminal.
+std::string describeSummary(const nlohmann::json& summary);
+
+/// summary.json of --compare: both summaries and the differences that matter.
+nlohmann::json compareJson(const nlohmann::json& passive, const nlohmann::json& classic);
+std::string describeComparison(const nlohmann::json& comparison);
+
+}  // namespace passid::cli

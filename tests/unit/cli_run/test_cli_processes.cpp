@@ -1,0 +1,228 @@
+// `passid param|echo|run` as child processes against real DDS peers in this test (loopback only).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "child_process.hpp"
+#include "passid/dds/parameter_server.hpp"
+#include "passid/dds/topics.hpp"
+#include "passid/dds/writer.hpp"
+#include "passid_msgs/EventsPubSubTypes.h"
+
+namespace pc = passid::cli;
+namespace pd = passid::dds;
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string output;  ///< stdout and stderr
+};
+
+/// Runs the passid CLI with `args`, at most `timeout` (then killed: the test fails).
+Result runCli(const std::vector<std::string>& args, std::chrono::seconds timeout = 30s) {
+  static int counter = 0;
+  const fs::path log = fs::temp_directory_path() / ("passid_cli_run_" + std::to_string(::getpid()) +
+                                                    "_" + std::to_string(++counter) + ".log");
+  std::vector<std::string> argv{PASSID_CLI};
+  argv.insert(argv.end(), args.begin(), args.end());
+  Result r;
+  {
+    pc::ChildProcess child("passid", argv, log.string());
+    if (!child.waitFor(timeout)) {
+      child.stop(2s);
+      ADD_FAILURE() << "passid did not finish within " << timeout.count() << " s";
+    }
+    r.code = child.exitCode();
+  }
+  std::ifstream f(log);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  r.output = ss.str();
+  fs::remove(log);
+  return r;
+}
+
+fs::path tempFile(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / (std::to_string(::getpid()) + "_" + name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+/// A component's parameter server on its own domain, applying requests between "cycles".
+class FakeComponent {
+ public:
+  explicit FakeComponent(int domain)
+      : participant_(options(domain)), params_(participant_, "controller") {
+    pd::ParameterSpec spec;
+    spec.name = "tasks.com.kp";
+    spec.size = 3;
+    spec.min_value = 0.0;
+    spec.max_value = 1e4;
+    spec.unit = "1/s^2";
+    spec.doc = "CoM task stiffness";
+    params_.declare(
+        spec,
+        [this](const std::vector<double>& v, const std::string&, std::string&) {
+          std::lock_guard<std::mutex> l(mutex_);
+          kp_ = v;
+          return std::string();
+        },
+        [this] {
+          std::lock_guard<std::mutex> l(mutex_);
+          return kp_;
+        });
+    params_.start();
+    params_.setActive(true);
+    loop_ = std::thread([this] {
+      double t = 0.0;
+      while (!stop_) {
+        params_.applyPending(t += 0.001);
+        std::this_thread::sleep_for(2ms);
+      }
+    });
+  }
+  ~FakeComponent() {
+    stop_ = true;
+    loop_.join();
+  }
+  std::vector<double> kp() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return kp_;
+  }
+
+ private:
+  static pd::ParticipantOptions options(int domain) {
+    pd::ParticipantOptions o;
+    o.name = "fake_controller";
+    o.domain = domain;
+    return o;
+  }
+  pd::Participant participant_;
+  pd::ParameterServer params_;
+  std::mutex mutex_;
+  std::vector<double> kp_{50.0, 50.0, 50.0};
+  std::atomic<bool> stop_{false};
+  std::thread loop_;
+};
+
+}  // namespace
+
+TEST(PassidRun, MissingScenarioExitsTwoNamingTheFile) {
+  const Result r = runCli({"run", "/nonexistent/no_scenario.yaml", "--quiet"});
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/no_scenario.yaml"), std::string::npos) << r.output;
+}
+
+TEST(PassidRun, MalformedScenarioOrOverrideExitsTwo) {
+  const fs::path bad = tempFile("malformed.yaml", "name: [unclosed\nduration: 3\n");
+  Result r = runCli({"run", bad.string(), "--quiet"});
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(bad.string()), std::string::npos) << r.output;
+  fs::remove(bad);
+  const std::string scenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
+  r = runCli({"run", scenario, "--set", "no_such_section.key=1", "--quiet"});
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("no_such_section"), std::string::npos) << r.output;
+  r = runCli({"run", scenario, "--set", "duration", "--quiet"});
+  EXPECT_EQ(r.code, 2) << r.output;
+}
+
+TEST(PassidParam, SetIsAcceptedOrRejectedByTheComponent) {
+  constexpr int kDomain = 122;
+  FakeComponent component(kDomain);
+  const std::string domain = std::to_string(kDomain);
+  Result r = runCli({"param", "set", "controller", "tasks.com.kp", "60", "61", "62", "--domain",
+                     domain, "--timeout", "10"});
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("accepted"), std::string::npos) << r.output;
+  EXPECT_EQ(component.kp(), (std::vector<double>{60.0, 61.0, 62.0}));
+
+  r = runCli({"param", "set", "controller", "tasks.com.kp", "1", "2", "--domain", domain,
+              "--timeout", "10"});
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("rejected"), std::string::npos) << r.output;
+  r = runCli({"param", "set", "controller", "tasks.com.kp", "nan", "1", "1", "--domain", domain,
+              "--timeout", "10"});
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("not finite"), std::string::npos) << r.output;
+  r = runCli({"param", "set", "controller", "no.such", "1", "--domain", domain, "--timeout", "10"});
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("unknown"), std::string::npos) << r.output;
+  EXPECT_EQ(component.kp(), (std::vector<double>{60.0, 61.0, 62.0}));  // old value kept
+
+  r = runCli({"param", "get", "controller", "tasks.com.kp", "--domain", domain, "--timeout", "10"});
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("[60, 61, 62]"), std::string::npos) << r.output;
+  r = runCli({"param", "list", "controller", "--domain", domain, "--timeout", "10"});
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("tasks.com.kp"), std::string::npos) << r.output;
+
+  // nobody answers for another component
+  r = runCli({"param", "set", "planner", "x", "1", "--domain", domain, "--timeout", "1"});
+  EXPECT_EQ(r.code, 4) << r.output;
+}
+
+TEST(PassidEcho, PrintsEventsAsJsonLines) {
+  pd::ParticipantOptions o;
+  o.name = "echo_test";
+  o.domain = 124;
+  pd::Participant p(o);
+  pd::Writer<passid::msg::EventPubSubType> events(p, pd::topics::kEvents, pd::topics::kEvents);
+  passid::msg::Event e;  // transient-local: the late echo reads it
+  e.t(1.5);
+  e.source("sim");
+  e.kind("body_removed");
+  e.text("block");
+  ASSERT_TRUE(events.write(e));
+  const Result r = runCli({"echo", "events", "--count", "1", "--domain", "124", "--timeout", "10"});
+  EXPECT_EQ(r.code, 0) << r.output;
+  const auto line = nlohmann::json::parse(r.output.substr(0, r.output.find('\n')));
+  EXPECT_EQ(line["kind"], "body_removed");
+  EXPECT_EQ(line["t"], 1.5);
+}
+
+TEST(PassidTopics, ListsTheTopicTable) {
+  const Result r = runCli({"topics"});
+  EXPECT_EQ(r.code, 0);
+  for (const char* name : {"robot_state", "talos/joint_command", "telemetry_recorder",
+                           "passid::msg::PassivityReport", "parameter_event"})
+    EXPECT_NE(r.output.find(name), std::string::npos) << name;
+}
+
+// A short lockstep run over the real services (completed by the lead once they exist).
+TEST(PassidRun, ShortLockstepRunWritesTheRunFolder) {
+  for (const char* exe : {"passid-sim", "passid-controller", "passid-monitor", "passid-planner"})
+    if (!fs::exists(fs::path(PASSID_SERVICES_DIR) / exe))
+      GTEST_SKIP() << exe << " is not built in " << PASSID_SERVICES_DIR;
+  const fs::path out =
+      fs::temp_directory_path() / ("passid_cli_run_smoke_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string scenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
+  const Result r = runCli({"run", scenario, "--set", "duration=2.0", "--out", out.string(),
+                           "--domain", "123", "--quiet", "--stall-timeout", "30"},
+                          180s);
+  EXPECT_EQ(r.code, 0) << r.output;
+  ASSERT_TRUE(fs::exists(out / "summary.json")) << r.output;
+  std::ifstream f(out / "summary.json");
+  const auto summary = nlohmann::json::parse(f);
+  EXPECT_EQ(summary["end_reason"], "scenario_end");
+  EXPECT_EQ(summary["fell"], false);
+  EXPECT_EQ(summary["dropped_samples"], 0);
+  EXPECT_TRUE(summary["commands_per_state"]["ok"].get<bool>());
+  for (const char* topic : {"robot_state", "joint_command", "tank_state", "controller_status",
+                            "passivity_report", "events"})
+    EXPECT_TRUE(fs::exists(out / "topics" / (std::string(topic) + ".csv"))) << topic;
+  for (const char* log : {"sim", "controller", "monitor", "planner"})
+    EXPECT_TRUE(fs::exists(out / "logs" / (std::string(log) + ".log"))) << log;
+  fs::remove_all(out);
+}

@@ -1,0 +1,244 @@
+// The run recorder on real DDS: every sample of a few hundred reaches its CSV file, none dropped.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include "passid/dds/reader.hpp"
+#include "passid/dds/topics.hpp"
+#include "passid/dds/writer.hpp"
+#include "passid/planner_bridge/scenario.hpp"
+#include "passid_msgs/EventsPubSubTypes.h"
+#include "passid_msgs/RobotPubSubTypes.h"
+#include "passid_msgs/TelemetryPubSubTypes.h"
+#include "recorder.hpp"
+#include "run_folder.hpp"
+#include "run_summary.hpp"
+#include "sample_ring.hpp"
+
+namespace pc = passid::cli;
+namespace pd = passid::dds;
+namespace pm = passid::msg;
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+namespace {
+
+constexpr int kDomain = 121;  // this test's own domain (cli_run tests use 121..130)
+
+pd::ParticipantOptions options(const std::string& name) {
+  pd::ParticipantOptions o;
+  o.name = name;
+  o.domain = kDomain;
+  return o;
+}
+
+template <class F>
+bool waitUntil(F&& f, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (!f()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(5ms);
+  }
+  return true;
+}
+
+std::vector<std::string> lines(const fs::path& file) {
+  std::ifstream f(file);
+  std::vector<std::string> out;
+  for (std::string l; std::getline(f, l);) out.push_back(l);
+  return out;
+}
+
+std::size_t columns(const std::string& line) {
+  std::size_t n = 1;
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') quoted = !quoted;
+    if (c == ',' && !quoted) ++n;
+  }
+  return n;
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("passid_cli_run_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST(SampleRing, DropsAndCountsWhenFull) {
+  pc::SampleRing<int> ring(4, 0);
+  for (int k = 0; k < 6; ++k) ring.push(k);
+  EXPECT_EQ(ring.dropped(), 2u);
+  std::vector<int> got;
+  EXPECT_EQ(ring.drain([&](int x) { got.push_back(x); }), 4u);
+  EXPECT_EQ(got, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_TRUE(ring.push(9));
+  EXPECT_EQ(ring.drain([&](int x) { got.push_back(x); }), 1u);
+  EXPECT_EQ(got.back(), 9);
+}
+
+TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
+  const fs::path dir = freshDir("recorder");
+  pc::makeRunFolder(dir.string());
+  for (const char* sub : {"topics", "logs", "plots"}) EXPECT_TRUE(fs::is_directory(dir / sub));
+
+  pd::Participant tool(options("tool"));
+  std::mutex m;
+  std::vector<std::string> seen_events;
+  pd::Reader<pm::EventPubSubType> event_reader(
+      tool, pd::topics::kEvents, pd::topics::kEvents,
+      [&](const pm::Event& e, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> l(m);
+        seen_events.push_back(e.source().to_string() + ":" + e.kind().to_string());
+      });
+
+  pc::Recorder recorder(options("recorder"), (dir / "topics").string());
+  recorder.publishReady();
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        std::lock_guard<std::mutex> l(m);
+        return std::find(seen_events.begin(), seen_events.end(), "recorder:ready") !=
+               seen_events.end();
+      },
+      10s));
+
+  pd::Writer<pm::RobotStatePubSubType> states(tool, pd::topics::kRobotState,
+                                              pd::topics::kRobotState);
+  pd::Writer<pm::JointCommandPubSubType> commands(tool, pd::topics::kJointCommand,
+                                                  pd::topics::kJointCommand);
+  pd::Writer<pm::TankStatePubSubType> tanks(tool, pd::topics::kTankState,
+                                            pd::topics::kTelemetryProfile);
+  pd::Writer<pm::ControllerStatusPubSubType> statuses(tool, pd::topics::kControllerStatus,
+                                                      pd::topics::kTelemetryProfile);
+  pd::Writer<pm::PassivityReportPubSubType> reports(tool, pd::topics::kPassivityReport,
+                                                    pd::topics::kPassivityReport);
+  pd::Writer<pm::EventPubSubType> events(tool, pd::topics::kEvents, pd::topics::kEvents);
+  ASSERT_TRUE(states.waitForReaders(1, 10s));
+  ASSERT_TRUE(commands.waitForReaders(1, 10s));
+  ASSERT_TRUE(tanks.waitForReaders(1, 10s));
+  ASSERT_TRUE(statuses.waitForReaders(1, 10s));
+  ASSERT_TRUE(reports.waitForReaders(1, 10s));
+  ASSERT_TRUE(events.waitForReaders(2, 10s));  // the recorder and our own reader
+  std::this_thread::sleep_for(300ms);          // samples right after matching can be lost
+
+  constexpr int kSamples = 400, kJoints = 32;
+  pm::RobotState s;
+  s.nj(kJoints);
+  s.n_wrenches(4);
+  pm::JointCommand c;
+  c.nj(kJoints);
+  pm::TankState tank;
+  pm::ControllerStatus status;
+  status.active_tasks({"com", "posture"});
+  status.active_contacts({"left_foot", "right_foot"});
+  for (int k = 0; k < kSamples; ++k) {
+    const double t = 0.001 * k;
+    s.seq(k);
+    s.t(t);
+    s.base_position().z(1.02);
+    s.q()[3] = 0.5 * t;
+    ASSERT_TRUE(states.write(s));
+    c.seq(k);
+    c.t(t);
+    c.tau()[0] = -t;
+    ASSERT_TRUE(commands.write(c));
+    tank.seq(k);
+    tank.t(t);
+    tank.energy(3.0 - t);
+    tank.alpha(1.0);
+    tank.beta(1.0);
+    tank.gamma(1.0);
+    tank.e_min(0.1);
+    tank.e_max(5.0);
+    ASSERT_TRUE(tanks.write(tank));
+    status.seq(k);
+    status.t(t);
+    status.total_us(100.0 + k % 10);
+    status.force_desired(0.0);
+    status.force_measured(0.1);
+    ASSERT_TRUE(statuses.write(status));
+    if (k % 40 == 0) {
+      pm::PassivityReport r;
+      r.t(t);
+      r.seq(k);
+      r.samples(k);
+      ASSERT_TRUE(reports.write(r));
+    }
+    std::this_thread::sleep_for(500us);
+  }
+  pm::Event end;
+  end.t(0.4);
+  end.source("sim");
+  end.kind("scenario_end");
+  end.text("a, \"quoted\" text");
+  ASSERT_TRUE(events.write(end));
+  ASSERT_TRUE(waitUntil([&] { return recorder.scenarioEnded(); }, 10s));
+  EXPECT_TRUE(waitUntil([&] { return recorder.progress().states == kSamples; }, 10s));
+  EXPECT_NEAR(recorder.progress().sim_time, 0.001 * (kSamples - 1), 1e-12);
+  EXPECT_NEAR(recorder.progress().tank_energy, 3.0 - 0.001 * (kSamples - 1), 1e-12);
+  std::this_thread::sleep_for(300ms);  // the last telemetry samples in flight
+  const pc::RecordedRun run = recorder.finish();
+
+  ASSERT_EQ(run.topics.size(), 6u);
+  for (const pc::TopicStats& t : run.topics) {
+    SCOPED_TRACE(t.topic);
+    EXPECT_EQ(t.dropped, 0u);
+    EXPECT_EQ(t.seq_gaps, 0u);
+    EXPECT_EQ(t.written, t.received);
+    const auto rows = lines(t.file);
+    ASSERT_FALSE(rows.empty());
+    EXPECT_EQ(rows.size(), t.written + 1);  // header + one row per sample
+    for (const auto& row : rows) EXPECT_EQ(columns(row), columns(rows[0]));
+    if (t.topic == "robot_state" || t.topic == "joint_command" || t.topic == "tank_state" ||
+        t.topic == "controller_status") {
+      EXPECT_EQ(t.received, static_cast<std::uint64_t>(kSamples));
+    }
+  }
+  const auto state_rows = lines(dir / "topics" / "robot_state.csv");
+  EXPECT_EQ(state_rows[0].rfind("seq,t,nj,base_px,base_py,base_pz", 0), 0u);
+  EXPECT_NE(state_rows[0].find(",q31,"), std::string::npos);
+  EXPECT_NE(state_rows[0].find(",wrench3_nz,"), std::string::npos);
+  EXPECT_EQ(state_rows[1].rfind("0,0,32,0,0,1.02", 0), 0u);
+  const auto event_rows = lines(dir / "topics" / "events.csv");
+  ASSERT_EQ(event_rows.size(), 3u);  // header, the recorder's own ready, the scenario end
+  EXPECT_EQ(event_rows[1].rfind("0,\"recorder\",\"ready\"", 0), 0u) << event_rows[1];
+  EXPECT_EQ(event_rows[2], "0.4,\"sim\",\"scenario_end\",\"a, \"\"quoted\"\" text\",0");
+  EXPECT_EQ(lines(dir / "topics" / "passivity_report.csv").size(), 11u);
+
+  // The summary of the recorded data (the analysis of planner_bridge on the force scenario).
+  EXPECT_EQ(run.states.size(), static_cast<std::size_t>(kSamples));
+  const pc::CommandCheck check = pc::checkCommandsPerState(run);
+  EXPECT_EQ(check.states, static_cast<std::uint64_t>(kSamples - 1));
+  EXPECT_EQ(check.missing, 0u);
+  EXPECT_EQ(check.duplicate, 0u);
+  const auto scenario = passid::planner_bridge::loadScenario(std::string(PASSID_CONFIG_DIR) +
+                                                             "/scenarios/force_contact.yaml");
+  const nlohmann::json summary = pc::summaryJson(scenario, run, "", "scenario_end");
+  pc::writeJsonFile((dir / "summary.json").string(), summary);
+  EXPECT_TRUE(fs::exists(dir / "summary.json"));
+  for (const char* key :
+       {"fell", "fall_time", "force_rms_10n", "force_rms_30n", "contact_loss_detect_delay",
+        "tank_min", "tank_max", "passivity_violations", "step_time_median_us", "step_time_p99_us",
+        "real_time_factor", "mode", "samples", "dropped_samples", "commands_per_state", "duration"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+  EXPECT_EQ(summary["dropped_samples"], 0);
+  EXPECT_EQ(summary["fell"], false);
+  EXPECT_TRUE(summary["fall_time"].is_null());
+  EXPECT_EQ(summary["mode"], "passive");
+  EXPECT_TRUE(summary["commands_per_state"]["ok"].get<bool>());
+  EXPECT_NEAR(summary["tank_min"].get<double>(), 3.0 - 0.001 * (kSamples - 1), 1e-9);
+  EXPECT_DOUBLE_EQ(summary["tank_max"].get<double>(), 3.0);
+  EXPECT_GE(summary["step_time_median_us"].get<double>(), 100.0);
+  EXPECT_LE(summary["step_time_p99_us"].get<double>(), 109.0);
+  EXPECT_EQ(summary["passivity_violations_source"], "passivity_report");
+  EXPECT_NEAR(summary["duration"].get<double>(), 0.001 * (kSamples - 1), 1e-9);
+  EXPECT_GT(summary["real_time_factor"].get<double>(), 0.0);
+  fs::remove_all(dir);
+}
