@@ -84,8 +84,16 @@ void RowStore::multiplyDense(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
 }
 
 void RowStore::multiplySparse(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
-  for (int s = 0; s < sparse_rows_; ++s) out[sparse_list_[s]] = 0.0;
-  for (int e = 0; e < entries_; ++e) out[ent_row_[e]] += ent_val_[e] * x[ent_col_[e]];
+  // A row's entries are contiguous: sum them in a register (the rows are independent chains)
+  // rather than through out[] (a store-to-load dependency per entry).
+  const int* col = ent_col_.data();
+  const double* val = ent_val_.data();
+  for (int s = 0; s < sparse_rows_; ++s) {
+    const int i = sparse_list_[s];
+    double acc = 0.0;
+    for (int e = start_[i], end = start_[i] + len_[i]; e < end; ++e) acc += val[e] * x[col[e]];
+    out[i] = acc;
+  }
 }
 
 double RowStore::dot(int i, const Eigen::VectorXd& x) const {
