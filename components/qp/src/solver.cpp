@@ -399,7 +399,11 @@ Status Solver::finish(const Problem& p, const Settings& s, Status status, int it
   result_.active_bound = state_.tail(nb_);
   // v = H x + g + C^T z + z_b; then A^T y = -v on the pivot columns.
   v_ = hx_ + s.regularisation * x_ + p.g;
-  if (mi_ > 0) v_.noalias() += p.C.transpose() * result_.z_ineq;
+  // C^T z over the active rows only (z is zero elsewhere).
+  for (int j = 0; j < q; ++j) {
+    const int id = act_id_[j];
+    if (id < mi_) v_.noalias() += result_.z_ineq[id] * p.C.row(id).transpose();
+  }
   if (nb_ > 0) v_ += result_.z_bound;
   if (p_ > 0) eq_.multipliers(v_, result_.y_eq);
   if (status == Status::Optimal) {
