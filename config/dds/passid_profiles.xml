@@ -58,12 +58,13 @@
 
     <!-- Across hosts: a client of a Fast DDS discovery server (fast-discovery-server, started by
          the launcher); the server's address and port come from the command line
-         (--discovery-server ip:port), which fills the remote server list of this profile. -->
+         (--discovery-server ip:port), which fills the remote server list of this profile.
+         UDP only: hosts share no memory (and network namespaces of one machine would otherwise
+         talk through /dev/shm past a cut link). -->
     <participant profile_name="passid_discovery_client">
       <rtps>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
-          <transport_id>passid_shm</transport_id>
           <transport_id>passid_udp_any</transport_id>
         </userTransports>
         <builtin>
@@ -95,8 +96,10 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_reader>
 
-    <!-- robot_state (1 kHz, plain type: data sharing on one host). The writer keeps a short
-         history and never blocks; the controller reads the newest, recorders keep all. -->
+    <!-- robot_state (1 kHz, plain type: data sharing on one host). The writer keeps a second of
+         history and never blocks (keep-last); the controller reads the newest, recorders and
+         the monitor keep up to a second of backlog, so a loaded machine delays them instead
+         of losing samples. -->
     <data_writer profile_name="robot_state">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -105,7 +108,7 @@
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="robot_state">
       <qos>
@@ -120,7 +123,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     </data_reader>
 
     <!-- joint_command (1 kHz, plain): the controller's liveliness is watched by the plant -->
@@ -136,7 +139,7 @@
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="joint_command">
       <qos>
@@ -155,7 +158,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     </data_reader>
 
     <!-- references: a plan in parts, all kept for late joiners -->
@@ -182,7 +185,7 @@
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="telemetry">
       <qos>
@@ -196,7 +199,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     </data_reader>
 
     <!-- passivity_report: reliable -->

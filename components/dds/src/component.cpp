@@ -11,10 +11,14 @@ namespace passid::dds {
 
 const char* to_string(LifecycleState state) {
   switch (state) {
-    case LifecycleState::Unconfigured: return "unconfigured";
-    case LifecycleState::Inactive: return "inactive";
-    case LifecycleState::Active: return "active";
-    case LifecycleState::Finalized: return "finalized";
+    case LifecycleState::Unconfigured:
+      return "unconfigured";
+    case LifecycleState::Inactive:
+      return "inactive";
+    case LifecycleState::Active:
+      return "active";
+    case LifecycleState::Finalized:
+      return "finalized";
   }
   return "?";
 }

@@ -26,14 +26,16 @@ struct ParameterServer::Endpoints {
 ParameterServer::ParameterServer(Participant& participant, std::string component)
     : participant_(participant), component_(std::move(component)) {}
 
-ParameterServer::~ParameterServer() { endpoints_.reset(); }
+ParameterServer::~ParameterServer() {
+  endpoints_.reset();
+}
 
 void ParameterServer::declare(const ParameterSpec& spec, ParameterApply apply, ParameterGet get,
                               ParameterGetText get_text) {
   if (find(spec.name) != nullptr)
     throw DdsError("parameters: '" + spec.name + "' declared twice in " + component_);
-  entries_.push_back(std::make_unique<Entry>(
-      Entry{spec, std::move(apply), std::move(get), std::move(get_text)}));
+  entries_.push_back(
+      std::make_unique<Entry>(Entry{spec, std::move(apply), std::move(get), std::move(get_text)}));
 }
 
 const ParameterServer::Entry* ParameterServer::find(const std::string& name) const {
@@ -79,7 +81,8 @@ std::string ParameterServer::validate(const std::string& name, const std::vector
   for (size_t i = 0; i < values.size(); ++i) {
     std::ostringstream v;
     v << values[i];
-    if (!std::isfinite(values[i])) return name + "[" + std::to_string(i) + "]: " + v.str() + " is not finite";
+    if (!std::isfinite(values[i]))
+      return name + "[" + std::to_string(i) + "]: " + v.str() + " is not finite";
     if (values[i] < s.min_value || values[i] > s.max_value) {
       std::ostringstream r;
       r << name << "[" << i << "]: " << values[i] << " is outside [" << s.min_value << ", "

@@ -1,11 +1,11 @@
 // Participant: profiles loaded once per process, participant from a named profile.
 #include "passid/dds/participant.hpp"
 
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
-#include <fastdds/rtps/attributes/ServerAttributes.h>
-#include <fastrtps/utils/IPLocator.h>
 #include <filesystem>
 #include <set>
 
@@ -37,7 +37,8 @@ void loadProfiles(const std::string& file) {
   if (g_loaded_profiles.count(file) != 0) return;
   if (!std::filesystem::exists(file))
     throw DdsError("dds: profiles file '" + file + "' does not exist");
-  if (DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
+  if (DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) !=
+      ReturnCode_t::RETCODE_OK)
     throw DdsError("dds: profiles file '" + file + "' could not be parsed");
   g_loaded_profiles.insert(file);
 }
@@ -80,7 +81,8 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
   if (!options_.discovery_server.empty()) profile = "passid_discovery_client";
   DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
-    throw DdsError("dds: participant profile '" + profile + "' is not in " + options_.profiles_file);
+    throw DdsError("dds: participant profile '" + profile + "' is not in " +
+                   options_.profiles_file);
   qos.name("passid_" + options_.name);
   if (!options_.discovery_server.empty()) addDiscoveryServer(qos, options_.discovery_server);
   participant_ = factory->create_participant(options_.domain, qos);
@@ -103,7 +105,8 @@ Topic* Participant::topic(const std::string& name, TypeSupport type) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (auto it = topics_.find(name); it != topics_.end()) return it->second;
   const std::string type_name = type.get_type_name();
-  if (participant_->find_type(type_name).empty() && type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
+  if (participant_->find_type(type_name).empty() &&
+      type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
     throw DdsError("dds: cannot register type " + type_name);
   const std::string full = topicName(options_.ns, name);
   Topic* topic = participant_->create_topic(full, type_name, TOPIC_QOS_DEFAULT);

@@ -35,7 +35,9 @@ void ShutdownSignal::install() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
-bool ShutdownSignal::requested() { return g_requested.load(); }
+bool ShutdownSignal::requested() {
+  return g_requested.load();
+}
 
 void ShutdownSignal::request() {
   init();

@@ -7,6 +7,7 @@
 #include "passid/dds/parameter_server.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
+#include "passid/dds/ready_announcer.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
 #include "passid/passivity_monitor/monitor_summary.hpp"
@@ -22,6 +23,7 @@ namespace topics = dds::topics;
 struct MonitorComponent::Dds {
   std::unique_ptr<dds::Participant> participant;
   std::unique_ptr<dds::ParameterServer> params;
+  std::unique_ptr<dds::ReadyAnnouncer> ready;
   std::unique_ptr<dds::Writer<msg::EventPubSubType>> events;
   std::unique_ptr<dds::Writer<msg::PassivityReportPubSubType>> reports;
   std::unique_ptr<dds::Reader<msg::RobotStatePubSubType>> states;
@@ -124,10 +126,12 @@ void MonitorComponent::declareParameters() {
 void MonitorComponent::activate() {
   dds_->params->setActive(true);
   active_.store(true);
-  publishEvent(0.0, "ready", "reading robot_state, joint_command, tank_state", 0.0);
+  // repeated until the sim starts: one transient-local sample can miss a fresh reader
+  dds_->ready = std::make_unique<dds::ReadyAnnouncer>(*dds_->participant, "monitor");
 }
 
 bool MonitorComponent::spinOnce() {
+  if (dds_->ready) dds_->ready->tick();
   dds_->params->applyPending(last_t_.load());
   return true;
 }
@@ -209,6 +213,7 @@ void MonitorComponent::shutdown() {
   dds_->commands.reset();
   dds_->tanks.reset();
   dds_->params.reset();
+  dds_->ready.reset();
   dds_->reports.reset();
   dds_->events.reset();
   dds_->participant.reset();

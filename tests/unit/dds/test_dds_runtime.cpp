@@ -73,8 +73,7 @@ TEST(DdsRuntime, PlainStateCrossesBetweenTwoParticipants) {
         seqs.push_back(s.seq());
         last_q5 = s.q()[5];
       });
-  pd::Writer<pm::RobotStatePubSubType> writer(a, pd::topics::kRobotState,
-                                                pd::topics::kRobotState);
+  pd::Writer<pm::RobotStatePubSubType> writer(a, pd::topics::kRobotState, pd::topics::kRobotState);
   ASSERT_TRUE(writer.waitForReaders(1, 10s));
   ASSERT_TRUE(reader.waitForWriters(1, 10s));
   pm::RobotState s;
@@ -84,7 +83,12 @@ TEST(DdsRuntime, PlainStateCrossesBetweenTwoParticipants) {
     ASSERT_TRUE(writer.write(s));
     std::this_thread::sleep_for(1ms);
   }
-  ASSERT_TRUE(waitUntil([&] { std::lock_guard<std::mutex> l(m); return seqs.size() == 50; }, 5s));
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        std::lock_guard<std::mutex> l(m);
+        return seqs.size() == 50;
+      },
+      5s));
   std::lock_guard<std::mutex> l(m);
   for (uint64_t k = 0; k < 50; ++k) EXPECT_EQ(seqs[k], k);
   EXPECT_DOUBLE_EQ(last_q5, 4.9);
@@ -118,7 +122,12 @@ TEST(DdsRuntime, ParametersAreValidatedAppliedAndReadableByLateJoiners) {
         events.push_back(e);
       });
   // the late joiner reads the declared value (transient-local)
-  ASSERT_TRUE(waitUntil([&] { std::lock_guard<std::mutex> l(m); return !events.empty(); }, 10s));
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        std::lock_guard<std::mutex> l(m);
+        return !events.empty();
+      },
+      10s));
   {
     std::lock_guard<std::mutex> l(m);
     EXPECT_EQ(events[0].kind(), pm::PARAM_DECLARED);
@@ -126,7 +135,7 @@ TEST(DdsRuntime, ParametersAreValidatedAppliedAndReadableByLateJoiners) {
     EXPECT_EQ(events[0].values()[0], 50.0);
   }
   pd::Writer<pm::ParameterRequestPubSubType> requests(tool, pd::topics::kParameterRequest,
-                                                       pd::topics::kParameterRequest);
+                                                      pd::topics::kParameterRequest);
   ASSERT_TRUE(requests.waitForReaders(1, 10s));
   std::this_thread::sleep_for(200ms);
   auto send = [&](unsigned id, const std::string& name, std::vector<double> v) {
@@ -148,7 +157,12 @@ TEST(DdsRuntime, ParametersAreValidatedAppliedAndReadableByLateJoiners) {
     return nullptr;
   };
   // invalid ones are answered at once; the valid one waits for applyPending (between cycles)
-  ASSERT_TRUE(waitUntil([&] { std::lock_guard<std::mutex> l(m); return verdict(5) != nullptr; }, 5s));
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        std::lock_guard<std::mutex> l(m);
+        return verdict(5) != nullptr;
+      },
+      5s));
   {
     std::lock_guard<std::mutex> l(m);
     for (unsigned id : {2u, 3u, 4u, 5u}) {
@@ -163,7 +177,12 @@ TEST(DdsRuntime, ParametersAreValidatedAppliedAndReadableByLateJoiners) {
   EXPECT_EQ(kp[0], 50.0);
   ASSERT_TRUE(waitUntil([&] { return params.applyPending(1.5) == 1; }, 5s));
   EXPECT_EQ(kp, (std::vector<double>{60.0, 61.0, 62.0}));
-  ASSERT_TRUE(waitUntil([&] { std::lock_guard<std::mutex> l(m); return verdict(1) != nullptr; }, 5s));
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        std::lock_guard<std::mutex> l(m);
+        return verdict(1) != nullptr;
+      },
+      5s));
   std::lock_guard<std::mutex> l(m);
   EXPECT_EQ(verdict(1)->kind(), pm::PARAM_ACCEPTED);
   EXPECT_EQ(verdict(1)->values()[2], 62.0);

@@ -9,7 +9,7 @@
 namespace passid::dds {
 
 struct ComponentOptions {
-  std::string config;            ///< the component's YAML (a scenario file or its own config)
+  std::string config;  ///< the component's YAML (a scenario file or its own config)
   ParticipantOptions dds;
 };
 

@@ -1,4 +1,5 @@
-// One DDS participant per component: the XML profiles, the namespace, topics, publisher, subscriber.
+// One DDS participant per component: the XML profiles, the namespace, topics, publisher,
+// subscriber.
 #pragma once
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -20,17 +21,18 @@ class DdsError : public std::runtime_error {
 };
 
 struct ParticipantOptions {
-  std::string name;                    ///< component name (participant name: passid_<name>)
-  int domain = 0;                      ///< DDS domain id
-  std::string ns = "/talos";           ///< topic namespace
-  std::string profiles_file;           ///< empty: defaultProfilesFile()
+  std::string name;           ///< component name (participant name: passid_<name>)
+  int domain = 0;             ///< DDS domain id
+  std::string ns = "/talos";  ///< topic namespace
+  std::string profiles_file;  ///< empty: defaultProfilesFile()
   std::string participant_profile = "passid_localhost";
-  std::string discovery_server;        ///< "ip:port": client of this Fast DDS discovery server
+  std::string discovery_server;  ///< "ip:port": client of this Fast DDS discovery server
 };
 
 /// $PASSID_DDS_PROFILES if set, else the source tree's config/dds/passid_profiles.xml.
 std::string defaultProfilesFile();
-/// The DDS topic name of `topic` under namespace ns ("/talos", "robot_state" -> "talos/robot_state").
+/// The DDS topic name of `topic` under namespace ns ("/talos", "robot_state" ->
+/// "talos/robot_state").
 std::string topicName(const std::string& ns, const std::string& topic);
 
 class Participant {
@@ -44,6 +46,9 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
   const ParticipantOptions& options() const { return options_; }
+  /// False with a discovery server (multi-host): endpoints then turn data sharing off, so
+  /// nothing crosses through shared memory.
+  bool sharesMemory() const { return options_.discovery_server.empty(); }
 
   /// The topic `name` (relative to the namespace) of type PST, registering the type once.
   template <class PST>

@@ -21,19 +21,28 @@ class Reader {
   using Callback = std::function<void(const Sample&, const eprosima::fastdds::dds::SampleInfo&)>;
 
   /// topic is relative to the participant's namespace; profile names a data_reader profile. The
-  /// callback runs on the DDS thread, one sample at a time, in order; keep it short.
+  /// callback runs on the DDS thread, one sample at a time, in order; keep it short. With
+  /// newest_only, of the samples waiting at a wake-up only the newest reaches the callback (a
+  /// control loop that fell behind skips stale states).
   Reader(Participant& participant, const std::string& topic, const std::string& profile,
-         Callback callback)
-      : participant_(participant), listener_(std::move(callback)) {
+         Callback callback, bool newest_only = false)
+      : participant_(participant), listener_(std::move(callback), newest_only) {
     auto* t = participant.topic<PST>(topic);
     using eprosima::fastdds::dds::StatusMask;
-    reader_ = participant.subscriber()->create_datareader_with_profile(
-        t, profile, &listener_,
-        StatusMask::data_available() << StatusMask::subscription_matched() <<
-            StatusMask::liveliness_changed());
+    eprosima::fastdds::dds::DataReaderQos qos;
+    if (participant.subscriber()->get_datareader_qos_from_profile(profile, qos) !=
+        eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+      throw DdsError("dds: no data_reader profile '" + profile + "' in " +
+                     participant.options().profiles_file);
+    if (!participant.sharesMemory()) qos.data_sharing().off();
+    reader_ = participant.subscriber()->create_datareader(t, qos, &listener_,
+                                                          StatusMask::data_available()
+                                                              << StatusMask::subscription_matched()
+                                                              << StatusMask::liveliness_changed());
     if (reader_ == nullptr)
       throw DdsError("dds: cannot create a reader on topic '" + topic + "' with profile '" +
-                     profile + "' (is the profile in " + participant.options().profiles_file + "?)");
+                     profile + "' (is the profile in " + participant.options().profiles_file +
+                     "?)");
   }
   ~Reader() {
     reader_->set_listener(nullptr);
@@ -54,19 +63,27 @@ class Reader {
     return true;
   }
   eprosima::fastdds::dds::DataReader* get() const { return reader_; }
+  /// Samples skipped because a newer one was waiting (newest_only).
+  long skipped() const { return listener_.skipped.load(); }
 
  private:
   struct Listener : eprosima::fastdds::dds::DataReaderListener {
-    explicit Listener(Callback cb) : callback(std::move(cb)) {}
+    Listener(Callback cb, bool newest) : callback(std::move(cb)), newest_only(newest) {}
     void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
       eprosima::fastdds::dds::SampleInfo info;
       while (reader->take_next_sample(&sample, &info) ==
              eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-        if (info.valid_data) callback(sample, info);
+        if (!info.valid_data) continue;
+        if (newest_only && reader->get_unread_count() > 0) {
+          ++skipped;
+          continue;
+        }
+        callback(sample, info);
       }
     }
-    void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
-                                 const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
+    void on_subscription_matched(
+        eprosima::fastdds::dds::DataReader*,
+        const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
       matched.store(s.current_count);
     }
     void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
@@ -74,6 +91,8 @@ class Reader {
       alive.store(s.alive_count);
     }
     Callback callback;
+    bool newest_only;
+    std::atomic<long> skipped{0};
     Sample sample;
     std::atomic<int> matched{0}, alive{0};
   };

@@ -21,11 +21,17 @@ class Writer {
   Writer(Participant& participant, const std::string& topic, const std::string& profile)
       : participant_(participant), topic_name_(topic) {
     auto* t = participant.topic<PST>(topic);
-    writer_ = participant.publisher()->create_datawriter_with_profile(t, profile, &listener_,
-                                                                     matchedMask());
+    eprosima::fastdds::dds::DataWriterQos qos;
+    if (participant.publisher()->get_datawriter_qos_from_profile(profile, qos) !=
+        eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+      throw DdsError("dds: no data_writer profile '" + profile + "' in " +
+                     participant.options().profiles_file);
+    if (!participant.sharesMemory()) qos.data_sharing().off();
+    writer_ = participant.publisher()->create_datawriter(t, qos, &listener_, matchedMask());
     if (writer_ == nullptr)
       throw DdsError("dds: cannot create a writer on topic '" + topic + "' with profile '" +
-                     profile + "' (is the profile in " + participant.options().profiles_file + "?)");
+                     profile + "' (is the profile in " + participant.options().profiles_file +
+                     "?)");
   }
   ~Writer() {
     writer_->set_listener(nullptr);
@@ -35,9 +41,7 @@ class Writer {
   Writer& operator=(const Writer&) = delete;
 
   /// Publishes a copy of the sample; false when DDS refused it.
-  bool write(const Sample& sample) {
-    return writer_->write(const_cast<Sample*>(&sample));
-  }
+  bool write(const Sample& sample) { return writer_->write(const_cast<Sample*>(&sample)); }
   int matched() const { return listener_.matched.load(); }
   /// Waits until at least n readers matched; false on timeout.
   bool waitForReaders(int n, std::chrono::milliseconds timeout) const {
@@ -57,8 +61,9 @@ class Writer {
   }
   struct Listener : eprosima::fastdds::dds::DataWriterListener {
     std::atomic<int> matched{0};
-    void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
-                                const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {
+    void on_publication_matched(
+        eprosima::fastdds::dds::DataWriter*,
+        const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {
       matched.store(s.current_count);
     }
   };

@@ -1,0 +1,24 @@
+// RobotState / JointCommand <-> passid's q, v, tau vectors, with the size and finiteness checks.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "passid/dynamics/spatial.hpp"
+#include "passid_msgs/Robot.h"
+
+namespace passid::wbc_messages {
+
+/// q = [base position, quaternion xyzw, joints], v = [base linear, base angular (base frame),
+/// joint rates] from a state of nj joints. Returns "" or why the state is unusable (joint count,
+/// non-finite value), never throws, never allocates (q, v sized by the caller: 7+nj, 6+nj).
+std::string stateToVectors(const msg::RobotState& state, int nj, Eigen::Ref<Eigen::VectorXd> q,
+                           Eigen::Ref<Eigen::VectorXd> v);
+/// The inverse (for the plant's side).
+void vectorsToState(const Eigen::Ref<const Eigen::VectorXd>& q,
+                    const Eigen::Ref<const Eigen::VectorXd>& v, msg::RobotState& state);
+/// Wrench i of the state as [force; torque].
+dynamics::Vector6 wrench(const msg::RobotState& state, int i);
+void setWrench(msg::Wrench& out, const dynamics::Vector6& w);
+
+}  // namespace passid::wbc_messages

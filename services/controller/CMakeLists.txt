@@ -1,0 +1,1 @@
+passid_add_service(passid-controller main.cpp LIBS passid_controller_component)

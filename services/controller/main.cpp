@@ -1,0 +1,13 @@
+// passid-controller: the passive whole-body controller as a DDS service (components/controller).
+#include <CLI/CLI.hpp>
+
+#include "passid/controller/controller_component.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"passid-controller: the passive inverse-dynamics controller over DDS"};
+  passid::controller::ControllerOptions options;
+  passid::controller::addControllerOptions(app, options);
+  CLI11_PARSE(app, argc, argv);
+  passid::controller::ControllerComponent controller(options);
+  return controller.run();
+}

@@ -1,0 +1,80 @@
+// The sim bridge component: the Bullet plant of TALOS behind DDS (state out, command in), in
+// lockstep or real-time mode, with the damping fallback on a missed command deadline.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "passid/dds/command_line.hpp"
+#include "passid/dds/component.hpp"
+#include "passid/sim_bridge/plant.hpp"
+
+namespace passid::sim_bridge {
+
+struct SimOptions {
+  dds::ComponentOptions common;
+  std::vector<std::string> overrides;  ///< --set key=value (the scenario's)
+  std::string mode = "lockstep";       ///< lockstep | realtime
+  std::vector<std::string> wait_for;   ///< components whose "ready" event starts the loop
+  double duration = -1.0;              ///< s of sim time; < 0: the scenario's
+  double deadline_ms = 25.0;           ///< real time: command age that trips the damping mode
+  double damping = 10.0;               ///< N.m.s/rad of the damping fallback torque
+  double start_timeout_s = 60.0;       ///< for the ready events
+  double lockstep_stall_s = 5.0;       ///< lockstep: a command this late raises deadline_missed
+};
+
+/// Adds the sim's options (common ones included) to a CLI11 app.
+void addSimOptions(CLI::App& app, SimOptions& options);
+
+class SimComponent : public dds::Component {
+ public:
+  explicit SimComponent(SimOptions options);
+  ~SimComponent() override;
+
+  /// Steps taken so far, and steps run in the damping mode.
+  long steps() const { return steps_.load(); }
+
+ protected:
+  void configure() override;
+  void activate() override;
+  void deactivate() override;
+  void shutdown() override;
+
+ private:
+  struct Dds;
+  void loop();
+  bool waitForReady();
+  void runLockstep();
+  void runRealtime();
+  void publishState(long seq);
+  void afterStep();
+  void event(const std::string& kind, const std::string& text, double value = 0.0);
+  void onCommand(long seq, const double* tau, int nj);
+
+  SimOptions options_;
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<Dds> dds_;
+  std::thread thread_;
+  std::atomic<bool> stop_{false};
+  std::atomic<long> steps_{0};
+  double duration_ = 0.0;
+
+  // the newest command (DDS thread -> loop thread)
+  std::mutex command_mutex_;
+  std::condition_variable command_cv_;
+  long command_seq_ = -1;
+  std::chrono::steady_clock::time_point command_time_{};
+  Eigen::VectorXd command_tau_, tau_;
+  std::set<std::string> ready_;
+
+  bool damping_ = false, fell_reported_ = false;
+  std::vector<std::pair<std::string, bool>> bodies_present_;
+};
+
+}  // namespace passid::sim_bridge

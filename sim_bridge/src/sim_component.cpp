@@ -1,0 +1,312 @@
+// SimComponent: plant stepping loops and their DDS endpoints.
+#include "passid/sim_bridge/sim_component.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "passid/dds/participant.hpp"
+#include "passid/dds/reader.hpp"
+#include "passid/dds/shutdown_signal.hpp"
+#include "passid/dds/topics.hpp"
+#include "passid/dds/writer.hpp"
+#include "passid/planner_bridge/run_inprocess.hpp"
+#include "passid/planner_bridge/scenario.hpp"
+#include "passid/wbc_messages/state_messages.hpp"
+#include "passid_msgs/EventsPubSubTypes.h"
+#include "passid_msgs/RobotPubSubTypes.h"
+
+namespace passid::sim_bridge {
+
+namespace topics = dds::topics;
+using Clock = std::chrono::steady_clock;
+
+struct SimComponent::Dds {
+  std::unique_ptr<dds::Participant> participant;
+  std::unique_ptr<dds::Writer<msg::RobotDescriptionPubSubType>> description;
+  std::unique_ptr<dds::Writer<msg::RobotStatePubSubType>> state;
+  std::unique_ptr<dds::Writer<msg::EventPubSubType>> events;
+  std::unique_ptr<dds::Reader<msg::JointCommandPubSubType>> commands;
+  std::unique_ptr<dds::Reader<msg::EventPubSubType>> event_reader;
+  msg::RobotState state_msg;
+  std::vector<int> ft_index;
+};
+
+void addSimOptions(CLI::App& app, SimOptions& o) {
+  dds::addComponentOptions(app, o.common);
+  app.add_option("--set", o.overrides, "scenario override key=value (repeatable)");
+  app.add_option("--mode", o.mode, "lockstep | realtime")
+      ->check(CLI::IsMember({"lockstep", "realtime"}))
+      ->capture_default_str();
+  app.add_option("--wait-for", o.wait_for, "components whose ready event starts the loop")
+      ->delimiter(',');
+  app.add_option("--duration", o.duration, "s of sim time (default: the scenario's)");
+  app.add_option("--deadline-ms", o.deadline_ms, "real time: command deadline [ms]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--damping", o.damping, "N.m.s/rad of the damping fallback")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--start-timeout", o.start_timeout_s, "s to wait for the ready events")
+      ->capture_default_str();
+}
+
+SimComponent::SimComponent(SimOptions options) : Component("sim"), options_(std::move(options)) {}
+
+SimComponent::~SimComponent() {
+  stop_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+void SimComponent::configure() {
+  const auto scenario = planner_bridge::loadScenario(options_.common.config, options_.overrides);
+  duration_ = options_.duration >= 0.0 ? options_.duration : scenario.duration;
+  plant_ = std::make_unique<Plant>(planner_bridge::scenarioPlantConfig(scenario));
+  const int nj = plant_->model().nj;
+  command_tau_ = Eigen::VectorXd::Zero(nj);
+  tau_ = Eigen::VectorXd::Zero(nj);
+  for (const auto& box : plant_->config().boxes)
+    bodies_present_.emplace_back(box.name, plant_->hasBody(box.name));
+
+  dds_ = std::make_unique<Dds>();
+  auto o = options_.common.dds;
+  o.name = "sim";
+  dds_->participant = std::make_unique<dds::Participant>(o);
+  auto& p = *dds_->participant;
+  dds_->events =
+      std::make_unique<dds::Writer<msg::EventPubSubType>>(p, topics::kEvents, topics::kEvents);
+  dds_->description = std::make_unique<dds::Writer<msg::RobotDescriptionPubSubType>>(
+      p, topics::kRobotDescription, topics::kRobotDescription);
+  dds_->state = std::make_unique<dds::Writer<msg::RobotStatePubSubType>>(p, topics::kRobotState,
+                                                                         topics::kRobotState);
+  dds_->commands = std::make_unique<dds::Reader<msg::JointCommandPubSubType>>(
+      p, topics::kJointCommand, topics::kJointCommand,
+      [this](const msg::JointCommand& c, const eprosima::fastdds::dds::SampleInfo&) {
+        onCommand(static_cast<long>(c.seq()), c.tau().data(), c.nj());
+      });
+  dds_->event_reader = std::make_unique<dds::Reader<msg::EventPubSubType>>(
+      p, topics::kEvents, topics::kEvents,
+      [this](const msg::Event& e, const eprosima::fastdds::dds::SampleInfo&) {
+        if (e.kind().to_string() != "ready") return;
+        std::lock_guard<std::mutex> lock(command_mutex_);
+        ready_.insert(e.source().to_string());
+        command_cv_.notify_all();
+      });
+
+  // the description: URDF text, joint order, F/T sensors
+  msg::RobotDescription d;
+  d.robot_name(plant_->model().name.substr(0, 63));
+  {
+    std::ifstream urdf(plant_->config().urdf);
+    std::stringstream text;
+    text << urdf.rdbuf();
+    d.urdf(text.str());
+  }
+  for (const auto& n : plant_->model().joint_names) d.joint_names().push_back(n);
+  for (const auto& ft : plant_->config().force_torque) {
+    d.wrench_names().push_back(ft.name);
+    d.wrench_frames().push_back(ft.frame);
+    dds_->ft_index.push_back(plant_->forceTorqueIndex(ft.name));
+  }
+  d.time_step(plant_->timeStep());
+  d.lockstep(options_.mode == "lockstep");
+  for (int i = 0; i < plant_->q().size(); ++i) d.initial_q().push_back(plant_->q()[i]);
+  dds_->description->write(d);
+}
+
+void SimComponent::activate() {
+  stop_ = false;
+  thread_ = std::thread([this] { loop(); });
+}
+
+void SimComponent::deactivate() {
+  stop_ = true;
+  command_cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void SimComponent::shutdown() {
+  dds_.reset();
+}
+
+void SimComponent::event(const std::string& kind, const std::string& text, double value) {
+  msg::Event e;
+  e.t(plant_->time());
+  e.source("sim");
+  e.kind(kind);
+  e.text(text.substr(0, 255));
+  e.value(value);
+  dds_->events->write(e);
+  std::cerr << "passid-sim: t=" << plant_->time() << " " << kind << (text.empty() ? "" : ": ")
+            << text << "\n";
+}
+
+void SimComponent::onCommand(long seq, const double* tau, int nj) {
+  std::lock_guard<std::mutex> lock(command_mutex_);
+  if (nj != command_tau_.size()) return;  // a command for another robot: ignored
+  for (int i = 0; i < nj; ++i) command_tau_[i] = std::isfinite(tau[i]) ? tau[i] : 0.0;
+  command_seq_ = seq;
+  command_time_ = Clock::now();
+  command_cv_.notify_all();
+}
+
+void SimComponent::publishState(long seq) {
+  auto& s = dds_->state_msg;
+  s.seq(static_cast<uint64_t>(seq));
+  s.t(plant_->time());
+  const auto& r = plant_->sensors();
+  wbc_messages::vectorsToState(plant_->q(), plant_->v(), s);
+  const int nj = plant_->model().nj;
+  for (int i = 0; i < nj; ++i) {
+    s.q()[i] = r.joint_position[i];  // sensors (noise when configured); base: ground truth
+    s.v()[i] = r.joint_velocity[i];
+    s.tau()[i] = r.joint_torque[i];
+  }
+  s.n_wrenches(static_cast<uint16_t>(dds_->ft_index.size()));
+  for (size_t k = 0; k < dds_->ft_index.size(); ++k)
+    wbc_messages::setWrench(s.wrench()[k], r.force_torque[static_cast<size_t>(dds_->ft_index[k])]);
+  s.imu_orientation().x(r.imu_orientation.x()), s.imu_orientation().y(r.imu_orientation.y());
+  s.imu_orientation().z(r.imu_orientation.z()), s.imu_orientation().w(r.imu_orientation.w());
+  s.imu_angular_velocity().x(r.imu_angular_velocity.x());
+  s.imu_angular_velocity().y(r.imu_angular_velocity.y());
+  s.imu_angular_velocity().z(r.imu_angular_velocity.z());
+  s.imu_linear_acceleration().x(r.imu_linear_acceleration.x());
+  s.imu_linear_acceleration().y(r.imu_linear_acceleration.y());
+  s.imu_linear_acceleration().z(r.imu_linear_acceleration.z());
+  s.flags(static_cast<uint8_t>((plant_->fallen() ? msg::STATE_FALLEN : 0) |
+                               (damping_ ? msg::STATE_DAMPING : 0)));
+  dds_->state->write(s);
+}
+
+void SimComponent::afterStep() {
+  steps_.fetch_add(1);
+  if (plant_->fallen() && !fell_reported_) {
+    fell_reported_ = true;
+    event("fell", plant_->fallEvent()->reason, plant_->time());
+  }
+  for (auto& [name, present] : bodies_present_) {
+    const bool now = plant_->hasBody(name);
+    if (now != present) event(now ? "body_added" : "body_removed", name, plant_->time());
+    present = now;
+  }
+}
+
+bool SimComponent::waitForReady() {
+  const auto end = Clock::now() + std::chrono::duration<double>(options_.start_timeout_s);
+  std::unique_lock<std::mutex> lock(command_mutex_);
+  while (!stop_) {
+    bool all = true;
+    for (const auto& c : options_.wait_for) all = all && ready_.count(c) != 0;
+    if (all) return true;
+    if (Clock::now() > end) {
+      std::string missing;
+      for (const auto& c : options_.wait_for)
+        if (ready_.count(c) == 0) missing += " " + c;
+      lock.unlock();
+      event("start_timeout", "no ready event from:" + missing);
+      return false;
+    }
+    command_cv_.wait_for(lock, std::chrono::milliseconds(50));
+  }
+  return false;
+}
+
+void SimComponent::loop() {
+  if (!waitForReady()) {
+    dds::ShutdownSignal::request();
+    return;
+  }
+  event("started", options_.mode);
+  if (options_.mode == "lockstep")
+    runLockstep();
+  else
+    runRealtime();
+  if (!stop_) {
+    event("scenario_end", "", plant_->time());
+    dds::ShutdownSignal::request();
+  }
+}
+
+void SimComponent::runLockstep() {
+  long seq = 0;
+  publishState(seq);
+  bool stalled = false;
+  while (!stop_) {
+    {
+      std::unique_lock<std::mutex> lock(command_mutex_);
+      const auto since = Clock::now();
+      while (!stop_ && command_seq_ != seq) {
+        if (command_cv_.wait_for(lock, std::chrono::milliseconds(200)) == std::cv_status::timeout &&
+            command_seq_ != seq) {
+          lock.unlock();
+          publishState(seq);  // a sample lost right after matching must not stall the loop
+          const double waited = std::chrono::duration<double>(Clock::now() - since).count();
+          if (!stalled && waited > options_.lockstep_stall_s) {
+            stalled = true;
+            event("deadline_missed", "lockstep: no command for state " + std::to_string(seq));
+          }
+          lock.lock();
+        }
+      }
+      if (stop_) return;
+      tau_ = command_tau_;
+    }
+    if (stalled) {
+      stalled = false;
+      event("deadline_recovered", "lockstep");
+    }
+    plant_->step(tau_);
+    afterStep();
+    ++seq;
+    if (plant_->time() >= duration_ - 1e-9) {
+      publishState(seq);
+      return;
+    }
+    publishState(seq);
+  }
+}
+
+void SimComponent::runRealtime() {
+  const double dt = plant_->timeStep();
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt));
+  const auto deadline = std::chrono::duration<double, std::milli>(options_.deadline_ms);
+  long seq = 0;
+  {
+    std::lock_guard<std::mutex> lock(command_mutex_);
+    command_time_ = Clock::now();  // the deadline starts with the loop
+  }
+  publishState(seq);
+  auto next = Clock::now() + period;
+  const int nj = plant_->model().nj;
+  while (!stop_) {
+    std::this_thread::sleep_until(next);
+    next += period;
+    if (Clock::now() > next + 5 * period) next = Clock::now() + period;  // overrun: no burst
+    bool fresh;
+    {
+      std::lock_guard<std::mutex> lock(command_mutex_);
+      fresh = Clock::now() - command_time_ <= deadline;
+      if (fresh) tau_ = command_tau_;
+    }
+    if (!fresh) {
+      // safe mode: joint damping only, tau = -D qdot
+      for (int i = 0; i < nj; ++i) tau_[i] = -options_.damping * plant_->v()[6 + i];
+      if (!damping_) {
+        damping_ = true;
+        event("damping_on", "no command for " + std::to_string(options_.deadline_ms) + " ms");
+      }
+    } else if (damping_) {
+      damping_ = false;
+      event("damping_off", "commands are back");
+    }
+    plant_->step(tau_);
+    afterStep();
+    ++seq;
+    publishState(seq);
+    if (plant_->time() >= duration_ - 1e-9) return;
+  }
+}
+
+}  // namespace passid::sim_bridge

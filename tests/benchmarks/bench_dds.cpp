@@ -1,0 +1,145 @@
+// DDS round trip between two processes: RobotState out, the JointCommand answering it back, at
+// 1 kHz over the default localhost profile (shared memory / data sharing for the plain types).
+#include <benchmark/benchmark.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstring>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "passid/dds/participant.hpp"
+#include "passid/dds/reader.hpp"
+#include "passid/dds/shutdown_signal.hpp"
+#include "passid/dds/topics.hpp"
+#include "passid/dds/writer.hpp"
+#include "passid_msgs/RobotPubSubTypes.h"
+
+extern char** environ;
+
+namespace pd = passid::dds;
+namespace pm = passid::msg;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr int kDomain = 140;
+
+pd::ParticipantOptions options(const char* name) {
+  pd::ParticipantOptions o;
+  o.name = name;
+  o.domain = kDomain;
+  return o;
+}
+
+// The other process: answers every state with a command of the same seq, from the listener.
+int runEcho() {
+  pd::ShutdownSignal::install();
+  pd::Participant p(options("bench_echo"));
+  pd::Writer<pm::JointCommandPubSubType> command(p, pd::topics::kJointCommand,
+                                                 pd::topics::kJointCommand);
+  pm::JointCommand c;
+  c.nj(32);
+  pd::Reader<pm::RobotStatePubSubType> state(
+      p, pd::topics::kRobotState, pd::topics::kRobotState,
+      [&](const pm::RobotState& s, const eprosima::fastdds::dds::SampleInfo&) {
+        c.seq(s.seq());
+        c.t(s.t());
+        for (int i = 0; i < 32; ++i)
+          c.tau()[static_cast<size_t>(i)] = -s.q()[static_cast<size_t>(i)];
+        command.write(c);
+      },
+      true);
+  while (!pd::ShutdownSignal::waitFor(std::chrono::milliseconds(100))) {
+  }
+  return 0;
+}
+
+std::string g_self;
+
+void BM_DdsRoundTrip(benchmark::State& st) {
+  pid_t child = -1;
+  const char* argv[] = {g_self.c_str(), "--echo", nullptr};
+  if (posix_spawn(&child, g_self.c_str(), nullptr, nullptr, const_cast<char**>(argv), environ) !=
+      0) {
+    st.SkipWithError("cannot spawn the echo process");
+    return;
+  }
+  {
+    pd::Participant p(options("bench_loop"));
+    std::mutex m;
+    std::condition_variable cv;
+    uint64_t answered = ~0ULL;
+    pd::Reader<pm::JointCommandPubSubType> command(
+        p, pd::topics::kJointCommand, pd::topics::kJointCommand,
+        [&](const pm::JointCommand& c, const eprosima::fastdds::dds::SampleInfo&) {
+          std::lock_guard<std::mutex> l(m);
+          answered = c.seq();
+          cv.notify_one();
+        });
+    pd::Writer<pm::RobotStatePubSubType> state(p, pd::topics::kRobotState, pd::topics::kRobotState);
+    if (!state.waitForReaders(1, std::chrono::seconds(20)) ||
+        !command.waitForWriters(1, std::chrono::seconds(20))) {
+      st.SkipWithError("the echo process did not match");
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));  // reader side matched too
+      pm::RobotState s;
+      s.nj(32);
+      std::vector<double> rtt;
+      rtt.reserve(200000);
+      uint64_t seq = 0;
+      long lost = 0;
+      auto next = Clock::now();
+      for (auto _ : st) {
+        next += std::chrono::milliseconds(1);  // 1 kHz, as the control loop
+        std::this_thread::sleep_until(next);
+        ++seq;
+        s.seq(seq);
+        s.q()[0] = static_cast<double>(seq);
+        const auto t0 = Clock::now();
+        state.write(s);
+        std::unique_lock<std::mutex> l(m);
+        if (!cv.wait_for(l, std::chrono::milliseconds(50), [&] { return answered == seq; })) {
+          ++lost;
+          continue;
+        }
+        rtt.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+        st.SetIterationTime(rtt.back() * 1e-6);
+      }
+      std::sort(rtt.begin(), rtt.end());
+      if (!rtt.empty()) {
+        st.counters["median_us"] = rtt[rtt.size() / 2];
+        st.counters["p99_us"] = rtt[std::min(rtt.size() - 1, rtt.size() * 99 / 100)];
+        st.counters["max_us"] = rtt.back();
+      }
+      st.counters["lost"] = static_cast<double>(lost);
+    }
+  }
+  kill(child, SIGTERM);
+  int status = 0;
+  waitpid(child, &status, 0);
+}
+// 5,000 round trips per repetition at 1 kHz: 5 s each.
+BENCHMARK(BM_DdsRoundTrip)->Iterations(5000)->UseManualTime()->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--echo") == 0) return runEcho();
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  g_self = std::string(buf, n > 0 ? static_cast<size_t>(n) : 0);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

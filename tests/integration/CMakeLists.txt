@@ -1,0 +1,20 @@
+# Multi-process tests over real DDS: the service executables run as child processes.
+# passid_add_integration_test(<name> SOURCES ... LIBS ... SERVICES <exe targets>)
+function(passid_add_integration_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;SERVICES" ${ARGN})
+  foreach(t ${T_LIBS} ${T_SERVICES})
+    if(t MATCHES "^passid" AND NOT TARGET ${t})
+      return()  # a part of it is not in this build (PASSID_COMPONENTS)
+    endif()
+  endforeach()
+  add_executable(${name} ${T_SOURCES} ${PROJECT_SOURCE_DIR}/services/cli/child_process.cpp)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/services/cli)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE PASSID_CONFIG_DIR="${PASSID_CONFIG_DIR}"
+    PASSID_SERVICES_DIR="${PROJECT_BINARY_DIR}/services")
+  add_dependencies(${name} ${T_SERVICES})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+passid_add_integration_test(test_lockstep_loop SOURCES test_lockstep_loop.cpp
+  LIBS passid_dds SERVICES passid-sim passid-controller passid-planner)
