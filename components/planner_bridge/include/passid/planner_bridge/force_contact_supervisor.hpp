@@ -20,8 +20,9 @@ namespace passid::planner_bridge {
 dynamics::Vector6 wrenchAtFrame(const dynamics::SE3& oMsensor, const dynamics::SE3& oMcontact,
                                 const dynamics::Vector6& sensor_wrench);
 
-/// Drives a controller through a scenario. Call update() each cycle before Controller::step;
-/// it allocates nothing after construction.
+/// Drives a controller through a scenario. Call update() each cycle before Controller::step.
+/// Built to allocate nothing after construction (fixed-capacity timeline, short names); the
+/// applier's part is counted in tests/unit/force_scenario/test_timeline_allocation.cpp.
 class ForceContactSupervisor {
  public:
   /// Builds the timeline from the scenario (planner section) and binds it to `controller`.
