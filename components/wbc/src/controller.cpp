@@ -15,6 +15,33 @@ namespace passid::wbc {
 using namespace passid::dynamics;
 using Clock = std::chrono::steady_clock;
 
+namespace {
+
+// In-place lower Cholesky factor of the lower triangle of A, left-looking (one matrix-vector
+// product per column; at n = 38 faster than Eigen's blocked LLT). work: size >= n.
+void choleskyLower(Eigen::MatrixXd& A, Eigen::VectorXd& work) {
+  const Eigen::Index n = A.rows();
+  for (Eigen::Index c = 0; c < n; ++c) {
+    auto col = A.col(c).tail(n - c);
+    if (c > 0) {
+      work.head(c) = A.row(c).head(c).transpose();
+      col.noalias() -= A.block(c, 0, n - c, c) * work.head(c);
+    }
+    const double l = std::sqrt(col[0]);
+    col[0] = l;
+    if (c + 1 < n) col.tail(n - c - 1) /= l;
+  }
+}
+
+// X <- (L L^T)^-1 X for a lower factor L.
+template <typename Derived>
+void choleskySolveInPlace(const Eigen::MatrixXd& L, const Eigen::MatrixBase<Derived>& X) {
+  L.triangularView<Eigen::Lower>().solveInPlace(X);
+  L.triangularView<Eigen::Lower>().transpose().solveInPlace(X);
+}
+
+}  // namespace
+
 const char* to_string(StepStatus status) {
   switch (status) {
     case StepStatus::Ok:
@@ -42,8 +69,8 @@ struct Controller::Stack {
   int L_contacts = 0;                    // rows [0, L_contacts) are the contacts' motion tasks
   std::vector<int> layout, layout_prev;  // which tasks fill the stack, in order
   int L_prev = 0;
-  Eigen::MatrixXd K;  // J^T W J (nv x nv)
-  Eigen::LLT<Eigen::MatrixXd> llt, llt_prev;
+  Eigen::MatrixXd K;           // J^T W J (nv x nv), lower triangle
+  Eigen::MatrixXd llt, llt_prev;  // its lower Cholesky factor, this and the previous cycle
   Eigen::MatrixXd J_prev, Jw_prev, M_prev;
   Eigen::MatrixXd X, JtWX, U;  // right-hand sides, J^T W X, J^+ X (5 columns)
   Eigen::MatrixXd G;           // sum_k J_k^T T_k, nv x nf
@@ -185,8 +212,7 @@ void Controller::allocate() {
   s.layout.reserve(tasks_.size() + contacts_.size());
   s.layout_prev.reserve(tasks_.size() + contacts_.size());
   s.K = s.M_prev = Eigen::MatrixXd::Zero(nv, nv);
-  s.llt = Eigen::LLT<Eigen::MatrixXd>(nv);
-  s.llt_prev = Eigen::LLT<Eigen::MatrixXd>(nv);
+  s.llt = s.llt_prev = Eigen::MatrixXd::Zero(nv, nv);
   s.X = Eigen::MatrixXd::Zero(s.Lmax, 5);
   s.JtWX = s.U = Eigen::MatrixXd::Zero(nv, 5);
   s.G = Eigen::MatrixXd::Zero(nv, nf_);
@@ -260,7 +286,7 @@ void Controller::weightedNormal(int L, Eigen::Ref<Eigen::MatrixXd> K) {
   Stack& s = *stack_;
   const int Ld = s.L_dense;
   s.Jw.topRows(Ld) = s.w.head(Ld).asDiagonal() * s.J.topRows(Ld);
-  K.noalias() = s.J.topRows(Ld).transpose() * s.Jw.topRows(Ld);
+  K.triangularView<Eigen::Lower>() = s.J.topRows(Ld).transpose() * s.Jw.topRows(Ld);
   for (int r = Ld; r < L; ++r) K(s.sel[r], s.sel[r]) += s.w[r];
 }
 
@@ -289,7 +315,8 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v) {
   const Eigen::MatrixXd& M = data_.M;
   // Weighted pseudo-inverse J^+ = (J^T W J)^-1 J^T W (eq. 16 with the QP's weights).
   weightedNormal(L, s.K);
-  s.llt.compute(s.K);
+  s.llt.triangularView<Eigen::Lower>() = s.K;
+  choleskyLower(s.llt, s.tmp);
   // Columns: e, Kp e, Kd edot, xdot*, xddot* - Jdot v.
   s.X.col(0).head(L) = s.e.head(L);
   s.X.col(1).head(L) = s.kp.head(L).cwiseProduct(s.e.head(L));
@@ -297,7 +324,7 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v) {
   s.X.col(3).head(L) = s.xd.head(L);
   s.X.col(4).head(L) = s.xdd.head(L) - s.drift.head(L);
   weightedTransposeProduct(L, s.Jw, s.X, s.U);
-  s.llt.solveInPlace(s.U);
+  choleskySolveInPlace(s.llt, s.U);
   s.Mv.noalias() = M * v;
   // Bilinear forms x^T Lambda y = (J^+ x)^T M (J^+ y) (eq. 17), with J^+ xdot = v (eq. 16).
   const auto ue = s.U.col(0), ukpe = s.U.col(1), ukde = s.U.col(2), uxd = s.U.col(3),
@@ -312,7 +339,7 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v) {
   double lambda_dot = 0.0;
   if (L == s.L_prev && s.layout == s.layout_prev) {
     weightedTransposeProduct(L, s.Jw_prev, s.X.leftCols<2>(), s.JtWX.leftCols<2>());
-    s.llt_prev.solveInPlace(s.JtWX.leftCols<2>());
+    choleskySolveInPlace(s.llt_prev, s.JtWX.leftCols<2>());
     s.tmp.noalias() = s.M_prev * s.JtWX.col(1);
     const double s_prev = 0.5 * s.JtWX.col(0).dot(s.tmp);
     lambda_dot = (s_now - s_prev) / settings_.dt;
@@ -348,7 +375,7 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v) {
 
   // Keep this cycle's matrices for the next Lambda_dot.
   s.Jw_prev.topRows(s.L_dense) = s.Jw.topRows(s.L_dense);
-  s.llt_prev = s.llt;
+  s.llt_prev.swap(s.llt);  // O(1); s.llt is refactored next cycle
   s.M_prev = M;
   s.L_prev = L;
   s.layout_prev = s.layout;
@@ -376,6 +403,9 @@ void Controller::buildQp(int L, const Eigen::VectorXd& v) {
   for (int r = s.L_dense; r < L; ++r) P.g[s.sel[r]] += s.wo[r];
   P.g.head(nv) *= -scale;
   P.H.diagonal().head(nv).array() += settings_.acceleration_regularisation;
+  // K holds its lower triangle only; mirror it so that the recorded problem is symmetric.
+  P.H.topLeftCorner(nv, nv).triangularView<Eigen::StrictlyUpper>() =
+      P.H.topLeftCorner(nv, nv).transpose();
   P.H.diagonal().tail(nf_).array() += settings_.force_regularisation;
   for (std::size_t i = 0; i < force_tasks_.size(); ++i) {
     if (!force_active_[i]) continue;
@@ -524,7 +554,7 @@ double Controller::checkLambdaKpPositivity() {
   const int L = s.L_prev;
   // Lambda = J^+T M J^+ with J^+ = K^-1 (W J)^T.
   Eigen::MatrixXd Jp = (s.w.head(L).asDiagonal() * s.J.topRows(L)).transpose();
-  s.llt_prev.solveInPlace(Jp);
+  choleskySolveInPlace(s.llt_prev, Jp);
   const Eigen::MatrixXd Lambda = Jp.transpose() * s.M_prev * Jp;
   const Eigen::MatrixXd LK = Lambda * s.kp.head(L).asDiagonal();
   const Eigen::MatrixXd sym = 0.5 * (LK + LK.transpose());
