@@ -1,9 +1,14 @@
-#passid_dds : the DDS runtime every component shares(participant, QoS profiles, typed readers
-#and writers, lifecycle and signals, runtime parameters).
-add_library(passid_dds src / participant.cpp src / shutdown_signal.cpp src / component.cpp src /
-            parameter_server.cpp src / command_line.cpp src / ready_announcer.cpp)
-    add_library(passid::dds ALIAS passid_dds)
-        target_include_directories(passid_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} / include)
-            target_link_libraries(passid_dds PUBLIC passid_msgs fastrtps CLI11::CLI11)
-                target_compile_definitions(passid_dds PRIVATE PASSID_DEFAULT_PROFILES =
-                                               "${PASSID_CONFIG_DIR}/dds/passid_profiles.xml")
+# passid_dds: the DDS runtime every component shares (participant, QoS profiles, typed readers
+# and writers, lifecycle and signals, runtime parameters).
+add_library(passid_dds
+  src/participant.cpp
+  src/shutdown_signal.cpp
+  src/component.cpp
+  src/parameter_server.cpp
+  src/command_line.cpp
+  src/ready_announcer.cpp)
+add_library(passid::dds ALIAS passid_dds)
+target_include_directories(passid_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(passid_dds PUBLIC passid_msgs fastrtps CLI11::CLI11)
+target_compile_definitions(passid_dds PRIVATE
+  PASSID_DEFAULT_PROFILES="${PASSID_CONFIG_DIR}/dds/passid_profiles.xml")

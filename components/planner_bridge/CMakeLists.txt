@@ -18,6 +18,7 @@ add_library(passid_planner_inprocess src/run_inprocess.cpp)
 add_library(passid::planner_inprocess ALIAS passid_planner_inprocess)
 target_link_libraries(passid_planner_inprocess PUBLIC passid_planner_core passid_sim_bridge_core)
 
+
 # The planner component (DDS adapter) joins when the DDS runtime is built.
 if(NOT PASSID_COMPONENTS OR ("dds" IN_LIST PASSID_COMPONENTS AND "wbc_messages" IN_LIST PASSID_COMPONENTS))
   add_library(passid_planner_component src/planner_component.cpp)
