@@ -128,7 +128,7 @@ void appendCsvRow(std::string& out, const msg::JointCommand& c, const msg::Joint
 
 std::string csvHeader(const msg::TankState&) {
   return "seq,t,mode,energy,energy_rate,alpha,beta,gamma,b_sigma,b_phi,s,s_dot,h,h_dot,"
-         "port_power,h_ext,lambda_kp_min_eig,e_min,e_max,p_low";
+         "port_power,h_ext,storage_correction,lambda_kp_min_eig,e_min,e_max,p_low";
 }
 
 void appendCsvRow(std::string& out, const msg::TankState& s, const msg::TankState&) {
@@ -137,7 +137,7 @@ void appendCsvRow(std::string& out, const msg::TankState& s, const msg::TankStat
   integer(out, s.mode());
   for (double x : {s.energy(), s.energy_rate(), s.alpha(), s.beta(), s.gamma(), s.b_sigma(),
                    s.b_phi(), s.s(), s.s_dot(), s.h(), s.h_dot(), s.port_power(), s.h_ext(),
-                   s.lambda_kp_min_eig(), s.e_min(), s.e_max(), s.p_low()})
+                   s.storage_correction(), s.lambda_kp_min_eig(), s.e_min(), s.e_max(), s.p_low()})
     num(out, x);
 }
 

@@ -289,6 +289,7 @@ void ControllerComponent::publish(const msg::RobotState& state, const wbc::Contr
   k.energy(tk.energy), k.energy_rate(tk.energy_rate), k.alpha(tk.alpha), k.beta(tk.beta);
   k.gamma(tk.gamma), k.b_sigma(tk.b_sigma), k.b_phi(tk.b_phi), k.s(tk.s), k.s_dot(tk.s_dot);
   k.h(tk.h), k.h_dot(tk.h_dot), k.port_power(tk.port_power), k.h_ext(tk.h_ext);
+  k.storage_correction(tk.storage_correction);
   k.lambda_kp_min_eig(tk.lambda_kp_min_eig), k.e_min(tp.e_min), k.e_max(tp.e_max);
   k.p_low(tp.p_low);
   dds_->tank->write(k);

@@ -78,6 +78,10 @@ struct Controller::Stack {
   Eigen::VectorXd Mv, tmp, f_prev, tau_last, tau_ws;
   Eigen::VectorXd p_force, p_contact;  // contact power per unit force: force-task / other contacts
   double b_sigma_free = 0.0, v_h = 0.0, rate_floor = 0.0;
+  // Storage bookkeeping (README.md, "Storage of the scaled tasks"): beta gamma S of the last
+  // cycle, and what the tank pays this cycle so that H moves exactly as its rate says.
+  double prev_scaled_s = 0.0, prev_bg = 1.0, storage_correction = 0.0;
+  bool have_prev_storage = false;
   Eigen::Matrix<double, 6, Eigen::Dynamic> Tw;  // weighted force generator of a force task
   std::vector<Vector6> twist;                   // per contact, local twist
 };
@@ -369,8 +373,26 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v) {
   tm.alpha = c.alpha;
   tm.beta = c.beta;
   tm.gamma = c.gamma;
-  s.rate_floor = tank_.admissibleRate(-qp::kInf, settings_.dt);
-  tm.energy_rate = tank_.admissibleRate(EnergyTank::rate(c, tm.b_sigma, tm.b_phi), settings_.dt);
+  // The QP applies the tasks scaled by beta gamma (eq. 31): the springs it applies store
+  // beta gamma S. The tank pays (or receives) the change of that storage the rate beta gamma
+  // Sdot does not account for: a change of beta gamma, of the task set or of a gain, and the
+  // discretisation remainder, so that H = beta gamma S + E_tank moves by exactly Hdot dt.
+  // Re-engaging the scaled springs costs (bg - bg_prev) S: beta gamma rises no faster than
+  // the tank above E_min can pay for it (the storage valve, README.md).
+  if (s.have_prev_storage && c.beta * c.gamma > s.prev_bg && s_now > 0.0) {
+    const double available = std::max(0.0, tank_.energy() - tank_.parameters().e_min);
+    const double bg_max = s.prev_bg + available / s_now;
+    if (c.beta * c.gamma > bg_max && c.beta > 0.0) c.gamma = bg_max / c.beta;
+    tm.gamma = c.gamma;
+  }
+  const double bg_now = c.beta * c.gamma;
+  s.storage_correction = s.have_prev_storage
+                             ? bg_now * tm.s_dot * settings_.dt - (bg_now * s_now - s.prev_scaled_s)
+                             : 0.0;
+  tm.storage_correction = s.storage_correction;
+  s.rate_floor = tank_.admissibleRate(-qp::kInf, settings_.dt, s.storage_correction);
+  tm.energy_rate = tank_.admissibleRate(EnergyTank::rate(c, tm.b_sigma, tm.b_phi), settings_.dt,
+                                        s.storage_correction);
   tm.h_dot = c.beta * c.gamma * tm.s_dot + tm.energy_rate;  // eq. 33 (re-evaluated after the QP)
 
   // Keep this cycle's matrices for the next Lambda_dot.
@@ -532,13 +554,17 @@ const ControllerOutput& Controller::step(double t, const Eigen::VectorXd& q,
     tm.b_sigma = s.b_sigma_free + s.p_force.dot(out_.forces);
     tm.b_phi = s.v_h - s.p_contact.dot(out_.forces);
     const TankCoefficients c{tm.alpha, tm.beta, tm.gamma};
-    tm.energy_rate = tank_.admissibleRate(EnergyTank::rate(c, tm.b_sigma, tm.b_phi), settings_.dt);
+    tm.energy_rate = tank_.admissibleRate(EnergyTank::rate(c, tm.b_sigma, tm.b_phi), settings_.dt,
+                                          s.storage_correction);
     tm.h_dot = tm.beta * tm.gamma * tm.s_dot + tm.energy_rate;
   }
-  tank_.integrate(tm.energy_rate, settings_.dt);
+  tank_.integrate(tm.energy_rate, settings_.dt, s.storage_correction);
   tm.energy = tank_.energy();
   tm.port_power = -v.tail(nj).dot(out_.tau);
-  tm.h = tm.s + tm.energy;
+  s.prev_bg = tm.beta * tm.gamma;
+  s.prev_scaled_s = s.prev_bg * tm.s;
+  s.have_prev_storage = true;
+  tm.h = s.prev_scaled_s + tm.energy;  // the storage of the scaled tasks plus the tank
   // eq. 35: H + kinetic (1/2 v^T M v, with this cycle's M v) + potential (-m g^T com) energy.
   tm.h_ext = tm.h + 0.5 * v.dot(s.Mv) - model_.total_mass * model_.gravity.dot(data_.com);
 

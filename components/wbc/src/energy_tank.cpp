@@ -49,10 +49,10 @@ TankCoefficients EnergyTank::coefficients(double b_sigma, double b_phi) const {
   return c;
 }
 
-double EnergyTank::admissibleRate(double rate, double dt) const {
+double EnergyTank::admissibleRate(double rate, double dt, double offset) const {
   const double floor = std::min(energy_, p_.e_min);
   const double ceiling = std::max(energy_, p_.e_max);
-  return std::clamp(rate, (floor - energy_) / dt, (ceiling - energy_) / dt);
+  return std::clamp(rate, (floor - energy_ - offset) / dt, (ceiling - energy_ - offset) / dt);
 }
 
 }  // namespace passid::wbc

@@ -46,12 +46,13 @@ class EnergyTank {
   static double rate(const TankCoefficients& c, double b_sigma, double b_phi) {
     return (1.0 - c.alpha) * (c.beta * c.gamma * b_sigma - b_phi);
   }
-  /// The rate actually applied over dt: rate() limited so that E stays in [E_min, E_max]
-  /// (or does not leave further if it started outside). What the tank cannot pay is what the
-  /// passivity constraint then forbids the QP to spend.
-  double admissibleRate(double rate, double dt) const;
-  /// E += rate dt.
-  void integrate(double rate, double dt) { energy_ += rate * dt; }
+  /// The rate actually applied over dt: rate() limited so that E + offset + rate dt stays in
+  /// [E_min, E_max] (or does not leave further if it started outside). `offset` is energy the
+  /// tank pays or receives this cycle outside the rate (the storage correction, README.md).
+  /// What the tank cannot pay is what the passivity constraint then forbids the QP to spend.
+  double admissibleRate(double rate, double dt, double offset = 0.0) const;
+  /// E += rate dt + offset.
+  void integrate(double rate, double dt, double offset = 0.0) { energy_ += rate * dt + offset; }
 
  private:
   TankParameters p_;
