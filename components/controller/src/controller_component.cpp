@@ -310,6 +310,10 @@ void ControllerComponent::publish(const msg::RobotState& state, const wbc::Contr
   s.force_measured(supervisor_->contactWrench()[2]);
   const auto& com = controller_->data().com;
   s.com().x(com.x()), s.com().y(com.y()), s.com().z(com.z());
+  if (const auto* ct = dynamic_cast<const wbc::ComTask*>(controller_->task("com")); ct != nullptr) {
+    const auto& r = ct->referencePosition();
+    s.com_reference().x(r.x()), s.com_reference().y(r.y()), s.com_reference().z(r.z());
+  }
   s.active_tasks().clear();
   for (const auto& n : task_names_)
     if (controller_->taskActive(n)) s.active_tasks().push_back(n);
