@@ -13,8 +13,13 @@ function(passid_add_integration_test name)
   target_compile_definitions(${name} PRIVATE PASSID_CONFIG_DIR="${PASSID_CONFIG_DIR}"
     PASSID_SERVICES_DIR="${PROJECT_BINARY_DIR}/services")
   add_dependencies(${name} ${T_SERVICES})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # one at a time: they time themselves against the wall clock and share the 2 cores
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endfunction()
 
 passid_add_integration_test(test_lockstep_loop SOURCES test_lockstep_loop.cpp
   LIBS passid_dds SERVICES passid-sim passid-controller passid-planner)
+
+passid_add_integration_test(test_force_scenario_run SOURCES test_force_scenario_run.cpp
+  LIBS nlohmann_json::nlohmann_json SERVICES passid passid-sim passid-controller passid-planner
+  passid-monitor)

@@ -1,0 +1,57 @@
+// Issue #7: `passid run --compare` of the force-contact scenario, both variants in lockstep over
+// DDS with the Bullet plant; asserts the passive acceptance and that the run beats real time.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+nlohmann::json readJson(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << path;
+  nlohmann::json j;
+  in >> j;
+  return j;
+}
+
+}  // namespace
+
+TEST(ForceScenarioRun, PassiveMeetsTheAcceptanceAndClassicIsReported) {
+  const std::string out = ::testing::TempDir() + "/passid_force_scenario_run";
+  std::filesystem::remove_all(out);
+  const std::string cmd = std::string(PASSID_SERVICES_DIR) + "/passid run " + PASSID_CONFIG_DIR +
+                          "/scenarios/force_contact.yaml --compare --quiet --domain 200 --out " +
+                          out + " > " + out + ".log 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << cmd;
+  ASSERT_EQ(WEXITSTATUS(status), 0) << "see " << out << ".log";
+
+  const auto passive = readJson(out + "/passive/summary.json");
+  EXPECT_EQ(passive["mode"], "passive");
+  EXPECT_FALSE(passive["fell"].get<bool>());
+  EXPECT_GT(passive["min_base_height"].get<double>(), 0.8);
+  EXPECT_LE(passive["force_rms_30n"].get<double>(), 2.0);
+  EXPECT_GE(passive["tank_min"].get<double>(), 0.1 - 1e-9);
+  EXPECT_LE(passive["tank_max"].get<double>(), 5.0 + 1e-9);
+  EXPECT_EQ(passive["passivity_violations"].get<int>(), 0);
+  EXPECT_GT(passive["contact_loss_detect_delay"].get<double>(), 0.0);
+  EXPECT_LT(passive["contact_loss_detect_delay"].get<double>(), 0.5);
+  EXPECT_TRUE(passive["commands_per_state"]["ok"].get<bool>());
+  EXPECT_EQ(passive["dropped_samples"].get<int>(), 0);
+  EXPECT_GT(passive["real_time_factor"].get<double>(), 1.0) << "slower than real time";
+  for (const char* plot : {"hand_force.png", "tank.png", "base_com.png", "passivity.png"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/passive/plots/" + plot)) << plot;
+
+  const auto classic = readJson(out + "/classic/summary.json");
+  EXPECT_EQ(classic["mode"], "classic");
+  EXPECT_TRUE(classic.contains("fell"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/summary.json"));
+  std::cout << "passive: force RMS 30 N " << passive["force_rms_30n"] << " N, tank ["
+            << passive["tank_min"] << ", " << passive["tank_max"] << "] J, real-time factor "
+            << passive["real_time_factor"] << "; classic: fell " << classic["fell"] << "\n";
+}
