@@ -1,6 +1,7 @@
 // SimComponent: plant stepping loops and their DDS endpoints.
 #include "passid/sim_bridge/sim_component.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -20,7 +21,6 @@
 namespace passid::sim_bridge {
 
 namespace topics = dds::topics;
-using Clock = std::chrono::steady_clock;
 
 struct SimComponent::Dds {
   std::unique_ptr<dds::Participant> participant;
@@ -143,12 +143,41 @@ void SimComponent::event(const std::string& kind, const std::string& text, doubl
 }
 
 void SimComponent::onCommand(long seq, const double* tau, int nj) {
-  std::lock_guard<std::mutex> lock(command_mutex_);
-  if (nj != command_tau_.size()) return;  // a command for another robot: ignored
-  for (int i = 0; i < nj; ++i) command_tau_[i] = std::isfinite(tau[i]) ? tau[i] : 0.0;
-  command_seq_ = seq;
-  command_time_ = Clock::now();
-  command_cv_.notify_all();
+  {
+    std::lock_guard<std::mutex> lock(command_mutex_);
+    if (nj != command_tau_.size()) return;  // a command for another robot: ignored
+    for (int i = 0; i < nj; ++i) command_tau_[i] = std::isfinite(tau[i]) ? tau[i] : 0.0;
+    command_seq_ = seq;
+    command_time_ = Clock::now();
+    command_cv_.notify_all();
+  }
+  if (lockstep_running_ && !lockstep_done_) lockstepStep();
+}
+
+void SimComponent::lockstepStep() {
+  std::lock_guard<std::mutex> step_lock(step_mutex_);
+  if (!lockstep_running_ || lockstep_done_ || stop_) return;
+  {
+    std::lock_guard<std::mutex> lock(command_mutex_);
+    if (command_seq_ != lockstep_seq_) return;  // an old or duplicate command
+    tau_ = command_tau_;
+  }
+  if (wait_us_.size() < wait_us_.capacity())
+    wait_us_.push_back(
+        std::chrono::duration<double, std::micro>(Clock::now() - published_at_).count());
+  const auto t0 = Clock::now();
+  plant_->step(tau_);
+  if (step_us_.size() < step_us_.capacity())
+    step_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  afterStep();
+  ++lockstep_seq_;
+  published_at_ = Clock::now();
+  publishState(lockstep_seq_);
+  if (plant_->time() >= duration_ - 1e-9) {
+    lockstep_done_ = true;
+    std::lock_guard<std::mutex> lock(command_mutex_);
+    command_cv_.notify_all();
+  }
 }
 
 void SimComponent::publishState(long seq) {
@@ -228,43 +257,67 @@ void SimComponent::loop() {
   }
 }
 
+namespace {
+// "median X us, p99 Y us" of a list of durations (sorted in place; after the run).
+std::string quantiles(std::vector<double>& us) {
+  if (us.empty()) return "no samples";
+  std::sort(us.begin(), us.end());
+  std::ostringstream o;
+  o.precision(4);
+  o << "median " << us[us.size() / 2] << " us, p99 " << us[us.size() * 99 / 100] << " us";
+  return o.str();
+}
+}  // namespace
+
 void SimComponent::runLockstep() {
-  long seq = 0;
-  publishState(seq);
-  bool stalled = false;
-  while (!stop_) {
-    {
-      std::unique_lock<std::mutex> lock(command_mutex_);
-      const auto since = Clock::now();
-      while (!stop_ && command_seq_ != seq) {
-        if (command_cv_.wait_for(lock, std::chrono::milliseconds(200)) == std::cv_status::timeout &&
-            command_seq_ != seq) {
-          lock.unlock();
-          publishState(seq);  // a sample lost right after matching must not stall the loop
-          const double waited = std::chrono::duration<double>(Clock::now() - since).count();
-          if (!stalled && waited > options_.lockstep_stall_s) {
-            stalled = true;
-            event("deadline_missed", "lockstep: no command for state " + std::to_string(seq));
-          }
-          lock.lock();
-        }
-      }
-      if (stop_) return;
-      tau_ = command_tau_;
-    }
-    if (stalled) {
-      stalled = false;
-      event("deadline_recovered", "lockstep");
-    }
-    plant_->step(tau_);
-    afterStep();
-    ++seq;
-    if (plant_->time() >= duration_ - 1e-9) {
-      publishState(seq);
-      return;
-    }
-    publishState(seq);
+  // Where a lockstep cycle goes: the plant's step, and the wait for the command (DDS both ways
+  // plus the controller's step). Preallocated, reported at the end in the log.
+  const auto expected = static_cast<size_t>(duration_ / plant_->timeStep()) + 16;
+  step_us_.reserve(expected);
+  wait_us_.reserve(expected);
+  {
+    std::lock_guard<std::mutex> step_lock(step_mutex_);
+    lockstep_seq_ = 0;
+    published_at_ = Clock::now();
+    publishState(0);
+    lockstep_running_ = true;
   }
+  // The steps run on the command's DDS thread (lockstepStep); this thread watches: it
+  // re-publishes a state whose command does not come within 200 ms (a sample lost right after
+  // matching must not stall the start) and reports a stall.
+  bool stalled = false;
+  long last_seq = -1;
+  auto since = Clock::now();
+  std::unique_lock<std::mutex> lock(command_mutex_);
+  while (!stop_ && !lockstep_done_) {
+    command_cv_.wait_for(lock, std::chrono::milliseconds(200));
+    if (stop_ || lockstep_done_) break;
+    lock.unlock();
+    long seq;
+    {
+      std::lock_guard<std::mutex> step_lock(step_mutex_);
+      seq = lockstep_seq_;
+      if (seq == last_seq) publishState(seq);
+    }
+    if (seq != last_seq) {
+      last_seq = seq;
+      since = Clock::now();
+      if (stalled) {
+        stalled = false;
+        event("deadline_recovered", "lockstep");
+      }
+    } else if (!stalled && std::chrono::duration<double>(Clock::now() - since).count() >
+                               options_.lockstep_stall_s) {
+      stalled = true;
+      event("deadline_missed", "lockstep: no command for state " + std::to_string(seq));
+    }
+    lock.lock();
+  }
+  lock.unlock();
+  lockstep_running_ = false;
+  std::lock_guard<std::mutex> step_lock(step_mutex_);  // no step in flight past this point
+  std::cerr << "passid-sim: lockstep " << step_us_.size() << " steps; plant step "
+            << quantiles(step_us_) << "; state-to-command " << quantiles(wait_us_) << "\n";
 }
 
 void SimComponent::runRealtime() {

@@ -17,6 +17,8 @@
 
 namespace passid::sim_bridge {
 
+using Clock = std::chrono::steady_clock;
+
 struct SimOptions {
   dds::ComponentOptions common;
   std::vector<std::string> overrides;  ///< --set key=value (the scenario's)
@@ -56,6 +58,8 @@ class SimComponent : public dds::Component {
   void afterStep();
   void event(const std::string& kind, const std::string& text, double value = 0.0);
   void onCommand(long seq, const double* tau, int nj);
+  /// Lockstep: the command for the current state arrived (on the DDS thread): step, publish.
+  void lockstepStep();
 
   SimOptions options_;
   std::unique_ptr<Plant> plant_;
@@ -74,6 +78,14 @@ class SimComponent : public dds::Component {
   std::set<std::string> ready_;
 
   bool damping_ = false, fell_reported_ = false;
+
+  // Lockstep runs on the command's DDS thread (one wake-up less per cycle than handing the
+  // command to the loop thread); the loop thread starts it and watches for stalls.
+  std::mutex step_mutex_;  // one step or re-publication at a time
+  std::atomic<bool> lockstep_running_{false}, lockstep_done_{false};
+  long lockstep_seq_ = 0;  // the state waiting for its command
+  Clock::time_point published_at_{};
+  std::vector<double> step_us_, wait_us_;  // preallocated timing records
   std::vector<std::pair<std::string, bool>> bodies_present_;
 };
 
