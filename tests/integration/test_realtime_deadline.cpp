@@ -10,8 +10,17 @@
 // add scheduling noise. 25 ms deadline + 12 ms overrun + ~13 ms delivery/scheduling -> 50 ms
 // budget from the kill, which still tells a working fallback (~25 ms) from a broken one
 // (liveliness, 1 s, or never).
+//
+// Damping: the sim's default fallback (10 N.m.s/rad) lets TALOS collapse ~0.5 s after the trip
+// (sim event "fell", base below 0.55 m), and a new controller process needs 0.2-0.7 s on this
+// loaded VM to send its first command; one that starts on a robot already on the ground cannot
+// plan the scenario from there (it rebuilds at the current state, the hand goal is then out of
+// reach). The test runs the fallback at 50 N.m.s/rad, which slows the collapse to ~1 s, so the
+// restart catches TALOS still standing; the joint speeds under it are checked to stay sane.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <memory>
@@ -37,8 +46,9 @@ namespace {
 
 const std::string kScenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
 const std::string kServices = PASSID_SERVICES_DIR;
-constexpr double kDeadlineMs = 25.0;  // the sim's default --deadline-ms
-constexpr double kMarginMs = 25.0;    // see the header comment
+constexpr double kDeadlineMs = 25.0;    // the sim's default --deadline-ms
+constexpr double kMarginMs = 25.0;      // see the header comment
+constexpr const char* kDamping = "50";  // N.m.s/rad (see the header comment)
 
 struct TimedEvent {
   std::string what;  // source:kind
@@ -51,6 +61,8 @@ struct Observed {
   long states = 0;
   it::Clock::time_point last_state{}, last_command{};
   double last_t = 0.0;
+  bool after_kill = false;
+  double max_joint_speed_after_kill = 0.0;  // rad/s, until the new controller took over
   std::vector<TimedEvent> events;
   /// The first event `what` received at or after `after`; nullptr when none.
   const TimedEvent* find(const std::string& what, it::Clock::time_point after) {
@@ -84,6 +96,10 @@ TEST(RealtimeDeadline, KilledControllerTripsDampingAndARestartResumes) {
         ++seen.states;
         seen.last_state = it::Clock::now();
         seen.last_t = s.t();
+        if (seen.after_kill)
+          for (double v : s.v())
+            seen.max_joint_speed_after_kill =
+                std::max(seen.max_joint_speed_after_kill, std::abs(v));
       });
   pd::Reader<pm::JointCommandPubSubType> commands(
       p, pd::topics::kJointCommand, pd::topics::kJointCommandRecorderProfile,
@@ -117,8 +133,8 @@ TEST(RealtimeDeadline, KilledControllerTripsDampingAndARestartResumes) {
   auto controller = std::make_unique<passid::cli::ChildProcess>(
       "controller", serviceArgs("passid-controller", domain), logs + "controller.log");
   auto sim_args = serviceArgs("passid-sim", domain);
-  for (const char* a :
-       {"--mode", "realtime", "--duration", "12", "--wait-for", "controller,planner,test"})
+  for (const char* a : {"--mode", "realtime", "--duration", "12", "--damping", kDamping,
+                        "--wait-for", "controller,planner,test"})
     sim_args.push_back(a);
   passid::cli::ChildProcess sim("sim", sim_args, logs + "sim.log");
 
@@ -159,6 +175,10 @@ TEST(RealtimeDeadline, KilledControllerTripsDampingAndARestartResumes) {
                           << passid::cli::fileTail(logs + "sim.log", 20);
 
   // SIGKILL the controller: no goodbye, the commands just stop
+  {
+    std::lock_guard<std::mutex> l(seen.m);
+    seen.after_kill = true;
+  }
   controller->sendSignal(SIGKILL);
   const auto t_kill = it::Clock::now();
   const auto on = waitEvent("sim:damping_on", t_kill, 3s);
@@ -179,12 +199,25 @@ TEST(RealtimeDeadline, KilledControllerTripsDampingAndARestartResumes) {
   controller = std::make_unique<passid::cli::ChildProcess>(
       "controller2", serviceArgs("passid-controller", domain), logs + "controller2.log");
   const auto off = waitEvent("sim:damping_off", t_restart, 20s);
+  double max_speed;
+  bool fell_before_takeover;
+  {
+    std::lock_guard<std::mutex> l(seen.m);
+    seen.after_kill = false;
+    max_speed = seen.max_joint_speed_after_kill;
+    const auto* f = seen.find("sim:fell", t_kill);
+    fell_before_takeover = f != nullptr && (!off || f->wall < off->wall);
+  }
+  EXPECT_FALSE(fell_before_takeover)
+      << "TALOS fell before the new controller took over (restart too slow for the fallback)";
   ASSERT_TRUE(off) << "no damping_off within 20 s of the restart\n"
                    << passid::cli::fileTail(logs + "controller2.log", 20) << "\n"
                    << passid::cli::fileTail(logs + "sim.log", 20);
   const double restart_s = it::ms(off->wall - t_restart) / 1000.0;
   const auto rebuilt = waitEvent("controller:rebuilt", t_restart, 1s);
   EXPECT_TRUE(rebuilt) << "the new controller did not rebuild at the current state";
+  EXPECT_LT(max_speed, 20.0) << "the damping fallback made a joint spin at " << max_speed
+                             << " rad/s";
 
   // robot_state keeps flowing, and the commands with it
   long states_at_off;
@@ -213,7 +246,7 @@ TEST(RealtimeDeadline, KilledControllerTripsDampingAndARestartResumes) {
             << damping_before_kill << " damping_on before the kill; damping_on " << latency_kill
             << " ms after the SIGKILL (" << latency_last_command
             << " ms after the last command the test saw, deadline " << kDeadlineMs
-            << " ms); damping_off " << restart_s << " s after the restart; "
-            << (fell ? "TALOS fell" : "TALOS did not fall") << "; last sim t " << seen.last_t
-            << "\n";
+            << " ms); max joint speed under damping " << max_speed << " rad/s; damping_off "
+            << restart_s << " s after the restart; " << (fell ? "TALOS fell" : "TALOS did not fall")
+            << "; last sim t " << seen.last_t << "\n";
 }
