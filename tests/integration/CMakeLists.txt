@@ -12,7 +12,9 @@ function(passid_add_integration_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE PASSID_CONFIG_DIR="${PASSID_CONFIG_DIR}"
     PASSID_SERVICES_DIR="${PROJECT_BINARY_DIR}/services")
-  add_dependencies(${name} ${T_SERVICES})
+  if(T_SERVICES)
+    add_dependencies(${name} ${T_SERVICES})
+  endif()
   # one at a time: they time themselves against the wall clock and share the 2 cores
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endfunction()
@@ -27,3 +29,7 @@ passid_add_integration_test(test_realtime_deadline SOURCES test_realtime_deadlin
   LIBS passid_dds SERVICES passid-sim passid-controller passid-planner)
 passid_add_integration_test(test_two_hosts SOURCES test_two_hosts.cpp
   LIBS passid_dds SERVICES passid-sim passid-controller passid-planner)
+passid_add_integration_test(test_runtime_parameters SOURCES test_runtime_parameters.cpp
+  LIBS passid_dds SERVICES passid-sim passid-controller passid-planner passid-monitor)
+passid_add_integration_test(test_gain_ramp_allocation SOURCES test_gain_ramp_allocation.cpp
+  LIBS passid_controller_component)

@@ -51,13 +51,16 @@ void addControllerOptions(CLI::App& app, ControllerOptions& o) {
       ->capture_default_str();
   app.add_option("--start-timeout", o.start_timeout_s, "s to wait for description and plan")
       ->capture_default_str();
-  app.add_option("--gain-ramp", o.gain_ramp_s, "s over which runtime gain increases ramp")
+  app.add_option("--gain-ramp", o.gain_ramp_s,
+                 "s over which runtime gain changes ramp in passive mode (gains.ramp_time)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
 }
 
 ControllerComponent::ControllerComponent(ControllerOptions options)
-    : Component("controller"), options_(std::move(options)) {}
+    : Component("controller"), options_(std::move(options)) {
+  ramps_.settings.time_s = options_.gain_ramp_s;
+}
 
 ControllerComponent::~ControllerComponent() {
   dds_.reset();
@@ -157,6 +160,7 @@ void ControllerComponent::build(const Eigen::VectorXd& q0) {
                                                  scenario_.controller_source);
   supervisor_ = std::make_unique<planner_bridge::ForceContactSupervisor>(scenario_, *controller_,
                                                                          q0, wrist_frame_);
+  ramps_.configure(*controller_, task_names_);  // a rebuilt controller drops running ramps
   adopted_ = false;
   adoptPlan();  // the planner's plan replaces the scenario's own script
 }
@@ -242,7 +246,12 @@ void ControllerComponent::onState(const msg::RobotState& state) {
   if (!active_) return;
   const auto t0 = Clock::now();
   const long seq = static_cast<long>(state.seq());
-  if (seq <= last_seq_) return;  // stale or re-sent: every state gets exactly one command
+  if (seq <= last_seq_) {
+    // stale, or re-sent by the lockstep sim because our command was lost (best-effort 1 kHz
+    // topics): each state is computed once; the same command is sent again for a re-sent one
+    if (seq == last_seq_) dds_->command->write(dds_->command_msg);
+    return;
+  }
   last_seq_ = seq;
   const double t = state.t();
   parameters_->applyPending(t);
@@ -258,6 +267,7 @@ void ControllerComponent::onState(const msg::RobotState& state) {
     q_.setConstant(std::numeric_limits<double>::quiet_NaN());
   } else {
     last_t_ = t;
+    ramps_.advance(t);  // gain ramps: this cycle's gains, before the step
     supervisor_->update(t, q_, v_, wbc_messages::wrench(state, wrist_index_));
   }
   const wbc::ControllerOutput& out = controller_->step(t, q_, v_);
@@ -273,6 +283,8 @@ void ControllerComponent::onState(const msg::RobotState& state) {
   publish(state, out);
   dds_->status_msg.total_us(total_us);
   dds_->status->write(dds_->status_msg);
+  if (ramps_.anyFinished())
+    for (const auto& line : ramps_.takeFinished()) event(t, "gain_ramp_done", line);
   if (supervisor_->detector().lost() && !loss_reported_) {
     loss_reported_ = true;
     event(t, "contact_lost", supervisor_->detector().reason());

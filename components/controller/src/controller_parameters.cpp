@@ -14,6 +14,13 @@ std::vector<double> toStd(const Eigen::VectorXd& x) {
 // The lambdas resolve the controller and its tasks when they run: the component may rebuild
 // its controller (a restart in mid-run starts from the state it finds).
 void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& server) {
+  auto vec = [](const std::vector<double>& v) {
+    return Eigen::VectorXd(
+        Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+  };
+  // Every gain change goes through the ramps: in passive mode priced against the tank and
+  // ramped over gains.ramp_time, in classic mode applied at once. The values reported are the
+  // targets (in force once the ramp has ended; Event gain_ramp_done says when).
   for (const auto& name : c.task_names_) {
     if (c.controller_->task(name) == nullptr) continue;
     const int n = c.controller_->task(name)->fullDim();
@@ -23,63 +30,82 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
     kp.min_value = 0.0;
     kp.max_value = 1e5;
     kp.unit = "1/s^2";
-    kp.doc =
-        "proportional gains of " + name + " (a passive controller only lowers them at run time)";
+    kp.doc = "proportional gains of " + name +
+             " (passive: ramped over gains.ramp_time, refused when the tank cannot pay)";
     server.declare(
         kp,
-        [&c, name](const std::vector<double>& v, const std::string&, std::string& detail) {
-          wbc::Controller& ctl = *c.controller_;
-          wbc::MotionTask* task = ctl.task(name);
-          const Eigen::VectorXd kp_new =
-              Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-          // Raising Kp raises the stored task potential S (eq. 12) at once: energy no port
-          // supplied. Lowering it only releases storage.
-          if (ctl.settings().mode == wbc::ControllerMode::Passive &&
-              (kp_new.array() > task->kpFull().array() + 1e-12).any())
-            return std::string(
-                "raising a Kp in passive mode would create stored energy (eq. 12) the tank has "
-                "not paid; lower it, or switch to classic mode");
-          task->setGains(kp_new, task->kdFull());
-          detail = "applied at once (a decrease releases storage)";
-          return std::string();
+        [&c, name, vec](const std::vector<double>& v, const std::string&, std::string& detail) {
+          const Eigen::VectorXd x = vec(v);
+          return c.ramps_.request(name, &x, nullptr, nullptr, detail);
         },
-        [&c, name] { return toStd(c.controller_->task(name)->kpFull()); });
+        [&c, name] { return toStd(c.ramps_.targetKp(name)); });
     dds::ParameterSpec kd = kp;
     kd.name = "tasks." + name + ".kd";
     kd.unit = "1/s";
-    kd.doc = "derivative gains of " + name + " (damping: any non-negative value keeps passivity)";
+    kd.doc = "derivative gains of " + name + " (damping; ramped like Kp in passive mode)";
     server.declare(
         kd,
-        [&c, name](const std::vector<double>& v, const std::string&, std::string& detail) {
-          wbc::MotionTask* task = c.controller_->task(name);
-          task->setGains(task->kpFull(), Eigen::Map<const Eigen::VectorXd>(
-                                             v.data(), static_cast<Eigen::Index>(v.size())));
-          detail = "applied at once";
-          return std::string();
+        [&c, name, vec](const std::vector<double>& v, const std::string&, std::string& detail) {
+          const Eigen::VectorXd x = vec(v);
+          return c.ramps_.request(name, nullptr, &x, nullptr, detail);
         },
-        [&c, name] { return toStd(c.controller_->task(name)->kdFull()); });
+        [&c, name] { return toStd(c.ramps_.targetKd(name)); });
     dds::ParameterSpec w;
     w.name = "tasks." + name + ".weight";
     w.size = 1;
     w.min_value = 0.0;
     w.max_value = 1e6;
-    w.doc = "QP weight lambda of " + name + " (Table I)";
+    w.doc = "QP weight lambda of " + name + " (Table I; changes Lambda and S: ramped, priced)";
     server.declare(
         w,
         [&c, name](const std::vector<double>& v, const std::string&, std::string& detail) {
-          wbc::Controller& ctl = *c.controller_;
-          wbc::MotionTask* task = ctl.task(name);
-          // The weights shape the weighted pseudo-inverse, hence Lambda and S (eq. 12-18).
-          if (ctl.settings().mode == wbc::ControllerMode::Passive)
-            return std::string(
-                "a weight changes Lambda and so the stored energy S (eq. 12-18); refused in "
-                "passive mode");
-          task->setWeight(v[0]);
-          detail = "applied at once";
-          return std::string();
+          const double x = v[0];
+          return c.ramps_.request(name, nullptr, nullptr, &x, detail);
         },
-        [&c, name] { return std::vector<double>{c.controller_->task(name)->weight()}; });
+        [&c, name] { return std::vector<double>{c.ramps_.targetWeight(name)}; });
   }
+  dds::ParameterSpec ramp_time;
+  ramp_time.name = "gains.ramp_time";
+  ramp_time.size = 1;
+  ramp_time.min_value = 0.0;
+  ramp_time.max_value = 60.0;
+  ramp_time.unit = "s";
+  ramp_time.doc = "duration of the ramp of a runtime gain change in passive mode (0: at once)";
+  server.declare(
+      ramp_time,
+      [&c](const std::vector<double>& v, const std::string&, std::string& detail) {
+        c.ramps_.settings.time_s = v[0];
+        detail = "for the next gain change";
+        return std::string();
+      },
+      [&c] { return std::vector<double>{c.ramps_.settings.time_s}; });
+  dds::ParameterSpec ramp_margin = ramp_time;
+  ramp_margin.name = "gains.ramp_margin";
+  ramp_margin.max_value = 1e4;
+  ramp_margin.unit = "J";
+  ramp_margin.doc = "gain ramps pause while E_tank - E_min is below this; kept free at acceptance";
+  server.declare(
+      ramp_margin,
+      [&c](const std::vector<double>& v, const std::string&, std::string& detail) {
+        c.ramps_.settings.margin_j = v[0];
+        detail = "from the next cycle";
+        return std::string();
+      },
+      [&c] { return std::vector<double>{c.ramps_.settings.margin_j}; });
+  dds::ParameterSpec shape;
+  shape.name = "gains.ramp_shape";
+  shape.text = true;
+  shape.size = 0;
+  shape.choices = {"smoothstep", "linear"};
+  shape.doc = "profile of a gain ramp: smoothstep 3u^2-2u^3 (zero rate at both ends) or linear";
+  server.declare(
+      shape,
+      [&c](const std::vector<double>&, const std::string& text, std::string& detail) {
+        c.ramps_.settings.smoothstep = text == "smoothstep";
+        detail = "from the next cycle";
+        return std::string();
+      },
+      {}, [&c] { return std::string(c.ramps_.settings.smoothstep ? "smoothstep" : "linear"); });
   auto tank_param = [&](const std::string& key, double lo, double hi, const char* unit,
                         double wbc::TankParameters::*field) {
     dds::ParameterSpec s;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "passid/controller/gain_ramps.hpp"
 #include "passid/dds/command_line.hpp"
 #include "passid/dds/component.hpp"
 #include "passid/dds/parameter_server.hpp"
@@ -29,7 +30,7 @@ struct ControllerOptions {
   std::vector<std::string> overrides;       ///< --set key=value (the scenario's)
   std::string wrist_sensor = "left_wrist";  ///< F/T sensor of the hand contact
   double start_timeout_s = 60.0;            ///< for the description and the plan
-  double gain_ramp_s = 1.0;                 ///< runtime gain increases ramp over this time
+  double gain_ramp_s = 1.0;                 ///< runtime gain changes ramp over this time (passive)
 };
 
 void addControllerOptions(CLI::App& app, ControllerOptions& options);
@@ -69,6 +70,7 @@ class ControllerComponent : public dds::Component {
   std::string wrist_frame_;
   int wrist_index_ = -1;
   std::vector<std::string> task_names_, contact_names_, force_task_names_;
+  GainRamps ramps_;  ///< runtime gain changes (README.md, "Runtime gain changes")
 
   Eigen::VectorXd q_, v_;
   long last_seq_ = -1;
