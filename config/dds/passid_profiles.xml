@@ -96,13 +96,15 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_reader>
 
-    <!-- robot_state (1 kHz, plain type: data sharing on one host). The writer keeps a second of
-         history and never blocks (keep-last); the controller reads the newest, recorders and
-         the monitor keep up to a second of backlog, so a loaded machine delays them instead
-         of losing samples. -->
+    <!-- robot_state (1 kHz, plain type: data sharing on one host). Best-effort: reliability's
+         acknowledgements cost ~100 us per round trip here (BM_DdsRoundTrip, components/dds
+         README); the lockstep sim re-sends a state whose command does not come, and the
+         controller re-sends the command of a re-sent state. The writer keeps a second of
+         history (the data-sharing pool); the controller reads the newest, recorders and the
+         monitor may lag up to a second before they lose (and count) samples. -->
     <data_writer profile_name="robot_state">
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>1</sec></period></deadline>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
@@ -112,7 +114,7 @@
     </data_writer>
     <data_reader profile_name="robot_state">
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
         <deadline><period><sec>1</sec></period></deadline>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
@@ -120,7 +122,7 @@
     </data_reader>
     <data_reader profile_name="robot_state_recorder">
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
@@ -129,7 +131,7 @@
     <!-- joint_command (1 kHz, plain): the controller's liveliness is watched by the plant -->
     <data_writer profile_name="joint_command">
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
         <deadline><period><sec>1</sec></period></deadline>
         <liveliness>
           <kind>AUTOMATIC</kind>
@@ -143,7 +145,7 @@
     </data_writer>
     <data_reader profile_name="joint_command">
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
         <deadline><period><sec>1</sec></period></deadline>
         <liveliness>
           <kind>AUTOMATIC</kind>
@@ -155,7 +157,7 @@
     </data_reader>
     <data_reader profile_name="joint_command_recorder">
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
@@ -177,11 +179,10 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
     </data_reader>
 
-    <!-- telemetry (tank_state, controller_status): writers keep a history and never block, so
-         a recorder may read reliably; external tools may read best-effort. -->
+    <!-- telemetry (tank_state, controller_status): best-effort, a second of history. -->
     <data_writer profile_name="telemetry">
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
@@ -196,7 +197,7 @@
     </data_reader>
     <data_reader profile_name="telemetry_recorder">
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
@@ -228,14 +229,30 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <!-- one instance per (component, name): Fast DDS keeps only 10 by default -->
+        <resourceLimitsQos>
+          <max_samples>1024</max_samples>
+          <max_instances>1024</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
     </data_writer>
     <data_reader profile_name="parameter_event">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <!-- one instance per (component, name): Fast DDS keeps only 10 by default -->
+        <resourceLimitsQos>
+          <max_samples>1024</max_samples>
+          <max_instances>1024</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
     </data_reader>
 
     <!-- events: reliable, transient-local, a history for late joiners -->

@@ -228,7 +228,7 @@ json summaryJson(const pb::Scenario& s, const RecordedRun& run, const std::strin
   j["commands_per_state"] = {{"states", cmd.states},
                              {"missing", cmd.missing},
                              {"duplicate", cmd.duplicate},
-                             {"ok", cmd.missing == 0 && cmd.duplicate == 0 && cmd.states > 0}};
+                             {"ok", cmd.missing == 0 && cmd.states > 0}};
   j["topics"] = topics;
   return j;
 }

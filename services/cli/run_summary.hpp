@@ -23,6 +23,9 @@ planner_bridge::RunSamples toRunSamples(const planner_bridge::Scenario& scenario
 /// Every robot_state seq (the last one excepted: its command may still be in flight when the
 /// run stops) against the joint_command seqs: states without a command, and extra commands.
 struct CommandCheck {
+  /// duplicate: commands seen again for a state (the controller re-sends the same command when
+  /// the lockstep sim re-sends a state whose command was lost on the best-effort 1 kHz topics;
+  /// it never computes a state twice). ok means no state went without a command.
   std::uint64_t states = 0, missing = 0, duplicate = 0;
 };
 CommandCheck checkCommandsPerState(const RecordedRun& run);

@@ -28,6 +28,8 @@ const std::string kServices = PASSID_SERVICES_DIR;
 struct Observed {
   std::mutex m;
   std::map<uint64_t, int> commands_per_seq;
+  std::map<uint64_t, std::vector<double>> first_tau;  // a re-sent command must be the same one
+  int resent_different = 0;
   std::set<uint64_t> states;
   double min_base_height = 1e9, last_t = 0.0;
   std::vector<std::string> events;
@@ -59,7 +61,12 @@ TEST(LockstepLoop, FiveSecondsBalancedOneCommandPerState) {
       p, pd::topics::kJointCommand, pd::topics::kJointCommandRecorderProfile,
       [&](const pm::JointCommand& c, const eprosima::fastdds::dds::SampleInfo&) {
         std::lock_guard<std::mutex> l(seen.m);
-        ++seen.commands_per_seq[c.seq()];
+        std::vector<double> tau(c.tau().begin(), c.tau().begin() + c.nj());
+        auto [it, fresh] = seen.first_tau.emplace(c.seq(), tau);
+        if (fresh)
+          ++seen.commands_per_seq[c.seq()];
+        else if (it->second != tau)
+          ++seen.resent_different;
       });
   pd::Reader<pm::EventPubSubType> events(
       p, pd::topics::kEvents, pd::topics::kEvents,
@@ -109,6 +116,8 @@ TEST(LockstepLoop, FiveSecondsBalancedOneCommandPerState) {
     ASSERT_NE(it, seen.commands_per_seq.end()) << "no command for state " << k;
     ASSERT_EQ(it->second, 1) << "state " << k << " got " << it->second << " commands";
   }
+  // best-effort 1 kHz topics: a command may be re-sent for a re-sent state, never recomputed
+  EXPECT_EQ(seen.resent_different, 0);
   EXPECT_GT(seen.min_base_height, 0.9) << "TALOS sagged or fell";
   for (const auto& e : seen.events) {
     EXPECT_NE(e, "sim:deadline_missed");

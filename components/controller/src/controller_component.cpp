@@ -156,10 +156,15 @@ void ControllerComponent::configure() {
 }
 
 void ControllerComponent::build(const Eigen::VectorXd& q0) {
-  controller_ = wbc::buildControllerFromYamlNode(*model_, scenario_.controller, q0,
-                                                 scenario_.controller_source);
-  supervisor_ = std::make_unique<planner_bridge::ForceContactSupervisor>(scenario_, *controller_,
-                                                                         q0, wrist_frame_);
+  // Both built before either replaces the current pair: a failure (e.g. the scenario's hand
+  // goal out of reach from a fallen robot) leaves the running controller as it was.
+  auto controller = wbc::buildControllerFromYamlNode(*model_, scenario_.controller, q0,
+                                                     scenario_.controller_source);
+  auto supervisor = std::make_unique<planner_bridge::ForceContactSupervisor>(scenario_, *controller,
+                                                                             q0, wrist_frame_);
+  supervisor_.reset();
+  controller_ = std::move(controller);
+  supervisor_ = std::move(supervisor);
   ramps_.configure(*controller_, task_names_);  // a rebuilt controller drops running ramps
   adopted_ = false;
   adoptPlan();  // the planner's plan replaces the scenario's own script
@@ -259,8 +264,13 @@ void ControllerComponent::onState(const msg::RobotState& state) {
   const std::string bad = wbc_messages::stateToVectors(state, model_->nj, q_, v_);
   if (bad.empty() && cycles_.load() == 0 && (q_ - q_initial_).norm() > 1e-3) {
     // started (or restarted) in mid-run: the contacts and references start from this state
-    build(q_);
-    event(t, "rebuilt", "the first state is not the plant's initial configuration");
+    try {
+      build(q_);
+      event(t, "rebuilt", "the first state is not the plant's initial configuration");
+    } catch (const std::exception& e) {
+      // no exception may leave the DDS thread: keep the controller built at the initial state
+      event(t, "rebuild_failed", e.what());
+    }
   }
   if (!bad.empty() || t < last_t_) {
     // hold the last good torque (the controller's BadState path) and say so
