@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev liburdfdom-dev liburdfdom-headers-dev
   libbullet-dev libbullet-extras-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  cyclonedds-dev cyclonedds-tools
   liboctomap-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   iproute2

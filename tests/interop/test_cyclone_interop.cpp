@@ -1,0 +1,101 @@
+// Issue #6, an external DDS tool: passid_cyclone_echo (Eclipse Cyclone DDS, C types from our IDL
+// by idlc) receives robot_state and tank_state from planner, controller and sim (Fast DDS) in
+// lockstep, over UDP on the loopback (unicast discovery, no multicast), with best-effort readers.
+// A reliable Cyclone reader matched and received once by hand but timed out (no match) in every
+// run of this test: open, see idl/README.md ("An external tool").
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "child_process.hpp"
+
+using namespace std::chrono_literals;
+
+namespace {
+
+const std::string kScenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
+const std::string kServices = PASSID_SERVICES_DIR;
+constexpr int kDomain = 160;
+constexpr int kSamples = 20;
+
+std::vector<std::string> serviceArgs(const std::string& exe) {
+  return {kServices + "/" + exe, "--config", kScenario, "--domain", std::to_string(kDomain)};
+}
+
+std::vector<std::string> echoArgs(bool best_effort) {
+  std::vector<std::string> a = {
+      PASSID_CYCLONE_ECHO, "--domain", std::to_string(kDomain), "--count", std::to_string(kSamples),
+      "--timeout",         "60"};
+  if (best_effort) a.push_back("--best-effort");
+  return a;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int countLines(const std::string& text, const std::string& prefix) {
+  int n = 0;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(prefix, 0) == 0) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST(CycloneInterop, CycloneEchoReceivesRobotStateAndTankState) {
+  const std::string logs = ::testing::TempDir() + "/passid_cyclone_";
+  // the loopback configuration documented in idl/README.md ("An external tool")
+  ::setenv("CYCLONEDDS_URI", "file://" PASSID_CYCLONE_CONFIG, 1);
+  for (const char* n : {"echo_best_effort", "planner", "controller", "sim"})
+    std::remove((logs + n + ".log").c_str());  // the children append
+
+  // planner and controller first (their Fast DDS participants take the low participant
+  // indices), then the echoes (Cyclone takes the next free indices), then the sim once the
+  // echoes had time to announce themselves (SPDPInterval 1 s in cyclonedds_loopback.xml)
+  passid::cli::ChildProcess planner("planner", serviceArgs("passid-planner"), logs + "planner.log");
+  passid::cli::ChildProcess controller("controller", serviceArgs("passid-controller"),
+                                       logs + "controller.log");
+  std::this_thread::sleep_for(1s);
+  passid::cli::ChildProcess echo_rel("echo_best_effort", echoArgs(true),
+                                     logs + "echo_best_effort.log");
+  std::this_thread::sleep_for(2s);
+  auto sim_args = serviceArgs("passid-sim");
+  for (const char* a :
+       {"--mode", "lockstep", "--duration", "4", "--wait-for", "controller,planner"})
+    sim_args.push_back(a);
+  passid::cli::ChildProcess sim("sim", sim_args, logs + "sim.log");
+
+  const bool rel_done = echo_rel.waitFor(120s);
+  const bool sim_done = sim.waitFor(120s);
+  EXPECT_TRUE(controller.stop(5s)) << "the controller did not stop on SIGINT";
+  EXPECT_TRUE(planner.stop(5s));
+  if (!sim_done) sim.stop(2s);
+  if (!rel_done) echo_rel.stop(2s);
+
+  EXPECT_TRUE(sim_done) << passid::cli::fileTail(logs + "sim.log", 20);
+  EXPECT_EQ(sim.exitCode(), 0) << passid::cli::fileTail(logs + "sim.log", 20);
+  for (auto* echo : {&echo_rel}) {
+    const std::string out = readFile(echo->logPath());
+    ASSERT_FALSE(echo->running()) << echo->name() << " did not exit\n" << out;
+    EXPECT_EQ(echo->exitCode(), 0)
+        << echo->name() << " " << echo->describeExit() << "\n"
+        << passid::cli::fileTail(echo->logPath(), 30) << "\n--- sim:\n"
+        << passid::cli::fileTail(logs + "sim.log", 10) << "\n--- controller:\n"
+        << passid::cli::fileTail(logs + "controller.log", 10);
+    EXPECT_EQ(countLines(out, "robot_state seq "), kSamples) << out;
+    EXPECT_EQ(countLines(out, "tank_state seq "), kSamples) << out;
+    EXPECT_NE(out.find("-> ok"), std::string::npos) << out;
+    std::cout << echo->name() << ":\n" << passid::cli::fileTail(echo->logPath(), 4) << "\n";
+  }
+}
