@@ -3,7 +3,10 @@
  * talos/tank_state from a running passid system (Fast DDS), validates a few samples of each and
  * prints them.
  *
- *   passid_cyclone_echo [--domain N] [--count K] [--timeout S] [--best-effort] [--prefix talos]
+ *   passid_cyclone_echo [--domain N] [--count K] [--timeout S] [--reliable] [--prefix talos]
+ *
+ * Readers are best-effort by default: passid's 1 kHz writers are best-effort (367b9ac), and a
+ * reliable reader (--reliable) never matches a best-effort writer (DDS request/offered rule).
  *
  * Exit status: 0 after K valid samples of each topic, 1 a sample failed validation, 2 timeout,
  * 3 DDS error, 4 bad arguments. Networking comes from CYCLONEDDS_URI; when it is unset, the
@@ -104,14 +107,16 @@ static const char* check_tank(const passid_msg_TankState* s, TopicCount* c) {
 
 static void usage(const char* exe) {
   fprintf(stderr,
-          "usage: %s [--domain N] [--count K] [--timeout S] [--best-effort] [--prefix NS]\n", exe);
+          "usage: %s [--domain N] [--count K] [--timeout S] [--best-effort | --reliable] [--prefix "
+          "NS]\n",
+          exe);
 }
 
 int main(int argc, char** argv) {
   int domain = 0;
   long count = 20;
   double timeout_s = 30.0;
-  bool best_effort = false;
+  bool best_effort = true;
   const char* prefix = "talos";
   for (int i = 1; i < argc; ++i) {
     const bool has_value = i + 1 < argc;
@@ -125,6 +130,8 @@ int main(int argc, char** argv) {
       prefix = argv[++i];
     } else if (!strcmp(argv[i], "--best-effort")) {
       best_effort = true;
+    } else if (!strcmp(argv[i], "--reliable")) {
+      best_effort = false;
     } else {
       usage(argv[0]);
       return 4;

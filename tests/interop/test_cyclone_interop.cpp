@@ -1,8 +1,7 @@
 // Issue #6, an external DDS tool: passid_cyclone_echo (Eclipse Cyclone DDS, C types from our IDL
 // by idlc) receives robot_state and tank_state from planner, controller and sim (Fast DDS) in
-// lockstep, over UDP on the loopback (unicast discovery, no multicast), with best-effort readers.
-// A reliable Cyclone reader matched and received once by hand but timed out (no match) in every
-// run of this test: open, see idl/README.md ("An external tool").
+// lockstep, over UDP on the loopback (unicast discovery, no multicast), with best-effort readers
+// (the 1 kHz writers are best-effort: a reliable reader would never match them).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -67,8 +66,7 @@ TEST(CycloneInterop, CycloneEchoReceivesRobotStateAndTankState) {
   passid::cli::ChildProcess controller("controller", serviceArgs("passid-controller"),
                                        logs + "controller.log");
   std::this_thread::sleep_for(1s);
-  passid::cli::ChildProcess echo_rel("echo_best_effort", echoArgs(true),
-                                     logs + "echo_best_effort.log");
+  passid::cli::ChildProcess echo("echo_best_effort", echoArgs(true), logs + "echo_best_effort.log");
   std::this_thread::sleep_for(2s);
   auto sim_args = serviceArgs("passid-sim");
   for (const char* a :
@@ -76,16 +74,16 @@ TEST(CycloneInterop, CycloneEchoReceivesRobotStateAndTankState) {
     sim_args.push_back(a);
   passid::cli::ChildProcess sim("sim", sim_args, logs + "sim.log");
 
-  const bool rel_done = echo_rel.waitFor(120s);
+  const bool echo_done = echo.waitFor(120s);
   const bool sim_done = sim.waitFor(120s);
   EXPECT_TRUE(controller.stop(5s)) << "the controller did not stop on SIGINT";
   EXPECT_TRUE(planner.stop(5s));
   if (!sim_done) sim.stop(2s);
-  if (!rel_done) echo_rel.stop(2s);
+  if (!echo_done) echo.stop(2s);
 
   EXPECT_TRUE(sim_done) << passid::cli::fileTail(logs + "sim.log", 20);
   EXPECT_EQ(sim.exitCode(), 0) << passid::cli::fileTail(logs + "sim.log", 20);
-  for (auto* echo : {&echo_rel}) {
+  for (auto* echo : {&echo}) {
     const std::string out = readFile(echo->logPath());
     ASSERT_FALSE(echo->running()) << echo->name() << " did not exit\n" << out;
     EXPECT_EQ(echo->exitCode(), 0)
