@@ -470,7 +470,8 @@ void Controller::buildQp(int L, const Eigen::VectorXd& v) {
   const TankTelemetry& tm = out_.tank;
   const double bg = tm.beta * tm.gamma, open = 1.0 - tm.alpha;
   P.C.row(row).head(nv).noalias() = qdot.transpose() * M.bottomRows(nj);
-  P.C.row(row).tail(nf_).noalias() = -(qdot.transpose() * s.G.bottomRows(nj));
+  P.C.row(row).tail(nf_).setZero();  // -(qdot^T G_j): "= -(product)" would be a temporary
+  P.C.row(row).tail(nf_).noalias() -= qdot.transpose() * s.G.bottomRows(nj);
   P.C.row(row + 1) = P.C.row(row);
   P.C.row(row).tail(nf_) += open * (bg * s.p_force + s.p_contact).transpose();
   P.l[row] = P.l[row + 1] = -qp::kInf;
