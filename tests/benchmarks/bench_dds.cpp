@@ -1,5 +1,6 @@
-// DDS round trip between two processes: RobotState out, the JointCommand answering it back, at
-// 1 kHz over the default localhost profile (shared memory / data sharing for the plain types).
+// DDS round trip between two processes: RobotState out, the JointCommand answering it back (to
+// its arrival in the listener), at 1 kHz over the default localhost profile (data sharing for
+// the plain types, best-effort as configured for the 1 kHz topics).
 #include <benchmark/benchmark.h>
 #include <signal.h>
 #include <spawn.h>
@@ -78,11 +79,17 @@ void BM_DdsRoundTrip(benchmark::State& st) {
     std::mutex m;
     std::condition_variable cv;
     uint64_t answered = ~0ULL;
+    Clock::time_point arrived{};
+    // The round trip ends where the command arrives, in the listener: that is where the
+    // lockstep sim steps the plant (sim_component.cpp); the wake-up of this waiting thread,
+    // which only paces the loop, is not part of it.
     pd::Reader<pm::JointCommandPubSubType> command(
         p, pd::topics::kJointCommand, pd::topics::kJointCommand,
         [&](const pm::JointCommand& c, const eprosima::fastdds::dds::SampleInfo&) {
+          const auto now = Clock::now();
           std::lock_guard<std::mutex> l(m);
           answered = c.seq();
+          arrived = now;
           cv.notify_one();
         });
     pd::Writer<pm::RobotStatePubSubType> state(p, pd::topics::kRobotState, pd::topics::kRobotState);
@@ -111,7 +118,7 @@ void BM_DdsRoundTrip(benchmark::State& st) {
           ++lost;
           continue;
         }
-        rtt.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+        rtt.push_back(std::chrono::duration<double, std::micro>(arrived - t0).count());
         st.SetIterationTime(rtt.back() * 1e-6);
       }
       std::sort(rtt.begin(), rtt.end());
