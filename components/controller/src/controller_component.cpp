@@ -63,6 +63,9 @@ ControllerComponent::ControllerComponent(ControllerOptions options)
 }
 
 ControllerComponent::~ControllerComponent() {
+  // endpoints that live on the participant go first
+  ready_.reset();
+  parameters_.reset();
   dds_.reset();
 }
 

@@ -47,6 +47,8 @@ PlannerComponent::PlannerComponent(PlannerOptions options)
     : Component("planner"), options_(std::move(options)) {}
 
 PlannerComponent::~PlannerComponent() {
+  // endpoints that live on the participant go first
+  ready_.reset();
   dds_.reset();
 }
 
@@ -164,6 +166,7 @@ void PlannerComponent::deactivate() {
 }
 
 void PlannerComponent::shutdown() {
+  ready_.reset();  // its endpoints live on the participant: before it
   dds_.reset();
 }
 
