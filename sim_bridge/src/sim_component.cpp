@@ -287,27 +287,34 @@ void SimComponent::runLockstep() {
   // matching must not stall the start) and reports a stall.
   bool stalled = false;
   long last_seq = -1;
-  auto since = Clock::now();
+  auto since = Clock::now();  // the last progress
+  auto last_resend = since;
   std::unique_lock<std::mutex> lock(command_mutex_);
   while (!stop_ && !lockstep_done_) {
-    command_cv_.wait_for(lock, std::chrono::milliseconds(200));
+    command_cv_.wait_for(lock, std::chrono::milliseconds(200));  // woken by every command too
     if (stop_ || lockstep_done_) break;
     lock.unlock();
+    const auto now = Clock::now();
     long seq;
     {
       std::lock_guard<std::mutex> step_lock(step_mutex_);
       seq = lockstep_seq_;
-      if (seq == last_seq) publishState(seq);
+      // re-send only after 200 ms without progress, never on a wake-up by a command in flight
+      if (seq == last_seq && now - since > std::chrono::milliseconds(200) &&
+          now - last_resend > std::chrono::milliseconds(200)) {
+        publishState(seq);
+        last_resend = now;
+      }
     }
     if (seq != last_seq) {
       last_seq = seq;
-      since = Clock::now();
+      since = now;
       if (stalled) {
         stalled = false;
         event("deadline_recovered", "lockstep");
       }
-    } else if (!stalled && std::chrono::duration<double>(Clock::now() - since).count() >
-                               options_.lockstep_stall_s) {
+    } else if (!stalled &&
+               std::chrono::duration<double>(now - since).count() > options_.lockstep_stall_s) {
       stalled = true;
       event("deadline_missed", "lockstep: no command for state " + std::to_string(seq));
     }
