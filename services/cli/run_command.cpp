@@ -212,7 +212,9 @@ int runCommand(const RunOptions& o) {
       const json cmp = compareJson(p.summary, c.summary);
       writeJsonFile((fs::path(dir) / "summary.json").string(), cmp);
       std::cout << describeComparison(cmp)
-                << "summary: " << fs::absolute(fs::path(dir) / "summary.json").string() << "\n";
+                << "summary: " << fs::absolute(fs::path(dir) / "summary.json").string() << "\n"
+                << "plots: " << fs::absolute(fs::path(dir) / "passive" / "plots").string() << " "
+                << fs::absolute(fs::path(dir) / "classic" / "plots").string() << "\n";
     }
     return p.code != 0 ? p.code : c.code;
   } catch (const std::exception& e) {
