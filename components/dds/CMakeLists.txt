@@ -6,7 +6,8 @@ add_library(passid_dds
   src/component.cpp
   src/parameter_server.cpp
   src/command_line.cpp
-  src/ready_announcer.cpp)
+  src/ready_announcer.cpp
+  src/event_writer.cpp)
 add_library(passid::dds ALIAS passid_dds)
 target_include_directories(passid_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(passid_dds PUBLIC passid_msgs fastrtps CLI11::CLI11)

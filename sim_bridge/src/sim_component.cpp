@@ -7,11 +7,13 @@
 #include <iostream>
 #include <sstream>
 
+#include "passid/dds/event_writer.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
 #include "passid/dds/shutdown_signal.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
+#include "passid/planner_bridge/run_analysis.hpp"
 #include "passid/planner_bridge/run_inprocess.hpp"
 #include "passid/planner_bridge/scenario.hpp"
 #include "passid/wbc_messages/state_messages.hpp"
@@ -26,7 +28,7 @@ struct SimComponent::Dds {
   std::unique_ptr<dds::Participant> participant;
   std::unique_ptr<dds::Writer<msg::RobotDescriptionPubSubType>> description;
   std::unique_ptr<dds::Writer<msg::RobotStatePubSubType>> state;
-  std::unique_ptr<dds::Writer<msg::EventPubSubType>> events;
+  std::unique_ptr<dds::EventWriter> events;
   std::unique_ptr<dds::Reader<msg::JointCommandPubSubType>> commands;
   std::unique_ptr<dds::Reader<msg::EventPubSubType>> event_reader;
   msg::RobotState state_msg;
@@ -74,8 +76,7 @@ void SimComponent::configure() {
   o.name = "sim";
   dds_->participant = std::make_unique<dds::Participant>(o);
   auto& p = *dds_->participant;
-  dds_->events =
-      std::make_unique<dds::Writer<msg::EventPubSubType>>(p, topics::kEvents, topics::kEvents);
+  dds_->events = std::make_unique<dds::EventWriter>(p, "sim");
   dds_->description = std::make_unique<dds::Writer<msg::RobotDescriptionPubSubType>>(
       p, topics::kRobotDescription, topics::kRobotDescription);
   dds_->state = std::make_unique<dds::Writer<msg::RobotStatePubSubType>>(p, topics::kRobotState,
@@ -128,18 +129,6 @@ void SimComponent::deactivate() {
 
 void SimComponent::shutdown() {
   dds_.reset();
-}
-
-void SimComponent::event(const std::string& kind, const std::string& text, double value) {
-  msg::Event e;
-  e.t(plant_->time());
-  e.source("sim");
-  e.kind(kind);
-  e.text(text.substr(0, 255));
-  e.value(value);
-  dds_->events->write(e);
-  std::cerr << "passid-sim: t=" << plant_->time() << " " << kind << (text.empty() ? "" : ": ")
-            << text << "\n";
 }
 
 void SimComponent::onCommand(long seq, const double* tau, int nj) {
@@ -212,11 +201,13 @@ void SimComponent::afterStep() {
   steps_.fetch_add(1);
   if (plant_->fallen() && !fell_reported_) {
     fell_reported_ = true;
-    event("fell", plant_->fallEvent()->reason, plant_->time());
+    dds_->events->publish(plant_->time(), "fell", plant_->fallEvent()->reason, plant_->time());
   }
   for (auto& [name, present] : bodies_present_) {
     const bool now = plant_->hasBody(name);
-    if (now != present) event(now ? "body_added" : "body_removed", name, plant_->time());
+    if (now != present)
+      dds_->events->publish(plant_->time(), now ? "body_added" : "body_removed", name,
+                            plant_->time());
     present = now;
   }
 }
@@ -233,7 +224,7 @@ bool SimComponent::waitForReady() {
       for (const auto& c : options_.wait_for)
         if (ready_.count(c) == 0) missing += " " + c;
       lock.unlock();
-      event("start_timeout", "no ready event from:" + missing);
+      dds_->events->publish(plant_->time(), "start_timeout", "no ready event from:" + missing);
       return false;
     }
     command_cv_.wait_for(lock, std::chrono::milliseconds(50));
@@ -246,25 +237,25 @@ void SimComponent::loop() {
     dds::ShutdownSignal::request();
     return;
   }
-  event("started", options_.mode);
+  dds_->events->publish(plant_->time(), "started", options_.mode);
   if (options_.mode == "lockstep")
     runLockstep();
   else
     runRealtime();
   if (!stop_) {
-    event("scenario_end", "", plant_->time());
+    dds_->events->publish(plant_->time(), "scenario_end", "", plant_->time());
     dds::ShutdownSignal::request();
   }
 }
 
 namespace {
-// "median X us, p99 Y us" of a list of durations (sorted in place; after the run).
-std::string quantiles(std::vector<double>& us) {
+// "median X us, p99 Y us" of a list of durations (after the run).
+std::string quantiles(const std::vector<double>& us) {
   if (us.empty()) return "no samples";
-  std::sort(us.begin(), us.end());
   std::ostringstream o;
   o.precision(4);
-  o << "median " << us[us.size() / 2] << " us, p99 " << us[us.size() * 99 / 100] << " us";
+  o << "median " << planner_bridge::quantile(us, 0.5) << " us, p99 "
+    << planner_bridge::quantile(us, 0.99) << " us";
   return o.str();
 }
 }  // namespace
@@ -311,12 +302,13 @@ void SimComponent::runLockstep() {
       since = now;
       if (stalled) {
         stalled = false;
-        event("deadline_recovered", "lockstep");
+        dds_->events->publish(plant_->time(), "deadline_recovered", "lockstep");
       }
     } else if (!stalled &&
                std::chrono::duration<double>(now - since).count() > options_.lockstep_stall_s) {
       stalled = true;
-      event("deadline_missed", "lockstep: no command for state " + std::to_string(seq));
+      dds_->events->publish(plant_->time(), "deadline_missed",
+                            "lockstep: no command for state " + std::to_string(seq));
     }
     lock.lock();
   }
@@ -355,11 +347,12 @@ void SimComponent::runRealtime() {
       for (int i = 0; i < nj; ++i) tau_[i] = -options_.damping * plant_->v()[6 + i];
       if (!damping_) {
         damping_ = true;
-        event("damping_on", "no command for " + std::to_string(options_.deadline_ms) + " ms");
+        dds_->events->publish(plant_->time(), "damping_on",
+                              "no command for " + std::to_string(options_.deadline_ms) + " ms");
       }
     } else if (damping_) {
       damping_ = false;
-      event("damping_off", "commands are back");
+      dds_->events->publish(plant_->time(), "damping_off", "commands are back");
     }
     plant_->step(tau_);
     afterStep();

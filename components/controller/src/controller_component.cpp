@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "passid/controller/controller_parameters.hpp"
+#include "passid/dds/event_writer.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
 #include "passid/dds/ready_announcer.hpp"
@@ -32,7 +33,7 @@ struct ControllerComponent::Dds {
   std::unique_ptr<dds::Writer<msg::JointCommandPubSubType>> command;
   std::unique_ptr<dds::Writer<msg::TankStatePubSubType>> tank;
   std::unique_ptr<dds::Writer<msg::ControllerStatusPubSubType>> status;
-  std::unique_ptr<dds::Writer<msg::EventPubSubType>> events;
+  std::unique_ptr<dds::EventWriter> events;
   std::unique_ptr<dds::Reader<msg::RobotDescriptionPubSubType>> description;
   std::unique_ptr<dds::Reader<msg::ReferencesPubSubType>> references;
   std::unique_ptr<dds::Reader<msg::RobotStatePubSubType>> state;
@@ -85,16 +86,13 @@ void ControllerComponent::configure() {
     task_names_.push_back(t["name"].as<std::string>());
   for (const auto& c : scenario_.controller["contacts"])
     contact_names_.push_back(c["name"].as<std::string>());
-  for (const auto& f : scenario_.controller["force_tasks"])
-    force_task_names_.push_back(f["name"].as<std::string>());
 
   dds_ = std::make_unique<Dds>();
   auto o = options_.common.dds;
   o.name = "controller";
   dds_->participant = std::make_unique<dds::Participant>(o);
   auto& p = *dds_->participant;
-  dds_->events =
-      std::make_unique<dds::Writer<msg::EventPubSubType>>(p, topics::kEvents, topics::kEvents);
+  dds_->events = std::make_unique<dds::EventWriter>(p, "controller");
   dds_->command = std::make_unique<dds::Writer<msg::JointCommandPubSubType>>(
       p, topics::kJointCommand, topics::kJointCommand);
   dds_->tank = std::make_unique<dds::Writer<msg::TankStatePubSubType>>(p, topics::kTankState,
@@ -168,6 +166,11 @@ void ControllerComponent::build(const Eigen::VectorXd& q0) {
   supervisor_.reset();
   controller_ = std::move(controller);
   supervisor_ = std::move(supervisor);
+  // resolved once per build: the status message is filled every cycle
+  com_task_ = dynamic_cast<const wbc::ComTask*>(controller_->task("com"));
+  contacts_.clear();
+  for (const auto& n : contact_names_)
+    if (const wbc::Contact* c = controller_->contact(n); c != nullptr) contacts_.push_back(c);
   ramps_.configure(*controller_, task_names_);  // a rebuilt controller drops running ramps
   adopted_ = false;
   adoptPlan();  // the planner's plan replaces the scenario's own script
@@ -179,7 +182,7 @@ void ControllerComponent::onReferences(const msg::References& part) {
   for (const auto& m : dds_->assembler.plan()) {
     const std::string error = wbc_messages::appendMessage(m, *timeline);
     if (!error.empty()) {
-      event(last_t_, "plan_rejected", error);
+      dds_->events->publish(last_t_, "plan_rejected", error);
       return;
     }
   }
@@ -239,17 +242,6 @@ bool ControllerComponent::spinOnce() {
   return true;
 }
 
-void ControllerComponent::event(double t, const std::string& kind, const std::string& text) {
-  msg::Event e;
-  e.t(t);
-  e.source("controller");
-  e.kind(kind);
-  e.text(text.substr(0, 255));
-  dds_->events->write(e);
-  if (kind != "ready")
-    std::cerr << "passid-controller: t=" << t << " " << kind << ": " << text << "\n";
-}
-
 void ControllerComponent::onState(const msg::RobotState& state) {
   if (!active_) return;
   const auto t0 = Clock::now();
@@ -269,10 +261,11 @@ void ControllerComponent::onState(const msg::RobotState& state) {
     // started (or restarted) in mid-run: the contacts and references start from this state
     try {
       build(q_);
-      event(t, "rebuilt", "the first state is not the plant's initial configuration");
+      dds_->events->publish(t, "rebuilt",
+                            "the first state is not the plant's initial configuration");
     } catch (const std::exception& e) {
       // no exception may leave the DDS thread: keep the controller built at the initial state
-      event(t, "rebuild_failed", e.what());
+      dds_->events->publish(t, "rebuild_failed", e.what());
     }
   }
   if (!bad.empty() || t < last_t_) {
@@ -297,10 +290,10 @@ void ControllerComponent::onState(const msg::RobotState& state) {
   dds_->status_msg.total_us(total_us);
   dds_->status->write(dds_->status_msg);
   if (ramps_.anyFinished())
-    for (const auto& line : ramps_.takeFinished()) event(t, "gain_ramp_done", line);
+    for (const auto& line : ramps_.takeFinished()) dds_->events->publish(t, "gain_ramp_done", line);
   if (supervisor_->detector().lost() && !loss_reported_) {
     loss_reported_ = true;
-    event(t, "contact_lost", supervisor_->detector().reason());
+    dds_->events->publish(t, "contact_lost", supervisor_->detector().reason());
   }
 }
 
@@ -329,23 +322,21 @@ void ControllerComponent::publish(const msg::RobotState& state, const wbc::Contr
   s.build_us(out.timings.build_us), s.solve_us(out.timings.solve_us);
   s.fallback_used(out.status != wbc::StepStatus::Ok);
   s.contact_lost(supervisor_->detector().lost());
-  const auto* ft = controller_->forceTask(supervisor_->info().force_task);
-  s.force_task_active(ft != nullptr && supervisor_->detector().armed());
+  s.force_task_active(controller_->forceTaskActive(supervisor_->info().force_task));
   s.force_desired(supervisor_->desiredNormalForce());
   s.force_measured(supervisor_->contactWrench()[2]);
   const auto& com = controller_->data().com;
   s.com().x(com.x()), s.com().y(com.y()), s.com().z(com.z());
-  if (const auto* ct = dynamic_cast<const wbc::ComTask*>(controller_->task("com")); ct != nullptr) {
-    const auto& r = ct->referencePosition();
+  if (com_task_ != nullptr) {
+    const auto& r = com_task_->referencePosition();
     s.com_reference().x(r.x()), s.com_reference().y(r.y()), s.com_reference().z(r.z());
   }
   s.active_tasks().clear();
   for (const auto& n : task_names_)
     if (controller_->taskActive(n)) s.active_tasks().push_back(n);
   s.active_contacts().clear();
-  for (const auto& n : contact_names_)
-    if (const auto* c = controller_->contact(n); c != nullptr && c->inQp())
-      s.active_contacts().push_back(n);
+  for (const wbc::Contact* c : contacts_)
+    if (c->inQp()) s.active_contacts().push_back(c->name());
 }
 
 }  // namespace passid::controller

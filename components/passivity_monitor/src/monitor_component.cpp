@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "passid/dds/event_writer.hpp"
 #include "passid/dds/parameter_server.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
@@ -24,13 +25,12 @@ struct MonitorComponent::Dds {
   std::unique_ptr<dds::Participant> participant;
   std::unique_ptr<dds::ParameterServer> params;
   std::unique_ptr<dds::ReadyAnnouncer> ready;
-  std::unique_ptr<dds::Writer<msg::EventPubSubType>> events;
+  std::unique_ptr<dds::EventWriter> events;
   std::unique_ptr<dds::Writer<msg::PassivityReportPubSubType>> reports;
   std::unique_ptr<dds::Reader<msg::RobotStatePubSubType>> states;
   std::unique_ptr<dds::Reader<msg::JointCommandPubSubType>> commands;
   std::unique_ptr<dds::Reader<msg::TankStatePubSubType>> tanks;
   msg::PassivityReport report;  // reused: no allocation per report
-  msg::Event event;
 };
 
 MonitorComponent::MonitorComponent(MonitorOptions options)
@@ -49,8 +49,7 @@ void MonitorComponent::configure() {
   dds_ = std::make_unique<Dds>();
   dds_->participant = std::make_unique<dds::Participant>(options_.common.dds);
   dds::Participant& p = *dds_->participant;
-  dds_->events =
-      std::make_unique<dds::Writer<msg::EventPubSubType>>(p, topics::kEvents, topics::kEvents);
+  dds_->events = std::make_unique<dds::EventWriter>(p, "monitor", false);
   dds_->reports = std::make_unique<dds::Writer<msg::PassivityReportPubSubType>>(
       p, topics::kPassivityReport, topics::kPassivityReport);
   dds_->params = std::make_unique<dds::ParameterServer>(p, "monitor");
@@ -172,17 +171,7 @@ void MonitorComponent::publishAlarm(const CycleResult& r) {
                 r.rate_violated ? " rate (eq. 34)" : "", r.tank_in_bounds ? "" : " tank bounds",
                 r.non_finite ? " non-finite" : "", r.balance, tol.energy, r.margin, r.rate_excess,
                 tol.rate, r.tank_energy);
-  publishEvent(r.t, "passivity_alarm", text, r.margin);
-}
-
-void MonitorComponent::publishEvent(double t, const char* kind, const char* text, double value) {
-  msg::Event& e = dds_->event;
-  e.t(t);
-  e.source("monitor");
-  e.kind(kind);
-  e.text(text);
-  e.value(value);
-  dds_->events->write(e);
+  dds_->events->publish(r.t, "passivity_alarm", text, r.margin);
 }
 
 void MonitorComponent::deactivate() {

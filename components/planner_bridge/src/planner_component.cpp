@@ -6,6 +6,7 @@
 #include <iostream>
 #include <thread>
 
+#include "passid/dds/event_writer.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
 #include "passid/dds/ready_announcer.hpp"
@@ -27,7 +28,7 @@ using Clock = std::chrono::steady_clock;
 struct PlannerComponent::Dds {
   std::unique_ptr<dds::Participant> participant;
   std::unique_ptr<dds::Writer<msg::ReferencesPubSubType>> references;
-  std::unique_ptr<dds::Writer<msg::EventPubSubType>> events;
+  std::unique_ptr<dds::EventWriter> events;
   std::unique_ptr<dds::Reader<msg::RobotDescriptionPubSubType>> description;
   std::unique_ptr<dds::Reader<msg::ReferencesPubSubType>> external;
   std::mutex mutex;
@@ -52,15 +53,6 @@ PlannerComponent::~PlannerComponent() {
   dds_.reset();
 }
 
-void PlannerComponent::event(const std::string& kind, const std::string& text) {
-  msg::Event e;
-  e.source("planner");
-  e.kind(kind);
-  e.text(text.substr(0, 255));
-  dds_->events->write(e);
-  if (kind != "ready") std::cerr << "passid-planner: " << kind << ": " << text << "\n";
-}
-
 void PlannerComponent::configure() {
   scenario_ = loadScenario(options_.common.config, options_.overrides);
   dds_ = std::make_unique<Dds>();
@@ -68,8 +60,7 @@ void PlannerComponent::configure() {
   o.name = "planner";
   dds_->participant = std::make_unique<dds::Participant>(o);
   auto& p = *dds_->participant;
-  dds_->events =
-      std::make_unique<dds::Writer<msg::EventPubSubType>>(p, topics::kEvents, topics::kEvents);
+  dds_->events = std::make_unique<dds::EventWriter>(p, "planner");
   dds_->references = std::make_unique<dds::Writer<msg::ReferencesPubSubType>>(
       p, topics::kReferences, topics::kReferences);
   dds_->description = std::make_unique<dds::Reader<msg::RobotDescriptionPubSubType>>(
@@ -137,13 +128,14 @@ void PlannerComponent::onExternalPlan(const msg::References& part) {
   wbc::ReferenceTimeline check;
   for (const auto& m : dds_->external_assembler.plan()) {
     if (const std::string e = wbc_messages::appendMessage(m, check); !e.empty()) {
-      event("plan_rejected", "external plan " + std::to_string(part.plan_id()) + ": " + e);
+      dds_->events->publish(0.0, "plan_rejected",
+                            "external plan " + std::to_string(part.plan_id()) + ": " + e);
       return;
     }
     double last_event = -1e300;
     for (const auto& ev : m.events()) {
       if (ev.t() < last_event) {
-        event("plan_rejected", "external plan: event times are not monotonic");
+        dds_->events->publish(0.0, "plan_rejected", "external plan: event times are not monotonic");
         return;
       }
       last_event = ev.t();
@@ -153,12 +145,13 @@ void PlannerComponent::onExternalPlan(const msg::References& part) {
     bool known = false;
     for (const auto& k : known_tasks_) known = known || k == name;
     if (!known) {
-      event("plan_rejected", "external plan: task '" + name + "' is not one the controller runs");
+      dds_->events->publish(0.0, "plan_rejected",
+                            "external plan: task '" + name + "' is not one the controller runs");
       return;
     }
   }
   publishPlan(wbc_messages::toMessages(check, next_plan_id_++));
-  event("plan_accepted", "external plan " + std::to_string(part.plan_id()));
+  dds_->events->publish(0.0, "plan_accepted", "external plan " + std::to_string(part.plan_id()));
 }
 
 void PlannerComponent::deactivate() {

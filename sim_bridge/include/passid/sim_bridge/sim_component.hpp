@@ -56,7 +56,6 @@ class SimComponent : public dds::Component {
   void runRealtime();
   void publishState(long seq);
   void afterStep();
-  void event(const std::string& kind, const std::string& text, double value = 0.0);
   void onCommand(long seq, const double* tau, int nj);
   /// Lockstep: the command for the current state arrived (on the DDS thread): step, publish.
   void lockstepStep();

@@ -57,7 +57,6 @@ class ControllerComponent : public dds::Component {
   void build(const Eigen::VectorXd& q0);
   void adoptPlan();
   void publish(const msg::RobotState& state, const wbc::ControllerOutput& out);
-  void event(double t, const std::string& kind, const std::string& text);
 
   ControllerOptions options_;
   planner_bridge::Scenario scenario_;
@@ -69,7 +68,9 @@ class ControllerComponent : public dds::Component {
   std::unique_ptr<dds::ReadyAnnouncer> ready_;
   std::string wrist_frame_;
   int wrist_index_ = -1;
-  std::vector<std::string> task_names_, contact_names_, force_task_names_;
+  std::vector<std::string> task_names_, contact_names_;
+  const wbc::ComTask* com_task_ = nullptr;  // the "com" task of the current build, if any
+  std::vector<const wbc::Contact*> contacts_;
   GainRamps ramps_;  ///< runtime gain changes (README.md, "Runtime gain changes")
 
   Eigen::VectorXd q_, v_;

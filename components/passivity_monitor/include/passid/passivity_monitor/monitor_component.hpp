@@ -41,7 +41,6 @@ class MonitorComponent : public dds::Component {
   void onCycle(const CycleInput& in);  // under mutex_
   void publishReport(const CycleResult& r);
   void publishAlarm(const CycleResult& r);
-  void publishEvent(double t, const char* kind, const char* text, double value);
   void declareParameters();
 
   MonitorOptions options_;

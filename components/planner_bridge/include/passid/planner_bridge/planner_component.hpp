@@ -43,7 +43,6 @@ class PlannerComponent : public dds::Component {
   struct Dds;
   void onExternalPlan(const msg::References& part);
   void publishPlan(const std::vector<msg::References>& parts);
-  void event(const std::string& kind, const std::string& text);
 
   PlannerOptions options_;
   Scenario scenario_;
