@@ -6,11 +6,16 @@ add_library(passid_planner_core
   src/scenario.cpp
   src/scripted_timeline.cpp
   src/force_contact_supervisor.cpp
-  src/run_analysis.cpp)
+  src/run_analysis.cpp
+  src/zmp_preview.cpp
+  src/walk_plan.cpp
+  src/walk_timeline.cpp
+  src/tank_design.cpp)
 add_library(passid::planner_core ALIAS passid_planner_core)
 target_include_directories(passid_planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${PROJECT_SOURCE_DIR}/sim_bridge/include)  # run_analysis.hpp: RunSamples (header only)
-target_link_libraries(passid_planner_core PUBLIC passid_wbc passid_dynamics yaml-cpp)
+target_link_libraries(passid_planner_core PUBLIC passid_wbc passid_dynamics passid_planner_terrain
+  yaml-cpp)
 
 # The plant comes from the top-level sim_bridge folder, added after components/: the target is
 # resolved by name at generation.
@@ -25,3 +30,14 @@ if(NOT PASSID_COMPONENTS OR ("dds" IN_LIST PASSID_COMPONENTS AND "wbc_messages" 
   target_link_libraries(passid_planner_component PUBLIC passid_planner_core passid_dds
     passid_wbc_messages)
 endif()
+
+# passid_planner_terrain: the OctoMap terrain map (terrain_map.hpp). It uses scenario.hpp's
+# ScenarioBody/ScenarioError header-only (and the header-only contact_loss_detector.hpp that
+# scenario.hpp includes), so it does not link passid_planner_core, which may link it.
+find_package(octomap REQUIRED)
+add_library(passid_planner_terrain STATIC src/terrain_map.cpp)
+add_library(passid::planner_terrain ALIAS passid_planner_terrain)
+target_include_directories(passid_planner_terrain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${PROJECT_SOURCE_DIR}/components/wbc/include)
+target_include_directories(passid_planner_terrain SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(passid_planner_terrain PUBLIC ${OCTOMAP_LIBRARIES} Eigen3::Eigen yaml-cpp)

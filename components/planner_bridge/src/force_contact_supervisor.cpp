@@ -29,6 +29,14 @@ ForceContactSupervisor::ForceContactSupervisor(const Scenario& scenario,
   wrist_frame_ = model.requireFrame(wrist_frame);
   const double dt = controller.settings().dt, tau = scenario.force_sensor.filter_time_constant;
   filter_gain_ = dt / (tau + dt);
+  if (info_.walk) {  // no tool, no force task: the timeline only
+    try {
+      applier_.configure(controller, timeline_);
+    } catch (const std::invalid_argument& e) {
+      throw ScenarioError(scenario.file + ": planner.walk: " + e.what());
+    }
+    return;
+  }
   tool_frame_ = model.requireFrame(info_.tool_frame);
   force_task_ = controller.forceTask(info_.force_task);
   if (!force_task_)
@@ -49,6 +57,10 @@ ForceContactSupervisor::ForceContactSupervisor(const Scenario& scenario,
 
 void ForceContactSupervisor::update(double t, const Eigen::VectorXd& q, const Eigen::VectorXd&,
                                     const dynamics::Vector6& wrist_wrench) {
+  if (info_.walk) {
+    applier_.apply(controller_, timeline_, t, q);
+    return;
+  }
   const dynamics::Model& model = controller_.model();
   dynamics::forwardKinematics(model, data_, q);
   const dynamics::SE3 wrist = dynamics::framePlacement(model, data_, wrist_frame_);

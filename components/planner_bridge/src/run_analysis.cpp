@@ -15,13 +15,56 @@ double quantile(std::vector<double> x, double p) {
   return x[k];
 }
 
+namespace {
+
+/// RMS of |a - b| over the samples where both are finite; -1 when there are none.
+double rmsDistance(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b,
+                   double& acc, int& count) {
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+    const Eigen::Vector3d e = a[k] - b[k];
+    if (!e.allFinite()) continue;
+    acc += e.squaredNorm();
+    ++count;
+  }
+  return count ? std::sqrt(acc / count) : -1.0;
+}
+
+void summariseWalk(const ScriptInfo& script, const RunSamples& rec, RunSummary& sum) {
+  sum.walk = true;
+  sum.steps_planned = static_cast<int>(script.walk_plan.steps.size());
+  const Eigen::Vector3d* first = nullptr;
+  const Eigen::Vector3d* last = nullptr;
+  for (const Eigen::Vector3d& p : rec.base_position)
+    if (p.allFinite()) {
+      if (!first) first = &p;
+      last = &p;
+    }
+  sum.distance_x = first ? last->x() - first->x() : -1.0;
+  double acc = 0.0;
+  int count = 0;
+  sum.com_rms = rmsDistance(rec.com, rec.com_reference, acc, count);
+  acc = 0.0;
+  count = 0;
+  rmsDistance(rec.left_foot, rec.left_foot_ref, acc, count);
+  sum.feet_rms = rmsDistance(rec.right_foot, rec.right_foot_ref, acc, count);
+  double zero = 0.0;
+  for (std::size_t k = 1; k < rec.size(); ++k)
+    if (std::isfinite(rec.beta[k]) && rec.beta[k] < 1e-3) zero += rec.t[k] - rec.t[k - 1];
+  sum.beta_zero_time = zero;
+}
+
+}  // namespace
+
 RunSummary summarise(const Scenario& s, const ScriptInfo& script, const RunSamples& rec,
                      const RunEvents& events) {
   RunSummary sum;
   sum.mode = s.mode;
   sum.cycles = static_cast<int>(rec.size());
-  const ScenarioBody& target = s.body(script.target_body);
-  const double removal = target.remove_at >= 0.0 ? target.remove_at : s.duration;
+  double removal = s.duration;
+  if (!script.walk) {
+    const ScenarioBody& target = s.body(script.target_body);
+    if (target.remove_at >= 0.0) removal = target.remove_at;
+  }
 
   auto rms = [&](double level) {
     double acc = 0.0;
@@ -82,6 +125,7 @@ RunSummary summarise(const Scenario& s, const ScriptInfo& script, const RunSampl
     sum.worst_passivity_excess = std::max(sum.worst_passivity_excess, excess);
     if (excess > s.monitor.tolerance) ++sum.passivity_violations;
   }
+  if (script.walk) summariseWalk(script, rec, sum);
   std::vector<double> steps;
   steps.reserve(rec.step_time_us.size());
   for (double x : rec.step_time_us)

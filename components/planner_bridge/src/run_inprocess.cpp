@@ -8,29 +8,25 @@
 #include <fstream>
 #include <sstream>
 
+#include "passid/dynamics/kinematics.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/planner_bridge/force_contact_supervisor.hpp"
+#include "passid/planner_bridge/run_analysis.hpp"
+#include "passid/planner_bridge/tank_design.hpp"
+#include "passid/planner_bridge/walk_timeline.hpp"
 #include "passid/sim_bridge/plant.hpp"
 #include "passid/wbc/controller_config.hpp"
 
 namespace passid::planner_bridge {
-namespace {
-
-double percentile(std::vector<double> x, double p) {
-  if (x.empty()) return 0.0;
-  const std::size_t k = std::min(x.size() - 1, static_cast<std::size_t>(p * (x.size() - 1) + 0.5));
-  std::nth_element(x.begin(), x.begin() + static_cast<long>(k), x.end());
-  return x[k];
-}
-
-}  // namespace
+namespace {}  // namespace
 
 void RunSamples::reserve(std::size_t n) {
   for (auto* v : {&t, &force_desired, &force_measured, &force_filtered, &e_tank, &alpha, &beta,
                   &gamma, &base_height, &port_power, &h, &h_dot, &step_time_us})
     v->reserve(n);
-  com.reserve(n);
-  tool_position.reserve(n);
+  for (auto* v : {&com, &tool_position, &base_position, &com_reference, &left_foot, &right_foot,
+                  &left_foot_ref, &right_foot_ref})
+    v->reserve(n);
   status.reserve(n);
 }
 
@@ -51,7 +47,8 @@ RunResult runInProcess(const Scenario& s) {
   sim_bridge::Plant plant(scenarioPlantConfig(s));
   const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
   const Eigen::VectorXd q0 = plant.q();
-  auto controller = wbc::buildControllerFromYamlNode(model, s.controller, q0, s.controller_source);
+  auto controller = wbc::buildControllerFromYamlNode(model, scenarioControllerNode(s, model, q0),
+                                                     q0, s.controller_source);
   const int wrist = plant.forceTorqueIndex("left_wrist");
   std::string wrist_frame;
   for (const auto& ft : plant.config().force_torque)
@@ -67,6 +64,9 @@ RunResult runInProcess(const Scenario& s) {
   rec.reserve(n);
 
   const int nj = model.nj;
+  const bool walk = supervisor.info().walk;
+  const WalkSettings& walk_settings = supervisor.info().walk_settings;
+  const SoleFrames soles = walk ? soleFrames(s, walk_settings, model) : SoleFrames{};
   Eigen::VectorXd q(model.nq), v(model.nv);
   double stop_at = s.duration;
   while (plant.time() < stop_at - 0.5 * dt) {
@@ -95,6 +95,23 @@ RunResult runInProcess(const Scenario& s) {
     rec.com.push_back(controller->data().com);
     rec.tool_position.push_back(supervisor.toolPlacement().p);
     rec.status.push_back(static_cast<int>(out.status));
+    rec.base_position.push_back(q.head<3>());
+    auto reference = [&](const std::string& task, const Eigen::Vector3d& otherwise) {
+      wbc::SegmentSample x;
+      if (task.empty() || !supervisor.timeline().evaluate(task, t, x)) return otherwise;
+      return Eigen::Vector3d(x.x[0], x.x[1], x.x[2]);
+    };
+    const Eigen::Vector3d nan3 = Eigen::Vector3d::Constant(std::nan(""));
+    rec.com_reference.push_back(reference(walk ? walk_settings.com_task : "", nan3));
+    if (walk) {
+      rec.left_foot.push_back(dynamics::framePlacement(model, controller->data(), soles.left).p);
+      rec.right_foot.push_back(dynamics::framePlacement(model, controller->data(), soles.right).p);
+    } else {
+      rec.left_foot.push_back(nan3);
+      rec.right_foot.push_back(nan3);
+    }
+    rec.left_foot_ref.push_back(reference(walk ? walk_settings.left_task : "", nan3));
+    rec.right_foot_ref.push_back(reference(walk ? walk_settings.right_task : "", nan3));
 
     plant.step(out.tau);
     const double height = plant.q()[2] - plant.config().ground.height;
@@ -107,48 +124,16 @@ RunResult runInProcess(const Scenario& s) {
     }
   }
 
-  // Summary.
-  sum.cycles = static_cast<int>(rec.size());
-  const ScenarioBody& target = s.body(supervisor.info().target_body);
-  const double removal = target.remove_at >= 0.0 ? target.remove_at : s.duration;
-  auto rms = [&](double level) {
-    double acc = 0.0;
-    int count = 0;
-    for (const ForcePlateau& p : supervisor.info().plateaus) {
-      if (std::abs(p.force - level) > 1e-9) continue;
-      const double a = p.t_start + s.monitor.force_settle, b = std::min(p.t_end, removal);
-      for (std::size_t k = 0; k < rec.size(); ++k)
-        if (rec.t[k] >= a && rec.t[k] < b) {
-          const double e = rec.force_measured[k] - rec.force_desired[k];
-          acc += e * e;
-          ++count;
-        }
-    }
-    return count ? std::sqrt(acc / count) : -1.0;
-  };
-  sum.force_rms_10n = rms(10.0);
-  sum.force_rms_30n = rms(30.0);
+  RunEvents events;
+  events.fell = sum.fell;
+  events.fall_time = sum.fall_time;
+  events.fall_reason = sum.fall_reason;
   const wbc::ContactLossDetector& det = supervisor.detector();
   if (det.lost()) {
-    sum.contact_loss_time = det.lostTime();
-    sum.contact_loss_detect_delay = det.lostTime() - removal;
-    sum.contact_loss_reason = det.reason();
+    events.contact_loss_time = det.lostTime();
+    events.contact_loss_reason = det.reason();
   }
-  sum.tank_min = rec.e_tank.empty() ? 0.0 : *std::min_element(rec.e_tank.begin(), rec.e_tank.end());
-  sum.tank_max = rec.e_tank.empty() ? 0.0 : *std::max_element(rec.e_tank.begin(), rec.e_tank.end());
-  sum.min_base_height = rec.base_height.empty()
-                            ? 0.0
-                            : *std::min_element(rec.base_height.begin(), rec.base_height.end());
-  for (std::size_t k = 0; k < rec.size(); ++k) {
-    if (rec.status[k] == static_cast<int>(wbc::StepStatus::Fallback)) ++sum.fallbacks;
-    if (rec.status[k] == static_cast<int>(wbc::StepStatus::BadState)) ++sum.bad_states;
-    if (rec.status[k] != static_cast<int>(wbc::StepStatus::Ok)) continue;
-    const double excess = rec.h_dot[k] - rec.port_power[k];
-    sum.worst_passivity_excess = std::max(sum.worst_passivity_excess, excess);
-    if (excess > s.monitor.tolerance) ++sum.passivity_violations;
-  }
-  sum.step_time_median_us = percentile(rec.step_time_us, 0.5);
-  sum.step_time_p99_us = percentile(rec.step_time_us, 0.99);
+  result.summary = summarise(s, supervisor.info(), rec, events);
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return result;
 }
@@ -158,14 +143,27 @@ void writeCsv(const std::string& path, const RunSamples& r) {
   if (!f) throw std::runtime_error("cannot write " + path);
   f << "t,force_desired,force_measured,force_filtered,e_tank,alpha,beta,gamma,base_height,port_"
        "power,h,h_dot,"
-       "step_time_us,com_x,com_y,com_z,tool_x,tool_y,tool_z,status\n";
-  for (std::size_t k = 0; k < r.size(); ++k)
+       "step_time_us,com_x,com_y,com_z,tool_x,tool_y,tool_z,status";
+  const char* walk_columns[] = {"base", "com_ref", "lf", "rf", "lf_ref", "rf_ref"};
+  for (const char* c : walk_columns) f << ',' << c << "_x," << c << "_y," << c << "_z";
+  f << '\n';
+  auto at = [](const std::vector<Eigen::Vector3d>& v, std::size_t k) {
+    return k < v.size() ? v[k] : Eigen::Vector3d::Constant(std::nan(""));
+  };
+  for (std::size_t k = 0; k < r.size(); ++k) {
     f << r.t[k] << ',' << r.force_desired[k] << ',' << r.force_measured[k] << ','
       << r.force_filtered[k] << ',' << r.e_tank[k] << ',' << r.alpha[k] << ',' << r.beta[k] << ','
       << r.gamma[k] << ',' << r.base_height[k] << ',' << r.port_power[k] << ',' << r.h[k] << ','
       << r.h_dot[k] << ',' << r.step_time_us[k] << ',' << r.com[k].x() << ',' << r.com[k].y() << ','
       << r.com[k].z() << ',' << r.tool_position[k].x() << ',' << r.tool_position[k].y() << ','
-      << r.tool_position[k].z() << ',' << r.status[k] << '\n';
+      << r.tool_position[k].z() << ',' << r.status[k];
+    for (const auto* v : {&r.base_position, &r.com_reference, &r.left_foot, &r.right_foot,
+                          &r.left_foot_ref, &r.right_foot_ref}) {
+      const Eigen::Vector3d x = at(*v, k);
+      f << ',' << x.x() << ',' << x.y() << ',' << x.z();
+    }
+    f << '\n';
+  }
 }
 
 std::string describe(const RunSummary& s) {
@@ -174,16 +172,21 @@ std::string describe(const RunSummary& s) {
     << "fell: "
     << (s.fell ? "yes at " + std::to_string(s.fall_time) + " s (" + s.fall_reason + ")"
                : std::string("no"))
-    << ", min base height " << s.min_base_height << " m\n"
-    << "force RMS: 10 N plateau " << s.force_rms_10n << " N, 30 N plateau " << s.force_rms_30n
-    << " N\n"
-    << "contact loss: " << (s.contact_loss_time >= 0.0 ? "detected at " : "not detected")
-    << (s.contact_loss_time >= 0.0
-            ? std::to_string(s.contact_loss_time) + " s, delay " +
-                  std::to_string(s.contact_loss_detect_delay) + " s (" + s.contact_loss_reason + ")"
-            : std::string())
-    << "\n"
-    << "tank: [" << s.tank_min << ", " << s.tank_max << "] J; passivity violations "
+    << ", min base height " << s.min_base_height << " m\n";
+  if (s.walk)
+    o << "walk: " << s.steps_planned << " steps planned, base travelled " << s.distance_x
+      << " m; CoM tracking RMS " << s.com_rms << " m, feet " << s.feet_rms << " m; beta at 0 for "
+      << s.beta_zero_time << " s\n";
+  else
+    o << "force RMS: 10 N plateau " << s.force_rms_10n << " N, 30 N plateau " << s.force_rms_30n
+      << " N\n"
+      << "contact loss: " << (s.contact_loss_time >= 0.0 ? "detected at " : "not detected")
+      << (s.contact_loss_time >= 0.0 ? std::to_string(s.contact_loss_time) + " s, delay " +
+                                           std::to_string(s.contact_loss_detect_delay) + " s (" +
+                                           s.contact_loss_reason + ")"
+                                     : std::string())
+      << "\n";
+  o << "tank: [" << s.tank_min << ", " << s.tank_max << "] J; passivity violations "
     << s.passivity_violations << " (worst excess " << s.worst_passivity_excess << " W)\n"
     << "fallbacks " << s.fallbacks << ", bad states " << s.bad_states << "; step time median "
     << s.step_time_median_us << " us, p99 " << s.step_time_p99_us << " us\n";

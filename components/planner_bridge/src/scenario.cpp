@@ -270,26 +270,30 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   if (s.mode != "passive" && s.mode != "classic")
     r.fail("controller.mode", "'" + s.mode + "' is not passive or classic");
 
-  const YAML::Node cl = r.require(ctl, "contact_loss", "controller");
-  const std::string f = "controller.contact_loss";
-  s.contact_loss.min_desired_force = r.number(cl, "min_desired_force", f);
-  s.contact_loss.force_fraction = r.number(cl, "force_fraction", f);
-  s.contact_loss.force_floor = r.number(cl, "force_floor", f);
-  s.contact_loss.debounce = r.number(cl, "debounce", f);
-  s.contact_loss.max_normal_travel = r.number(cl, "max_normal_travel", f);
-  if (const std::string why = s.contact_loss.validate(); !why.empty())
-    r.fail(f + "." + why.substr(0, why.find(':')), why.substr(why.find(':') + 2));
-  const YAML::Node resp = r.require(ctl, "response", "controller");
-  s.response.release_duration = r.number(resp, "release_duration", "controller.response");
-  if (!(s.response.release_duration >= 0.0))
-    r.fail("controller.response.release_duration", "must be >= 0");
-  s.response.hold_hand = r.flag(resp, "hold_hand", "controller.response");
+  // A walk has no force contact: the three sections are optional there (defaults).
+  const bool walk = root["planner"] && root["planner"]["walk"];
+  if (!walk || ctl["contact_loss"] || ctl["response"] || ctl["force_sensor"]) {
+    const YAML::Node cl = r.require(ctl, "contact_loss", "controller");
+    const std::string f = "controller.contact_loss";
+    s.contact_loss.min_desired_force = r.number(cl, "min_desired_force", f);
+    s.contact_loss.force_fraction = r.number(cl, "force_fraction", f);
+    s.contact_loss.force_floor = r.number(cl, "force_floor", f);
+    s.contact_loss.debounce = r.number(cl, "debounce", f);
+    s.contact_loss.max_normal_travel = r.number(cl, "max_normal_travel", f);
+    if (const std::string why = s.contact_loss.validate(); !why.empty())
+      r.fail(f + "." + why.substr(0, why.find(':')), why.substr(why.find(':') + 2));
+    const YAML::Node resp = r.require(ctl, "response", "controller");
+    s.response.release_duration = r.number(resp, "release_duration", "controller.response");
+    if (!(s.response.release_duration >= 0.0))
+      r.fail("controller.response.release_duration", "must be >= 0");
+    s.response.hold_hand = r.flag(resp, "hold_hand", "controller.response");
 
-  const YAML::Node fs_node = r.require(ctl, "force_sensor", "controller");
-  s.force_sensor.filter_time_constant =
-      r.number(fs_node, "filter_time_constant", "controller.force_sensor");
-  if (s.force_sensor.filter_time_constant < 0.0)
-    r.fail("controller.force_sensor.filter_time_constant", "must be >= 0");
+    const YAML::Node fs_node = r.require(ctl, "force_sensor", "controller");
+    s.force_sensor.filter_time_constant =
+        r.number(fs_node, "filter_time_constant", "controller.force_sensor");
+    if (s.force_sensor.filter_time_constant < 0.0)
+      r.fail("controller.force_sensor.filter_time_constant", "must be >= 0");
+  }
 
   s.planner = r.require(root, "planner", "scenario");
   const YAML::Node mon = r.require(root, "monitor", "scenario");

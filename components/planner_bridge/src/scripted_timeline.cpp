@@ -7,6 +7,7 @@
 #include "passid/dynamics/configuration.hpp"
 #include "passid/dynamics/data.hpp"
 #include "passid/dynamics/kinematics.hpp"
+#include "passid/planner_bridge/walk_timeline.hpp"
 
 namespace passid::planner_bridge {
 namespace {
@@ -107,6 +108,15 @@ ScriptInfo buildScriptedTimeline(const Scenario& s, const dynamics::Model& model
                                  const Eigen::VectorXd& q0, wbc::ReferenceTimeline& timeline) {
   timeline.clear();
   ScriptInfo info;
+  if (s.planner["walk"]) {
+    info.walk = true;
+    if (const YAML::Node p = s.planner["posture_task"]) info.posture_task = p.as<std::string>();
+    info.walk_settings = parseWalkSettings(s);
+    info.walk_plan =
+        planScenarioWalk(s, info.walk_settings, model, q0, scenarioSupport(s, info.walk_settings));
+    appendWalkTimeline(info.walk_settings, info.walk_plan, timeline);
+    return info;
+  }
   info.tool_frame = plannerText(s, "tool_frame");
   info.hand_task = plannerText(s, "hand_task");
   info.contact = plannerText(s, "contact");

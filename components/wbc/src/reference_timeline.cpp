@@ -50,7 +50,8 @@ Eigen::Matrix3d rightJacobianSO3(const Eigen::Vector3d& r) {
 
 void evaluate(const TaskSegment& seg, double t, SegmentSample& out) {
   const double len = seg.t_end - seg.t_start;
-  const bool inside = t > seg.t_start && t < seg.t_end;
+  // left-closed: at a knot between two pieces the next piece's start velocity is used
+  const bool inside = t >= seg.t_start && t < seg.t_end;
   const double s = std::clamp(t - seg.t_start, 0.0, len);
   out.dim = seg.dim;
   for (int k = 0; k < seg.dim; ++k) {
@@ -106,6 +107,34 @@ TaskSegment linearRamp(const std::string& task, double t0, double t1,
       s.coeffs[k][1] = (goal[k] - start[k]) / T;
     else
       s.coeffs[k][0] = goal[k];
+  }
+  return s;
+}
+
+TaskSegment hermiteQuintic(const std::string& task, double t0, double t1,
+                           const Eigen::Ref<const Eigen::VectorXd>& x0,
+                           const Eigen::Ref<const Eigen::VectorXd>& v0,
+                           const Eigen::Ref<const Eigen::VectorXd>& a0,
+                           const Eigen::Ref<const Eigen::VectorXd>& x1,
+                           const Eigen::Ref<const Eigen::VectorXd>& v1,
+                           const Eigen::Ref<const Eigen::VectorXd>& a1) {
+  const auto n = x0.size();
+  if (v0.size() != n || a0.size() != n || x1.size() != n || v1.size() != n || a1.size() != n)
+    throw std::invalid_argument("hermiteQuintic '" + task + "': boundary values differ in size");
+  TaskSegment s = blank(task, t0, t1, static_cast<int>(n));
+  const double T = t1 - t0;
+  if (!(T > 0.0)) throw std::invalid_argument("hermiteQuintic '" + task + "': empty window");
+  const double T2 = T * T, T3 = T2 * T, T4 = T3 * T, T5 = T4 * T;
+  for (int k = 0; k < s.dim; ++k) {
+    const double d = x1[k] - x0[k];
+    s.coeffs[k] = {
+        x0[k],
+        v0[k],
+        0.5 * a0[k],
+        (20.0 * d - (8.0 * v1[k] + 12.0 * v0[k]) * T - (3.0 * a0[k] - a1[k]) * T2) / (2.0 * T3),
+        (-30.0 * d + (14.0 * v1[k] + 16.0 * v0[k]) * T + (3.0 * a0[k] - 2.0 * a1[k]) * T2) /
+            (2.0 * T4),
+        (12.0 * d - 6.0 * (v1[k] + v0[k]) * T - (a0[k] - a1[k]) * T2) / (2.0 * T5)};
   }
   return s;
 }

@@ -59,8 +59,8 @@ class ForceContactSupervisor {
   wbc::ContactLossDetector detector_;
   ScriptInfo info_;
   dynamics::Data data_;
-  int wrist_frame_, tool_frame_;
-  wbc::ForceTask* force_task_;
+  int wrist_frame_ = -1, tool_frame_ = -1;
+  wbc::ForceTask* force_task_ = nullptr;
   bool responded_ = false;
   dynamics::Vector6 contact_wrench_ = dynamics::Vector6::Zero(), raw_wrench_ = contact_wrench_;
   double filter_gain_ = 1.0;

@@ -18,7 +18,10 @@ struct RunSamples {
   std::vector<double> t, force_desired, force_measured, force_filtered, e_tank, alpha, beta, gamma,
       base_height, port_power, h, h_dot, step_time_us;
   std::vector<Eigen::Vector3d> com, tool_position;  ///< CoM and tool frame origin (world)
-  std::vector<int> status;                          ///< wbc::StepStatus as int
+  /// Walk: base position, the CoM reference and the soles with their references (world).
+  std::vector<Eigen::Vector3d> base_position, com_reference, left_foot, right_foot, left_foot_ref,
+      right_foot_ref;
+  std::vector<int> status;  ///< wbc::StepStatus as int
   void reserve(std::size_t n);
   std::size_t size() const { return t.size(); }
 };
@@ -40,6 +43,13 @@ struct RunSummary {
   double step_time_median_us = 0.0, step_time_p99_us = 0.0;
   double min_base_height = 0.0;
   double wall_time_s = 0.0;
+  // walk scenarios (planner.walk); -1 when not a walk
+  bool walk = false;
+  double distance_x = -1.0;      ///< [m] base forward travel (x) from the first to the last sample
+  double com_rms = -1.0;         ///< [m] RMS of |CoM - reference|
+  double feet_rms = -1.0;        ///< [m] RMS of |sole - reference| over both soles
+  double beta_zero_time = -1.0;  ///< [s] time with beta below 1e-3
+  int steps_planned = 0;
 };
 
 struct RunResult {

@@ -7,6 +7,7 @@
 
 #include "passid/dynamics/model.hpp"
 #include "passid/planner_bridge/scenario.hpp"
+#include "passid/planner_bridge/walk_plan.hpp"
 #include "passid/wbc/reference_timeline.hpp"
 
 namespace passid::planner_bridge {
@@ -16,17 +17,23 @@ struct ForcePlateau {
   double t_start = 0.0, t_end = 0.0, force = 0.0;
 };
 
-/// What the planner section names and what the script amounts to.
+/// What the planner section names and what the script amounts to. A walk (planner.walk) has
+/// no tool, hand or force task (those names are empty) and carries its plan.
 struct ScriptInfo {
   std::string tool_frame, hand_task, contact, force_task, target_body, posture_task;
+  bool walk = false;
+  WalkSettings walk_settings;
+  WalkPlan walk_plan;
   std::vector<ForcePlateau> plateaus;  ///< nonzero force plateaus, in time order
   double contact_time = -1.0;          ///< first add_contact of `contact`
 };
 
 /// Reads the planner section (see components/planner_bridge/README.md for the phases) and
-/// fills `timeline` (cleared first): min-jerk hand and posture moves that start from the
-/// previous phase's goal (at first: the references at q0), linear force ramps from the
-/// previous force, and the events. Errors (ScenarioError) name the file, phase and field.
+/// fills `timeline` (cleared first). A walk (planner.walk): its plan (walk_timeline.hpp) on the
+/// terrain of planner.terrain (flat ground without one). A script (planner.timeline): min-jerk hand
+/// and posture moves that start from the previous phase's goal (at first: the references at q0),
+/// linear force ramps from the previous force, and the events. Errors (ScenarioError) name the
+/// file, phase and field.
 ScriptInfo buildScriptedTimeline(const Scenario& scenario, const dynamics::Model& model,
                                  const Eigen::VectorXd& q0, wbc::ReferenceTimeline& timeline);
 

@@ -17,10 +17,10 @@ inline constexpr int kMaxSegmentDim = 32;
 
 /// One task's reference over [t_start, t_end]: per component k < dim a quintic
 /// x_k(s) = c0 + c1 s + ... + c5 s^5 in s = t - t_start, s clamped to [0, t_end - t_start]
-/// (outside the window the end value is held with zero derivatives). What the components mean
-/// depends on the task: CoM: world position (3); SE(3): world position of the frame (0-2) and
-/// a rotation vector r (3-5) with R(t) = base_rotation * exp(r(t)); posture: joint positions
-/// in model order (nj); force task: the desired contact wrench in the contact frame (6).
+/// (outside the window, [t_start, t_end), the end value is held with zero derivatives). What the
+/// components mean depends on the task: CoM: world position (3); SE(3): world position of the frame
+/// (0-2) and a rotation vector r (3-5) with R(t) = base_rotation * exp(r(t)); posture: joint
+/// positions in model order (nj); force task: the desired contact wrench in the contact frame (6).
 struct TaskSegment {
   std::string task;
   double t_start = 0.0, t_end = 0.0;
@@ -50,6 +50,16 @@ TaskSegment constant(const std::string& task, double t0,
 TaskSegment linearRamp(const std::string& task, double t0, double t1,
                        const Eigen::Ref<const Eigen::VectorXd>& start,
                        const Eigen::Ref<const Eigen::VectorXd>& goal);
+
+/// Quintic Hermite piece through (x0, v0, a0) at t0 and (x1, v1, a1) at t1, per component: the
+/// C2 pieces of a sampled trajectory (the CoM of the ZMP preview). All vectors have one size.
+TaskSegment hermiteQuintic(const std::string& task, double t0, double t1,
+                           const Eigen::Ref<const Eigen::VectorXd>& x0,
+                           const Eigen::Ref<const Eigen::VectorXd>& v0,
+                           const Eigen::Ref<const Eigen::VectorXd>& a0,
+                           const Eigen::Ref<const Eigen::VectorXd>& x1,
+                           const Eigen::Ref<const Eigen::VectorXd>& v1,
+                           const Eigen::Ref<const Eigen::VectorXd>& a1);
 
 /// A discrete change of the controller at time t.
 struct TimelineEvent {

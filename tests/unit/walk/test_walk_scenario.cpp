@@ -1,0 +1,84 @@
+// The 20 cm step walk (config/scenarios/walk_20cm.yaml) in one process on the Bullet plant.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <iostream>
+
+#include "passid/dynamics/configuration.hpp"
+#include "passid/dynamics/urdf_loader.hpp"
+#include "passid/planner_bridge/run_inprocess.hpp"
+#include "passid/planner_bridge/scenario.hpp"
+#include "passid/planner_bridge/tank_design.hpp"
+#include "passid/sim_bridge/plant.hpp"
+
+namespace passid::planner_bridge {
+namespace {
+
+const std::string kWalk = std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_20cm.yaml";
+
+void maybeCsv(const RunResult& r, const std::string& name) {
+  if (const char* prefix = std::getenv("PASSID_SCENARIO_CSV"))
+    writeCsv(std::string(prefix) + name + ".csv", r.samples);
+}
+
+/// Extra overrides from PASSID_SCENARIO_SET ("a=1;b=2"), for experiments.
+std::vector<std::string> extraOverrides() {
+  std::vector<std::string> out;
+  if (const char* env = std::getenv("PASSID_SCENARIO_SET")) {
+    std::string all = env;
+    for (std::size_t a = 0; a < all.size();) {
+      const std::size_t b = std::min(all.find(';', a), all.size());
+      if (b > a) out.push_back(all.substr(a, b - a));
+      a = b + 1;
+    }
+  }
+  return out;
+}
+
+TEST(WalkScenario, PassiveWalksOneMetreWithoutFalling) {
+  const Scenario s = loadScenario(kWalk, extraOverrides());
+  const RunResult r = runInProcess(s);
+  std::cout << describe(r.summary);
+  maybeCsv(r, "walk_passive");
+  EXPECT_FALSE(r.summary.fell) << r.summary.fall_reason;
+  EXPECT_GE(r.summary.distance_x, 0.95);
+  EXPECT_LE(r.summary.com_rms, 0.03);
+  EXPECT_EQ(r.summary.passivity_violations, 0);
+  EXPECT_EQ(r.summary.fallbacks, 0);
+}
+
+TEST(WalkScenario, ThePapersTankEmptiesAtTheFirstLiftOff) {
+  // Sec. VI-B: "during the quasi-static swing the energy tank is emptied and beta decreases to
+  // 0". With E_max 5 J and P_low -1 W the tank cannot pay the first swing.
+  auto over = extraOverrides();
+  over.push_back("planner.walk.tank_design.enabled=false");
+  over.push_back("duration=6.0");
+  const Scenario s = loadScenario(kWalk, over);
+  const RunResult r = runInProcess(s);
+  std::cout << describe(r.summary);
+  maybeCsv(r, "walk_paper_tank");
+  EXPECT_GT(r.summary.beta_zero_time, 0.05);
+  EXPECT_NEAR(r.summary.tank_min, 0.1, 0.02);  // E_min
+  EXPECT_LT(r.summary.distance_x, 0.5);         // it does not get far
+}
+
+TEST(WalkScenario, DesignedTankCoversTheReferences) {
+  const Scenario s = loadScenario(kWalk);
+  sim_bridge::Plant plant(scenarioPlantConfig(s));
+  const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
+  TankDesign d;
+  const YAML::Node c = scenarioControllerNode(s, model, plant.q(), &d);
+  std::cout << "leg " << d.leg_mass << " kg, swing " << d.swing_energy << " J, CoM "
+            << d.com_energy << " J, peak " << d.peak_power << " W -> E_max " << d.e_max
+            << " J, P_low " << d.p_low << " W\n";
+  EXPECT_GT(d.leg_mass, 5.0);
+  EXPECT_LT(d.leg_mass, 30.0);
+  // TALOS leg lifted 5 cm: a few joules; the margins multiply
+  EXPECT_GT(d.swing_energy, 2.0);
+  EXPECT_NEAR(c["tank"]["e_max"].as<double>(), 3.0 * (d.swing_energy + d.com_energy), 1e-9);
+  EXPECT_DOUBLE_EQ(c["tank"]["p_low"].as<double>(), -2.0 * d.peak_power);
+  EXPECT_DOUBLE_EQ(c["tank"]["e_min"].as<double>(), 0.1);
+}
+
+}  // namespace
+}  // namespace passid::planner_bridge
