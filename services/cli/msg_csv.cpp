@@ -144,7 +144,8 @@ void appendCsvRow(std::string& out, const msg::TankState& s, const msg::TankStat
 std::string csvHeader(const msg::ControllerStatus&) {
   return "seq,t,step_status,qp_status,qp_iterations,dynamics_us,tank_us,build_us,solve_us,"
          "total_us,fallback_used,contact_lost,force_task_active,force_desired,force_measured,"
-         "com_x,com_y,com_z,com_ref_x,com_ref_y,com_ref_z,active_tasks,active_contacts";
+         "com_x,com_y,com_z,com_ref_x,com_ref_y,com_ref_z,lf_x,lf_y,lf_z,rf_x,rf_y,rf_z,lf_ref_x,"
+         "lf_ref_y,lf_ref_z,rf_ref_x,rf_ref_y,rf_ref_z,active_tasks,active_contacts";
 }
 
 void appendCsvRow(std::string& out, const msg::ControllerStatus& s, const msg::ControllerStatus&) {
@@ -162,6 +163,10 @@ void appendCsvRow(std::string& out, const msg::ControllerStatus& s, const msg::C
   num(out, s.force_measured());
   vec3(out, s.com());
   vec3(out, s.com_reference());
+  vec3(out, s.left_sole());
+  vec3(out, s.right_sole());
+  vec3(out, s.left_sole_reference());
+  vec3(out, s.right_sole_reference());
   auto list = [&](const auto& v) {
     std::string joined;
     for (const auto& x : v) {

@@ -106,6 +106,10 @@ json toJson(const msg::ControllerStatus& s) {
           {"force_measured", s.force_measured()},
           {"com", v3(s.com())},
           {"com_reference", v3(s.com_reference())},
+          {"left_sole", v3(s.left_sole())},
+          {"right_sole", v3(s.right_sole())},
+          {"left_sole_reference", v3(s.left_sole_reference())},
+          {"right_sole_reference", v3(s.right_sole_reference())},
           {"active_tasks", strings(s.active_tasks())},
           {"active_contacts", strings(s.active_contacts())}};
 }

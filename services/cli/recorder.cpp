@@ -16,6 +16,10 @@ namespace passid::cli {
 namespace {
 
 namespace topics = dds::topics;
+
+Point3 point(const msg::Vector3& v) {
+  return {v.x(), v.y(), v.z()};
+}
 using Clock = std::chrono::steady_clock;
 
 long long nowNs() {
@@ -61,7 +65,8 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
         if (s.flags() & msg::STATE_FALLEN) markFell(s.t());
       },
       [this](const msg::RobotState& s) {
-        run_.states.push_back({s.seq(), s.t(), s.base_position().z(), s.flags()});
+        run_.states.push_back(
+            {s.seq(), s.t(), s.base_position().z(), s.flags(), point(s.base_position())});
       },
       [](const msg::RobotState& s) { return s.seq(); }));
   sinks_.push_back(std::make_unique<TopicRecorder<msg::JointCommandPubSubType>>(
@@ -87,7 +92,9 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
       [this](const msg::ControllerStatus& s) {
         run_.statuses.push_back({s.seq(), s.t(), s.total_us(), s.force_desired(),
                                  s.force_measured(), s.com().x(), s.com().y(), s.com().z(),
-                                 s.step_status(), s.contact_lost()});
+                                 s.step_status(), s.contact_lost(), point(s.com_reference()),
+                                 point(s.left_sole()), point(s.right_sole()),
+                                 point(s.left_sole_reference()), point(s.right_sole_reference())});
       },
       [](const msg::ControllerStatus& s) { return s.seq(); }));
   sinks_.push_back(std::make_unique<TopicRecorder<msg::PassivityReportPubSubType>>(

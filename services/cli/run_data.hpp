@@ -8,10 +8,14 @@
 
 namespace passid::cli {
 
+struct Point3 {
+  double x, y, z;
+};
 struct StateRow {
   std::uint64_t seq;
   double t, base_z;
   int flags;
+  Point3 base;
 };
 struct TankRow {
   std::uint64_t seq;
@@ -23,6 +27,7 @@ struct StatusRow {
   double t, total_us, force_desired, force_measured, com_x, com_y, com_z;
   int step_status;
   bool contact_lost;
+  Point3 com_reference, left_sole, right_sole, left_sole_reference, right_sole_reference;
 };
 struct EventRow {
   double t;

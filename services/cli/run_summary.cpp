@@ -89,6 +89,14 @@ pb::RunSamples toRunSamples(const pb::Scenario& s, const RecordedRun& run) {
     r.h_dot.push_back(tank ? tank->h_dot : kNaN);
     r.step_time_us.push_back(c.total_us);
     r.com.emplace_back(c.com_x, c.com_y, c.com_z);
+    auto v = [](const Point3& p) { return Eigen::Vector3d(p.x, p.y, p.z); };
+    r.com_reference.push_back(v(c.com_reference));
+    r.left_foot.push_back(v(c.left_sole));
+    r.right_foot.push_back(v(c.right_sole));
+    r.left_foot_ref.push_back(v(c.left_sole_reference));
+    r.right_foot_ref.push_back(v(c.right_sole_reference));
+    r.base_position.push_back(st == state_at.end() ? Eigen::Vector3d::Constant(kNaN)
+                                                   : v(run.states[st->second].base));
     r.tool_position.emplace_back(kNaN, kNaN, kNaN);
     r.status.push_back(c.step_status);
   }
@@ -206,6 +214,15 @@ json summaryJson(const pb::Scenario& s, const RecordedRun& run, const std::strin
       sum.contact_loss_time >= 0.0 ? json(sum.contact_loss_detect_delay) : json(nullptr);
   j["contact_loss_reason"] = sum.contact_loss_reason;
   const bool analysed = sum.cycles > 0 && analysis_error.empty();
+  j["walk"] = sum.walk;
+  auto walkFigure = [&](double x) {
+    return sum.walk && analysed && x >= 0.0 ? json(x) : json(nullptr);
+  };
+  j["distance_x"] = walkFigure(sum.distance_x);
+  j["com_rms"] = walkFigure(sum.com_rms);
+  j["feet_rms"] = walkFigure(sum.feet_rms);
+  j["beta_zero_time"] = walkFigure(sum.beta_zero_time);
+  j["steps_planned"] = sum.steps_planned;
   j["tank_min"] = analysed ? json(sum.tank_min) : json(nullptr);
   j["tank_max"] = analysed ? json(sum.tank_max) : json(nullptr);
   j["passivity_violations"] = violations;
@@ -246,12 +263,17 @@ std::string describeSummary(const json& j) {
     << num(j["duration"], 2) << " s sim in " << num(j["wall_time_s"], 2)
     << " s wall (real-time factor " << num(j["real_time_factor"], 2) << ")\n"
     << "  fell: " << (j["fell"].get<bool>() ? "yes at " + num(j["fall_time"]) + " s" : "no")
-    << ", min base height " << num(j["min_base_height"]) << " m\n"
-    << "  force RMS: 10 N plateau " << num(j["force_rms_10n"]) << " N, 30 N plateau "
-    << num(j["force_rms_30n"]) << " N\n"
-    << "  contact loss detected " << num(j["contact_loss_detect_delay"])
-    << " s after the block's removal\n"
-    << "  tank [" << num(j["tank_min"]) << ", " << num(j["tank_max"])
+    << ", min base height " << num(j["min_base_height"]) << " m\n";
+  if (j.value("walk", false))
+    o << "  walk: " << j["steps_planned"].get<int>() << " steps, base travelled "
+      << num(j["distance_x"]) << " m; CoM tracking RMS " << num(j["com_rms"], 4) << " m, feet "
+      << num(j["feet_rms"], 4) << " m; beta at 0 for " << num(j["beta_zero_time"]) << " s\n";
+  else
+    o << "  force RMS: 10 N plateau " << num(j["force_rms_10n"]) << " N, 30 N plateau "
+      << num(j["force_rms_30n"]) << " N\n"
+      << "  contact loss detected " << num(j["contact_loss_detect_delay"])
+      << " s after the block's removal\n";
+  o << "  tank [" << num(j["tank_min"]) << ", " << num(j["tank_max"])
     << "] J; passivity violations " << j["passivity_violations"].get<long long>() << " ("
     << j["passivity_violations_source"].get<std::string>() << ")\n"
     << "  step time median " << num(j["step_time_median_us"], 1) << " us, p99 "
@@ -272,7 +294,8 @@ json compareJson(const json& passive, const json& classic) {
   for (const char* key :
        {"fell", "fall_time", "force_rms_10n", "force_rms_30n", "contact_loss_detect_delay",
         "tank_min", "tank_max", "passivity_violations", "step_time_median_us", "step_time_p99_us",
-        "real_time_factor", "min_base_height"})
+        "real_time_factor", "min_base_height", "distance_x", "com_rms", "feet_rms",
+        "beta_zero_time"})
     diff[key] = {{"passive", passive.value(key, json(nullptr))},
                  {"classic", classic.value(key, json(nullptr))}};
   c["comparison"] = diff;

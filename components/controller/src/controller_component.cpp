@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <limits>
 #include <thread>
 
 #include "passid/controller/controller_parameters.hpp"
@@ -13,8 +14,10 @@
 #include "passid/dds/shutdown_signal.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
+#include "passid/dynamics/kinematics.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/planner_bridge/run_inprocess.hpp"
+#include "passid/planner_bridge/tank_design.hpp"
 #include "passid/wbc/controller_config.hpp"
 #include "passid/wbc_messages/reference_messages.hpp"
 #include "passid/wbc_messages/state_messages.hpp"
@@ -159,8 +162,9 @@ void ControllerComponent::configure() {
 void ControllerComponent::build(const Eigen::VectorXd& q0) {
   // Both built before either replaces the current pair: a failure (e.g. the scenario's hand
   // goal out of reach from a fallen robot) leaves the running controller as it was.
-  auto controller = wbc::buildControllerFromYamlNode(*model_, scenario_.controller, q0,
-                                                     scenario_.controller_source);
+  auto controller = wbc::buildControllerFromYamlNode(
+      *model_, planner_bridge::scenarioControllerNode(scenario_, *model_, q0), q0,
+      scenario_.controller_source);
   auto supervisor = std::make_unique<planner_bridge::ForceContactSupervisor>(scenario_, *controller,
                                                                              q0, wrist_frame_);
   supervisor_.reset();
@@ -330,6 +334,26 @@ void ControllerComponent::publish(const msg::RobotState& state, const wbc::Contr
   if (com_task_ != nullptr) {
     const auto& r = com_task_->referencePosition();
     s.com_reference().x(r.x()), s.com_reference().y(r.y()), s.com_reference().z(r.z());
+  }
+  // the soles and their references (walk: the plan's sole trajectories; else the contacts' hold)
+  const planner_bridge::ScriptInfo& info = supervisor_->info();
+  const wbc::Contact* soles[2] = {controller_->contact(info.walk_settings.left_contact),
+                                  controller_->contact(info.walk_settings.right_contact)};
+  msg::Vector3* position[2] = {&s.left_sole(), &s.right_sole()};
+  msg::Vector3* reference[2] = {&s.left_sole_reference(), &s.right_sole_reference()};
+  const std::string* foot_task[2] = {&info.walk_settings.left_task, &info.walk_settings.right_task};
+  for (int k = 0; k < 2; ++k) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    Eigen::Vector3d p = Eigen::Vector3d::Constant(nan), r = p;
+    if (soles[k] != nullptr) {
+      p = dynamics::framePlacement(*model_, controller_->data(), soles[k]->frame()).p;
+      r = soles[k]->motionTask().referencePlacement().p;
+    }
+    wbc::SegmentSample x;
+    if (info.walk && supervisor_->timeline().evaluate(*foot_task[k], out.t, x))
+      r << x.x[0], x.x[1], x.x[2];
+    position[k]->x(p.x()), position[k]->y(p.y()), position[k]->z(p.z());
+    reference[k]->x(r.x()), reference[k]->y(r.y()), reference[k]->z(r.z());
   }
   s.active_tasks().clear();
   for (const auto& n : task_names_)
