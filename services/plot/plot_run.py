@@ -1,10 +1,13 @@
 #!/usr/bin/python3
 """Plots of a `passid run` folder like the paper's figures: DIR/topics/*.csv -> DIR/plots/*.png.
 
-hand_force.png (Fig. 4), tank.png (Fig. 5), base_com.png, passivity.png.
+Force scenario: hand_force.png (Fig. 4), tank.png (Fig. 5), base_com.png, passivity.png.
+Walk (summary.json "walk"): tank.png (Fig. 6), base_com.png, feet.png (sole tracking),
+footprints.png (top view: soles, footholds, CoM and base paths), passivity.png.
 Usage: plot_run.py DIR.  Exit status 3 when matplotlib is missing, 1 when DIR has no topics.
 """
 import csv
+import json
 import math
 import os
 import sys
@@ -87,9 +90,75 @@ def main():
     events = read_events(os.path.join(topics, "events.csv"))
     title = os.path.basename(os.path.normpath(run))
 
+    walk = False
+    try:
+        with open(os.path.join(run, "summary.json")) as f:
+            walk = bool(json.load(f).get("walk", False))
+    except (OSError, ValueError):
+        pass
+    sole_columns = [side + "_" + a for side in ("lf", "rf", "lf_ref", "rf_ref") for a in "xyz"]
     status = read_columns(os.path.join(topics, "controller_status.csv"),
                           ["t", "force_desired", "force_measured", "com_x", "com_y", "com_z",
-                           "com_ref_x", "com_ref_y", "com_ref_z"])
+                           "com_ref_x", "com_ref_y", "com_ref_z"] + sole_columns)
+    if walk:
+        plot_walk(status, events, title, plots,
+                  read_columns(os.path.join(topics, "robot_state.csv"), ["base_px", "base_py"]))
+    else:
+        plot_hand_force(status, events, title, plots)
+    plot_common(topics, plots, status, events, title, "Fig. 6" if walk else "Fig. 5")
+    return 0
+
+
+def plot_walk(status, events, title, plots, base):
+    """feet.png and footprints.png of a walk."""
+    fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
+    for ax, axis in zip(axes, "xyz"):
+        for side, color in (("lf", "tab:blue"), ("rf", "tab:red")):
+            ax.plot(status["t"], status[side + "_" + axis], color=color,
+                    label=("left" if side == "lf" else "right") + " sole")
+            ax.plot(status["t"], status[side + "_ref_" + axis], color=color, linestyle="--",
+                    linewidth=0.8, label="reference")
+        ax.set_ylabel(axis + " [m]")
+        ax.grid(True, alpha=0.3)
+    mark_events(axes[0], events)
+    axes[0].set_title("sole tracking - " + title)
+    axes[0].legend(loc="best", ncol=2, fontsize="small")
+    axes[2].set_xlabel("t [s]")
+    save(fig, os.path.join(plots, "feet.png"))
+
+    fig, ax = plt.subplots(figsize=(10, 4))
+    half_x, half_y, back = 0.105, 0.069, -0.005  # the sole rectangle (config/controller)
+    for side, color in (("lf", "tab:blue"), ("rf", "tab:red")):
+        xs, ys, zs = (status[side + "_ref_" + a] for a in "xyz")
+        # footholds: where the reference rests for 0.1 s or more
+        still, placed = 0, []
+        for k in range(1, len(xs)):
+            moved = abs(xs[k] - xs[k - 1]) + abs(ys[k] - ys[k - 1]) + abs(zs[k] - zs[k - 1])
+            still = still + 1 if moved < 1e-7 else 0
+            if still == 100 and not any(abs(xs[k] - p[0]) < 1e-3 and abs(ys[k] - p[1]) < 1e-3
+                                        for p in placed):
+                placed.append((xs[k], ys[k]))
+        for i, (x, y) in enumerate(placed):
+            ax.add_patch(plt.Rectangle((x + back - half_x, y - half_y), 2 * half_x, 2 * half_y,
+                                       facecolor=color, alpha=0.12, edgecolor=color,
+                                       label=("left" if side == "lf" else "right") + " footholds"
+                                       if i == 0 else None))
+        ax.plot(status[side + "_x"], status[side + "_y"], color=color, linewidth=0.8,
+                label=("left" if side == "lf" else "right") + " sole path")
+    ax.plot(status["com_x"], status["com_y"], color="tab:green", label="CoM")
+    ax.plot(status["com_ref_x"], status["com_ref_y"], color="tab:green", linestyle="--",
+            linewidth=0.8, label="CoM reference")
+    ax.plot(base["base_px"], base["base_py"], color="tab:gray", linewidth=0.8, label="base")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title("footprints - " + title)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper left", fontsize="small", ncol=3)
+    save(fig, os.path.join(plots, "footprints.png"))
+
+
+def plot_hand_force(status, events, title, plots):
     fig, ax = plt.subplots(figsize=(9, 4))
     ax.plot(status["t"], status["force_desired"], label="desired", color="tab:blue")
     ax.plot(status["t"], status["force_measured"], label="measured", color="tab:green",
@@ -102,6 +171,8 @@ def main():
     ax.legend(loc="best")
     save(fig, os.path.join(plots, "hand_force.png"))
 
+
+def plot_common(topics, plots, status, events, title, tank_figure):
     tank = read_columns(os.path.join(topics, "tank_state.csv"),
                         ["t", "energy", "alpha", "beta", "gamma", "e_min", "e_max"])
     fig, (a0, a1) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
@@ -111,7 +182,7 @@ def main():
         a0.axhline(tank["e_max"][-1], color="tab:red", linestyle="-.", label="E_max")
     mark_events(a0, events)
     a0.set_ylabel("energy [J]")
-    a0.set_title("energy tank and its coefficients (Fig. 5) - " + title)
+    a0.set_title("energy tank and its coefficients (" + tank_figure + ") - " + title)
     a0.grid(True, alpha=0.3)
     a0.legend(loc="best")
     for key, color in (("alpha", "tab:orange"), ("beta", "tab:green"), ("gamma", "tab:purple")):
@@ -162,7 +233,6 @@ def main():
     a1.grid(True, alpha=0.3)
     a1.legend(loc="best")
     save(fig, os.path.join(plots, "passivity.png"))
-    return 0
 
 
 if __name__ == "__main__":
