@@ -25,6 +25,9 @@ passid_add_integration_test(test_lockstep_loop SOURCES test_lockstep_loop.cpp
 passid_add_integration_test(test_force_scenario_run SOURCES test_force_scenario_run.cpp
   LIBS nlohmann_json::nlohmann_json SERVICES passid passid-sim passid-controller passid-planner
   passid-monitor)
+passid_add_integration_test(test_walk_scenario_run SOURCES test_walk_scenario_run.cpp
+  LIBS nlohmann_json::nlohmann_json SERVICES passid passid-sim passid-controller passid-planner
+  passid-monitor)
 passid_add_integration_test(test_realtime_deadline SOURCES test_realtime_deadline.cpp
   LIBS passid_dds SERVICES passid-sim passid-controller passid-planner)
 passid_add_integration_test(test_two_hosts SOURCES test_two_hosts.cpp
