@@ -32,6 +32,8 @@ planner:
     release_duration: 0.2      # s, contact force ramp to 0 before each lift-off
     step_height: 0.05          # m, swing apex above the higher foothold
     touchdown_depth: 0.0       # m
+    edge_clearance: 0.05       # m, footholds keep this far (along x) from a step edge
+    max_adjust: 0.15           # m, how far a foothold may move to find flat support
     com_segment: 0.1           # s, CoM quintic pieces
     preview: {dt: 0.005, horizon: 1.6, q_zmp: 1.0, r_jerk: 1.0e-6}
     contacts: {left: left_foot, right: right_foot}

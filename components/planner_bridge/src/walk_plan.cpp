@@ -68,6 +68,7 @@ std::vector<Footstep> planFootsteps(const WalkSettings& s, const dynamics::SE3& 
   const double yaw = 0.5 * (yawOf(left0.R) + yawOf(right0.R));
   const Eigen::Vector2d ahead(std::cos(yaw), std::sin(yaw));
   dynamics::SE3 foot[2] = {left0, right0};
+  const Eigen::Vector2d start[2] = {left0.p.head<2>(), right0.p.head<2>()};
   double advanced[2] = {0.0, 0.0};
   const double z0[2] = {left0.p.z(), right0.p.z()};
   double ground0[2] = {0.0, 0.0};
@@ -100,13 +101,23 @@ std::vector<Footstep> planFootsteps(const WalkSettings& s, const dynamics::SE3& 
     st.t_land = t + s.single_support;
     st.from = foot[side];
     st.to = foot[side];
-    const Eigen::Vector2d xy = st.from.p.head<2>() + advance * ahead;
+    // The nominal foothold, or the nearest one along the heading (1 cm apart, up to
+    // max_adjust) whose sole has flat support: a step is never placed across an edge.
+    const Eigen::Vector2d nominal = start[side] + (advanced[side] + advance) * ahead;
+    Eigen::Vector2d xy = nominal;
     double h = 0.0;
     Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
-    if (!support(xy, yaw, h, n)) {
+    bool found = false;
+    const int tries = static_cast<int>(std::floor(s.max_adjust / 0.01 + 1e-9));
+    for (int k = 0; k <= 2 * tries && !found; ++k) {
+      const double shift = 0.01 * ((k + 1) / 2) * (k % 2 == 1 ? -1.0 : 1.0);  // 0, -1, +1, ...
+      xy = nominal + shift * ahead;
+      found = support(xy, yaw, h, n);
+    }
+    if (!found) {
       std::ostringstream m;
-      m << "terrain: no flat surface under step " << steps.size() << " at (" << xy.x() << ", "
-        << xy.y() << ")";
+      m << "terrain: no flat surface under step " << steps.size() << " within max_adjust "
+        << s.max_adjust << " m of (" << nominal.x() << ", " << nominal.y() << ")";
       throw std::invalid_argument(m.str());
     }
     st.to.p << xy, h + (z0[side] - ground0[side]);

@@ -89,6 +89,8 @@ WalkSettings parseWalkSettings(const Scenario& s) {
   n.number("step_height", w.step_height, false);
   n.number("touchdown_depth", w.touchdown_depth, false);
   n.number("com_segment", w.com_segment);
+  n.number("edge_clearance", w.edge_clearance, false);
+  n.number("max_adjust", w.max_adjust, false);
   if (const YAML::Node z = n.child("zmp_offset")) {
     if (!z.IsSequence() || z.size() != 2) n.fail("zmp_offset", "needs [x, y] in the sole frame");
     w.zmp_offset << z[0].as<double>(), z[1].as<double>();
@@ -154,7 +156,7 @@ SupportQuery scenarioSupport(const Scenario& s, const WalkSettings& w) {
   if (!node) return flatGround();
   const TerrainSettings settings = parseTerrainSettings(node, s.file, s.dir);
   const auto map = std::make_shared<const TerrainMap>(TerrainMap::build(settings, s.bodies));
-  const Eigen::Vector2d half = w.sole_half_size;
+  const Eigen::Vector2d half(w.sole_half_size.x() + w.edge_clearance, w.sole_half_size.y());
   return [map, half](const Eigen::Vector2d& xy, double yaw, double& h, Eigen::Vector3d& n) {
     TerrainMap::Support support;
     if (!map->supportAt(xy.x(), xy.y(), yaw, half.x(), half.y(), support) || !support.flat)

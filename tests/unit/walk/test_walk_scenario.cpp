@@ -47,6 +47,24 @@ TEST(WalkScenario, PassiveWalksOneMetreWithoutFalling) {
   EXPECT_EQ(r.summary.fallbacks, 0);
 }
 
+TEST(WalkScenario, StepsUpTheFiveCentimetrePlatformWithHeightsFromTheOctoMap) {
+  const Scenario s =
+      loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_platform.yaml",
+                   extraOverrides());
+  const RunResult r = runInProcess(s);
+  std::cout << describe(r.summary);
+  maybeCsv(r, "walk_platform");
+  EXPECT_FALSE(r.summary.fell) << r.summary.fall_reason;
+  EXPECT_GE(r.summary.distance_x, 0.95);
+  EXPECT_LE(r.summary.com_rms, 0.03);
+  EXPECT_EQ(r.summary.passivity_violations, 0);
+  // both soles end on the platform (5 cm up), where the octree says its top is
+  ASSERT_FALSE(r.samples.left_foot.empty());
+  EXPECT_NEAR(r.samples.left_foot.back().z(), 0.05, 0.005);
+  EXPECT_NEAR(r.samples.right_foot.back().z(), 0.05, 0.005);
+  EXPECT_NEAR(r.samples.left_foot_ref.back().z(), 0.05, 1e-9);
+}
+
 TEST(WalkScenario, ThePapersTankEmptiesAtTheFirstLiftOff) {
   // Sec. VI-B: "during the quasi-static swing the energy tank is emptied and beta decreases to
   // 0". With E_max 5 J and P_low -1 W the tank cannot pay the first swing.

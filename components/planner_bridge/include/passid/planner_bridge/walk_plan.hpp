@@ -29,7 +29,9 @@ struct WalkSettings {
   double com_segment = 0.1;       ///< [s] length of the CoM's quintic pieces
   Eigen::Vector2d zmp_offset = {-0.005, 0.0};       ///< [m] sole-frame point the ZMP aims at
   Eigen::Vector2d sole_half_size = {0.105, 0.069};  ///< [m] of the sole rectangle (terrain)
-  PreviewSettings preview;  ///< com_height is set from the robot at planning
+  double edge_clearance = 0.05;  ///< [m] a foothold keeps this far (along x) from a step edge
+  double max_adjust = 0.15;      ///< [m] how far a foothold may move to find flat support
+  PreviewSettings preview;       ///< com_height is set from the robot at planning
   // names in the controller
   std::string left_contact = "left_foot", right_contact = "right_foot";
   std::string left_task = "left_foot_motion", right_task = "right_foot_motion";
