@@ -3,7 +3,7 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 
-set(idl_names Common Robot References Telemetry Parameters Events)
+set(idl_names Common Robot References Telemetry Parameters Events WalkPlan)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/passid_msgs)
 file(MAKE_DIRECTORY ${gen_dir})  # fastddsgen needs an existing -d folder
 set(gen_sources)

@@ -26,7 +26,7 @@ target_link_libraries(passid_planner_inprocess PUBLIC passid_planner_core passid
 
 # The planner component (DDS adapter) joins when the DDS runtime is built.
 if(NOT PASSID_COMPONENTS OR ("dds" IN_LIST PASSID_COMPONENTS AND "wbc_messages" IN_LIST PASSID_COMPONENTS))
-  add_library(passid_planner_component src/planner_component.cpp)
+  add_library(passid_planner_component src/planner_component.cpp src/walk_plan_messages.cpp)
   target_link_libraries(passid_planner_component PUBLIC passid_planner_core passid_dds
     passid_wbc_messages)
 endif()

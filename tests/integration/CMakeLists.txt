@@ -36,3 +36,5 @@ passid_add_integration_test(test_runtime_parameters SOURCES test_runtime_paramet
   LIBS passid_dds SERVICES passid-sim passid-controller passid-planner passid-monitor)
 passid_add_integration_test(test_gain_ramp_allocation SOURCES test_gain_ramp_allocation.cpp
   LIBS passid_controller_component)
+passid_add_integration_test(test_external_walk_plan SOURCES test_external_walk_plan.cpp
+  LIBS passid_dds passid_planner_component SERVICES passid-sim passid-planner)

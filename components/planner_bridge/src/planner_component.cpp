@@ -1,9 +1,15 @@
-// PlannerComponent: the scripted timeline from the plant's initial configuration, sent as plans.
+// PlannerComponent: the scripted timeline from the plant's initial configuration, sent as plans;
+// external plans (generic references, walks) validated and republished.
 #include "passid/planner_bridge/planner_component.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "passid/dds/event_writer.hpp"
@@ -13,12 +19,17 @@
 #include "passid/dds/shutdown_signal.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
+#include "passid/dynamics/data.hpp"
+#include "passid/dynamics/kinematics.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/planner_bridge/scripted_timeline.hpp"
+#include "passid/planner_bridge/walk_plan_messages.hpp"
+#include "passid/planner_bridge/walk_timeline.hpp"
 #include "passid/wbc_messages/reference_messages.hpp"
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/ReferencesPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
+#include "passid_msgs/WalkPlanPubSubTypes.h"
 
 namespace passid::planner_bridge {
 
@@ -27,15 +38,41 @@ using Clock = std::chrono::steady_clock;
 
 struct PlannerComponent::Dds {
   std::unique_ptr<dds::Participant> participant;
+  std::atomic<double> sim_time{0.0};  ///< of the newest robot_state (0 before the first)
   std::unique_ptr<dds::Writer<msg::ReferencesPubSubType>> references;
   std::unique_ptr<dds::EventWriter> events;
   std::unique_ptr<dds::Reader<msg::RobotDescriptionPubSubType>> description;
   std::unique_ptr<dds::Reader<msg::ReferencesPubSubType>> external;
+  std::unique_ptr<dds::Reader<msg::WalkPlanRequestPubSubType>> external_walk;
+  std::unique_ptr<dds::Reader<msg::RobotStatePubSubType>> state;  // the sim clock
   std::mutex mutex;
   msg::RobotDescription description_msg;
   bool have_description = false;
   wbc_messages::PlanAssembler external_assembler;
 };
+
+// A walk scenario: what an external walk plan is checked against and starts from.
+struct PlannerComponent::Walk {
+  WalkSettings settings;
+  dynamics::SE3 left0, right0;  ///< the soles at the description's initial_q
+  /// When the plan in force first releases a foot contact (+inf: never): from then on the feet
+  /// may have left left0/right0, which an external walk's first steps start from.
+  double feet_leave_at = std::numeric_limits<double>::infinity();
+};
+
+namespace {
+
+// The earliest release of either foot contact in a timeline (+inf without one).
+double firstFootRelease(const WalkSettings& w, const wbc::ReferenceTimeline& timeline) {
+  double t = std::numeric_limits<double>::infinity();
+  for (const auto& e : timeline.events())
+    if (e.kind == wbc::TimelineEvent::RemoveContact &&
+        (e.name == w.left_contact || e.name == w.right_contact))
+      t = std::min(t, e.t);
+  return t;
+}
+
+}  // namespace
 
 void addPlannerOptions(CLI::App& app, PlannerOptions& o) {
   dds::addComponentOptions(app, o.common);
@@ -97,6 +134,17 @@ void PlannerComponent::configure() {
   wbc::ReferenceTimeline timeline;
   buildScriptedTimeline(scenario_, model, q0, timeline);
   known_tasks_ = timeline.taskNames();
+  if (scenario_.planner["walk"]) {
+    // external walks start from the soles at q0, as the scenario's own walk does
+    walk_ = std::make_unique<Walk>();
+    walk_->settings = parseWalkSettings(scenario_);
+    const SoleFrames frames = soleFrames(scenario_, walk_->settings, model);
+    dynamics::Data data(model);
+    dynamics::forwardKinematics(model, data, q0);
+    walk_->left0 = dynamics::framePlacement(model, data, frames.left);
+    walk_->right0 = dynamics::framePlacement(model, data, frames.right);
+    walk_->feet_leave_at = firstFootRelease(walk_->settings, timeline);
+  }
   publishPlan(wbc_messages::toMessages(timeline, next_plan_id_++));
   std::cerr << "passid-planner: plan of " << timeline.segments().size() << " segments and "
             << timeline.events().size() << " events published\n";
@@ -107,10 +155,22 @@ void PlannerComponent::publishPlan(const std::vector<msg::References>& parts) {
 }
 
 void PlannerComponent::activate() {
+  dds_->state = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
+      *dds_->participant, topics::kRobotState, topics::kRobotState,
+      [this](const msg::RobotState& s, const eprosima::fastdds::dds::SampleInfo&) {
+        dds_->sim_time.store(s.t());
+      },
+      /*newest_only=*/true);
   dds_->external = std::make_unique<dds::Reader<msg::ReferencesPubSubType>>(
       *dds_->participant, topics::kExternalPlan, topics::kReferences,
       [this](const msg::References& r, const eprosima::fastdds::dds::SampleInfo&) {
         onExternalPlan(r);
+      });
+  // as reliable and transient-local as external_plan (the references profiles)
+  dds_->external_walk = std::make_unique<dds::Reader<msg::WalkPlanRequestPubSubType>>(
+      *dds_->participant, topics::kExternalWalkPlan, topics::kReferences,
+      [this](const msg::WalkPlanRequest& r, const eprosima::fastdds::dds::SampleInfo&) {
+        onExternalWalkPlan(r);
       });
   ready_ = std::make_unique<dds::ReadyAnnouncer>(*dds_->participant, "planner");
 }
@@ -151,11 +211,63 @@ void PlannerComponent::onExternalPlan(const msg::References& part) {
     }
   }
   publishPlan(wbc_messages::toMessages(check, next_plan_id_++));
+  if (walk_) walk_->feet_leave_at = firstFootRelease(walk_->settings, check);
   dds_->events->publish(0.0, "plan_accepted", "external plan " + std::to_string(part.plan_id()));
 }
 
+void PlannerComponent::onExternalWalkPlan(const msg::WalkPlanRequest& request) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const double now = dds_->sim_time.load();
+  const std::string who = "external walk plan " + std::to_string(request.plan_id()) + ": ";
+  auto reject = [&](const std::string& why) {
+    dds_->events->publish(now, "plan_rejected", who + why);
+  };
+  if (!walk_)
+    return reject("the scenario '" + scenario_.name + "' is not a walk (no planner.walk)");
+  const WalkSettings& w = walk_->settings;
+  WalkPlan plan;
+  if (const std::string e = walkPlanFromMessage(request, walk_->left0, walk_->right0, plan);
+      !e.empty())
+    return reject(e);
+  std::ostringstream m;
+  if (plan.dt > w.com_segment + 1e-12) {
+    m << "dt: " << plan.dt << " s, coarser than planner.walk.com_segment " << w.com_segment << " s";
+    return reject(m.str());
+  }
+  if (const std::string e = validateWalkPlan(w, plan); !e.empty()) return reject(e);
+  // Nothing of the plan may lie in the past: its first event is the release of the stance
+  // contact, release_duration before the lift-off.
+  const Footstep& first = plan.steps.front();
+  const double release = first.t_lift - w.release_duration;
+  if (release < now) {
+    m << "steps[0]: lift-off at " << first.t_lift << " s (contact release from " << release
+      << " s, release_duration " << w.release_duration << " s) is before the sim time " << now
+      << " s";
+    return reject(m.str());
+  }
+  if (now >= walk_->feet_leave_at) {
+    m << "the plan in force released a foot at " << walk_->feet_leave_at << " s (sim time " << now
+      << " s): the feet may have left the initial soles the steps start from";
+    return reject(m.str());
+  }
+  wbc::ReferenceTimeline timeline;  // the capacity of the controller's
+  try {
+    appendWalkTimeline(w, plan, timeline);
+  } catch (const std::length_error& e) {
+    return reject(std::string("too long for the controller's timeline (") + e.what() + ")");
+  }
+  const unsigned id = next_plan_id_++;
+  publishPlan(wbc_messages::toMessages(timeline, id));
+  walk_->feet_leave_at = release;
+  m << who << plan.steps.size() << " steps, CoM until " << plan.t_end << " s, sent as plan " << id;
+  dds_->events->publish(now, "plan_accepted", m.str(), static_cast<double>(id));
+}
+
 void PlannerComponent::deactivate() {
-  if (dds_) dds_->external.reset();
+  if (!dds_) return;
+  dds_->external_walk.reset();
+  dds_->external.reset();
+  dds_->state.reset();
 }
 
 void PlannerComponent::shutdown() {

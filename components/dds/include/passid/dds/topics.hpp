@@ -9,6 +9,8 @@ inline constexpr const char* kRobotState = "robot_state";
 inline constexpr const char* kJointCommand = "joint_command";
 inline constexpr const char* kReferences = "references";
 inline constexpr const char* kExternalPlan = "external_plan";
+// an outside planner's walk (WalkPlanRequest): validated by the planner, then sent as references
+inline constexpr const char* kExternalWalkPlan = "external_walk_plan";
 inline constexpr const char* kTankState = "tank_state";
 inline constexpr const char* kControllerStatus = "controller_status";
 inline constexpr const char* kPassivityReport = "passivity_report";

@@ -1,5 +1,7 @@
 // The planner bridge component: publishes a scenario's references (its timeline as polynomial
-// segments and events, ahead of time) and republishes validated external plans.
+// segments and events, ahead of time) and republishes validated external plans: generic ones
+// (References on external_plan) and, in a walk scenario, walks (WalkPlanRequest on
+// external_walk_plan).
 #pragma once
 
 #include <atomic>
@@ -15,7 +17,8 @@
 
 namespace passid::msg {
 class References;
-}
+class WalkPlanRequest;
+}  // namespace passid::msg
 
 namespace passid::planner_bridge {
 
@@ -41,12 +44,15 @@ class PlannerComponent : public dds::Component {
 
  private:
   struct Dds;
+  struct Walk;
   void onExternalPlan(const msg::References& part);
+  void onExternalWalkPlan(const msg::WalkPlanRequest& request);
   void publishPlan(const std::vector<msg::References>& parts);
 
   PlannerOptions options_;
   Scenario scenario_;
   std::unique_ptr<Dds> dds_;
+  std::unique_ptr<Walk> walk_;  ///< a walk scenario's settings and initial soles, else null
   std::unique_ptr<dds::ReadyAnnouncer> ready_;
   std::vector<std::string> known_tasks_;
   unsigned next_plan_id_ = 1;
