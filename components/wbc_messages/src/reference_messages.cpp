@@ -71,6 +71,9 @@ std::string appendMessage(const msg::References& part, wbc::ReferenceTimeline& t
     const double n = s.base_rotation.norm();
     if (!std::isfinite(n) || std::abs(n - 1.0) > 1e-6)
       return "references: segment of '" + task + "' has a non-unit base rotation";
+    if (timeline.segments().size() >= timeline.segmentCapacity())
+      return "references: more than " + std::to_string(timeline.segmentCapacity()) +
+             " segments (the controller's timeline capacity)";
     timeline.add(s);
   }
   for (const auto& m : part.events()) {
@@ -83,6 +86,9 @@ std::string appendMessage(const msg::References& part, wbc::ReferenceTimeline& t
     e.kind = static_cast<wbc::TimelineEvent::Kind>(m.kind());
     e.name = m.name().to_string();
     e.duration = m.duration();
+    if (timeline.events().size() >= timeline.eventCapacity())
+      return "references: more than " + std::to_string(timeline.eventCapacity()) +
+             " events (the controller's timeline capacity)";
     timeline.add(e);
   }
   return {};

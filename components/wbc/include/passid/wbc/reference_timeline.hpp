@@ -91,6 +91,8 @@ class ReferenceTimeline {
 
   const std::vector<TaskSegment>& segments() const { return segments_; }
   const std::vector<TimelineEvent>& events() const { return events_; }
+  std::size_t segmentCapacity() const { return segment_capacity_; }
+  std::size_t eventCapacity() const { return event_capacity_; }
   /// Incremented by clear(): lets an applier forget which events it fired.
   unsigned revision() const { return revision_; }
 
