@@ -30,6 +30,8 @@ void printTopics(const std::string& ns) {
        "joint_command, joint_command_recorder"},
       {t::kReferences, "passid::msg::References", "planner", "references", "references"},
       {t::kExternalPlan, "passid::msg::References", "outside planners", "references", "references"},
+      {t::kExternalWalkPlan, "passid::msg::WalkPlanRequest", "outside planners", "references",
+       "references"},
       {t::kTankState, "passid::msg::TankState", "controller", "telemetry",
        "telemetry, telemetry_recorder"},
       {t::kControllerStatus, "passid::msg::ControllerStatus", "controller", "telemetry",
