@@ -120,7 +120,10 @@ void ControllerComponent::configure() {
   // The description and a complete plan must be in before the controller is ready.
   const auto end = Clock::now() + std::chrono::duration<double>(options_.start_timeout_s);
   while (!(have_description_ && have_plan_)) {
-    if (dds::ShutdownSignal::requested()) throw std::runtime_error("stopped while starting");
+    if (dds::ShutdownSignal::requested())
+      throw std::runtime_error(std::string("stopped while starting, waiting for ") +
+                               (have_description_ ? "" : "robot_description ") +
+                               (have_plan_ ? "" : "a references plan"));
     if (Clock::now() > end)
       throw std::runtime_error(std::string("no ") +
                                (have_description_ ? "" : "robot_description ") +
@@ -175,6 +178,9 @@ void ControllerComponent::build(const Eigen::VectorXd& q0) {
   contacts_.clear();
   for (const auto& n : contact_names_)
     if (const wbc::Contact* c = controller_->contact(n); c != nullptr) contacts_.push_back(c);
+  const auto& walk = supervisor_->info().walk_settings;  // the foot contacts (walk or not)
+  soles_[0] = controller_->contact(walk.left_contact);
+  soles_[1] = controller_->contact(walk.right_contact);
   ramps_.configure(*controller_, task_names_);  // a rebuilt controller drops running ramps
   adopted_ = false;
   adoptPlan();  // the planner's plan replaces the scenario's own script
@@ -337,17 +343,15 @@ void ControllerComponent::publish(const msg::RobotState& state, const wbc::Contr
   }
   // the soles and their references (walk: the plan's sole trajectories; else the contacts' hold)
   const planner_bridge::ScriptInfo& info = supervisor_->info();
-  const wbc::Contact* soles[2] = {controller_->contact(info.walk_settings.left_contact),
-                                  controller_->contact(info.walk_settings.right_contact)};
   msg::Vector3* position[2] = {&s.left_sole(), &s.right_sole()};
   msg::Vector3* reference[2] = {&s.left_sole_reference(), &s.right_sole_reference()};
   const std::string* foot_task[2] = {&info.walk_settings.left_task, &info.walk_settings.right_task};
   for (int k = 0; k < 2; ++k) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     Eigen::Vector3d p = Eigen::Vector3d::Constant(nan), r = p;
-    if (soles[k] != nullptr) {
-      p = dynamics::framePlacement(*model_, controller_->data(), soles[k]->frame()).p;
-      r = soles[k]->motionTask().referencePlacement().p;
+    if (soles_[k] != nullptr) {
+      p = dynamics::framePlacement(*model_, controller_->data(), soles_[k]->frame()).p;
+      r = soles_[k]->motionTask().referencePlacement().p;
     }
     wbc::SegmentSample x;
     if (info.walk && supervisor_->timeline().evaluate(*foot_task[k], out.t, x))

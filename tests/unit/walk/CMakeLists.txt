@@ -6,3 +6,5 @@ endif()
 passid_add_test(test_walk_plan SOURCES test_zmp_preview.cpp test_walk_plan.cpp
   LIBS passid_planner_core)
 passid_add_test(test_walk_scenario SOURCES test_walk_scenario.cpp LIBS passid_planner_inprocess)
+passid_add_test(test_walk_allocation SOURCES test_walk_allocation.cpp
+  LIBS passid_planner_inprocess)

@@ -71,6 +71,7 @@ class ControllerComponent : public dds::Component {
   std::vector<std::string> task_names_, contact_names_;
   const wbc::ComTask* com_task_ = nullptr;  // the "com" task of the current build, if any
   std::vector<const wbc::Contact*> contacts_;
+  const wbc::Contact* soles_[2] = {nullptr, nullptr};  // left, right foot contacts, if any
   GainRamps ramps_;  ///< runtime gain changes (README.md, "Runtime gain changes")
 
   Eigen::VectorXd q_, v_;

@@ -1,0 +1,88 @@
+// Google Benchmark of the walk: planning the 20 cm step walk, and one control cycle while walking.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "passid/dynamics/urdf_loader.hpp"
+#include "passid/planner_bridge/force_contact_supervisor.hpp"
+#include "passid/planner_bridge/run_analysis.hpp"
+#include "passid/planner_bridge/run_inprocess.hpp"
+#include "passid/planner_bridge/tank_design.hpp"
+#include "passid/planner_bridge/walk_timeline.hpp"
+#include "passid/sim_bridge/plant.hpp"
+#include "passid/wbc/controller_config.hpp"
+
+namespace {
+
+using namespace passid;
+namespace pb = passid::planner_bridge;
+
+const std::string kWalk = std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_20cm.yaml";
+
+/// BM_WalkPlan: footsteps, the ZMP preview CoM (Riccati gains included) and the timeline of
+/// walk_20cm (11 steps, 21 s), as the planner and the controller build it at start.
+void BM_WalkPlan(benchmark::State& st) {
+  const pb::Scenario s = pb::loadScenario(kWalk);
+  sim_bridge::Plant plant(pb::scenarioPlantConfig(s));
+  const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
+  const Eigen::VectorXd q0 = plant.q();
+  const pb::WalkSettings w = pb::parseWalkSettings(s);
+  for (auto _ : st) {
+    wbc::ReferenceTimeline timeline;
+    const pb::WalkPlan plan = pb::planScenarioWalk(s, w, model, q0, pb::flatGround());
+    pb::appendWalkTimeline(w, plan, timeline);
+    benchmark::DoNotOptimize(timeline.segments().data());
+  }
+}
+BENCHMARK(BM_WalkPlan)->Unit(benchmark::kMillisecond);
+
+/// BM_WalkControllerStep: the timeline applied and one controller step (state in -> torque out)
+/// while walk_20cm walks on the Bullet plant (the plant's step is not counted); 2.5 s of walking
+/// from the first lift-off (single and double supports, swings, contacts added and released).
+void BM_WalkControllerStep(benchmark::State& st) {
+  const pb::Scenario s = pb::loadScenario(kWalk);
+  std::vector<double> samples;
+  samples.reserve(1 << 16);
+  for (auto _ : st) {
+    st.PauseTiming();
+    sim_bridge::Plant plant(pb::scenarioPlantConfig(s));
+    const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
+    const Eigen::VectorXd q0 = plant.q();
+    auto controller = wbc::buildControllerFromYamlNode(
+        model, pb::scenarioControllerNode(s, model, q0), q0, s.controller_source);
+    pb::ForceContactSupervisor supervisor(s, *controller, q0, "wrist_left_ft_link");
+    const int nj = model.nj;
+    Eigen::VectorXd q(model.nq), v(model.nv);
+    const dynamics::Vector6 no_wrench = dynamics::Vector6::Zero();
+    for (int k = 0; k < 4500; ++k) {
+      const double t = plant.time();
+      const sim_bridge::SensorReadings& sens = plant.sensors();
+      q.head<7>() = plant.q().head<7>();
+      q.tail(nj) = sens.joint_position;
+      v.head<6>() = plant.v().head<6>();
+      v.tail(nj) = sens.joint_velocity;
+      const auto a = std::chrono::steady_clock::now();
+      supervisor.update(t, q, v, no_wrench);
+      const wbc::ControllerOutput& out = controller->step(t, q, v);
+      const auto b = std::chrono::steady_clock::now();
+      if (t >= 2.0) samples.push_back(std::chrono::duration<double, std::micro>(b - a).count());
+      if (out.status != wbc::StepStatus::Ok) {
+        st.SkipWithError("controller fell back");
+        break;
+      }
+      plant.step(out.tau);
+    }
+    st.ResumeTiming();
+  }
+  st.counters["median_us"] = pb::quantile(samples, 0.5);
+  st.counters["p99_us"] = pb::quantile(samples, 0.99);
+  st.counters["cycles"] = static_cast<double>(samples.size());
+}
+BENCHMARK(BM_WalkControllerStep)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,62 @@
+// Real-time hygiene while walking: the timeline applied and the controller stepped allocate
+// nothing, through lift-offs (contact releases, foot tasks on) and touch-downs (contacts added).
+#include <gtest/gtest.h>
+
+#include "../allocation_counter.hpp"
+#include "passid/dynamics/data.hpp"
+#include "passid/dynamics/urdf_loader.hpp"
+#include "passid/planner_bridge/force_contact_supervisor.hpp"
+#include "passid/planner_bridge/run_inprocess.hpp"
+#include "passid/planner_bridge/tank_design.hpp"
+#include "passid/sim_bridge/plant.hpp"
+#include "passid/wbc/controller_config.hpp"
+
+namespace passid::planner_bridge {
+namespace {
+
+TEST(WalkAllocation, WalkingCyclesAllocateNothing) {
+  const Scenario s = loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_20cm.yaml");
+  sim_bridge::Plant plant(scenarioPlantConfig(s));
+  const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
+  const Eigen::VectorXd q0 = plant.q();
+  auto controller = wbc::buildControllerFromYamlNode(model, scenarioControllerNode(s, model, q0),
+                                                     q0, s.controller_source);
+  ForceContactSupervisor supervisor(s, *controller, q0, "wrist_left_ft_link");
+  const int nj = model.nj;
+  Eigen::VectorXd q(model.nq), v(model.nv);
+  const dynamics::Vector6 no_wrench = dynamics::Vector6::Zero();
+  long allocations = 0;
+  int cycles = 0;
+  constexpr int kWarmUp = 10;
+  // 5 s: the first shift, the first right step (release at 1.8 s, lift 2.0 s, touch-down
+  // 3.2 s), the first left step (3.4-4.6 s) and the second right lift-off (4.8 s)
+  while (plant.time() < 5.0) {
+    const double t = plant.time();
+    const sim_bridge::SensorReadings& sens = plant.sensors();
+    q.head<7>() = plant.q().head<7>();
+    q.tail(nj) = sens.joint_position;
+    v.head<6>() = plant.v().head<6>();
+    v.tail(nj) = sens.joint_velocity;
+    {
+      testing::AllocationWindow window;
+      supervisor.update(t, q, v, no_wrench);
+      const wbc::ControllerOutput& out = controller->step(t, q, v);
+      // the first cycles size the QP's and the tank's workspaces (as in tests/unit/wbc)
+      if (cycles >= kWarmUp) allocations += window.count();
+      ASSERT_EQ(out.status, wbc::StepStatus::Ok) << "t = " << t;
+      plant.step(out.tau);  // (outside the window)
+    }
+    ++cycles;
+  }
+  EXPECT_EQ(allocations, 0) << "over " << cycles - kWarmUp << " walking cycles";
+  testing::AllocationWindow window;  // the counter works: building a Data allocates
+  const dynamics::Data data(model);
+  EXPECT_GT(window.count(), 0);
+  // the schedule ran inside the windows: at 5 s the right foot swings again (lift-off 4.8 s)
+  EXPECT_EQ(controller->contact("right_foot")->state(), wbc::Contact::State::Inactive);
+  EXPECT_EQ(controller->contact("left_foot")->state(), wbc::Contact::State::Active);
+  EXPECT_TRUE(controller->taskActive("right_foot_motion"));
+}
+
+}  // namespace
+}  // namespace passid::planner_bridge
