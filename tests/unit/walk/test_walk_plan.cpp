@@ -67,6 +67,44 @@ TEST(WalkPlan, PreviewCoMStaysOverTheSupportAndEndsBetweenTheFeet) {
   EXPECT_LT(plan.com_vel[end].norm(), 0.01);
 }
 
+TEST(WalkPlan, ModelZmpStaysInsideTheSupportPolygon) {
+  // every sample: in single support inside the stance sole, in double support inside the
+  // hull of both soles (the sole rectangle x in [-0.11, 0.10], y in [-0.069, 0.069]; 1 cm in)
+  const WalkSettings w;
+  const dynamics::SE3 l = sole(0.085), r = sole(-0.085);
+  const WalkPlan plan =
+      planWalk(w, planFootsteps(w, l, r, kFlat), l, r, Eigen::Vector3d(-0.003, 0.0, 0.87));
+  auto inSole = [](const Eigen::Vector2d& z, const dynamics::SE3& f, double margin) {
+    const Eigen::Vector2d d = z - f.p.head<2>();
+    return d.x() >= -0.11 + margin && d.x() <= 0.10 - margin && std::abs(d.y()) <= 0.069 - margin;
+  };
+  dynamics::SE3 foot[2] = {l, r};
+  std::size_t step = 0;
+  int outside = 0;
+  const auto end = static_cast<std::size_t>(plan.t_end / plan.dt);
+  for (std::size_t k = 0; k < end; ++k) {
+    const double t = static_cast<double>(k) * plan.dt;
+    while (step < plan.steps.size() && plan.steps[step].t_land <= t) {
+      foot[plan.steps[step].side] = plan.steps[step].to;
+      ++step;
+    }
+    const Eigen::Vector2d& z = plan.zmp[k];
+    const bool swinging = step < plan.steps.size() && t >= plan.steps[step].t_lift;
+    bool ok;
+    if (swinging) {
+      ok = inSole(z, foot[1 - plan.steps[step].side], 0.01);
+    } else {  // the hull of two parallel soles: the box between them, side to side
+      const double x_lo = std::min(foot[0].p.x(), foot[1].p.x()) - 0.11 + 0.01;
+      const double x_hi = std::max(foot[0].p.x(), foot[1].p.x()) + 0.10 - 0.01;
+      ok = z.x() >= x_lo && z.x() <= x_hi && std::abs(z.y()) <= 0.085 + 0.069 - 0.01;
+    }
+    if (!ok && outside++ < 5)
+      ADD_FAILURE() << "t = " << t << ": ZMP (" << z.x() << ", " << z.y() << ")"
+                    << (swinging ? " in single support" : " in double support");
+  }
+  EXPECT_EQ(outside, 0) << "samples with the ZMP outside the support polygon";
+}
+
 TEST(WalkPlan, ValidationNamesTheStepAndTheLimit) {
   const WalkSettings w;
   const dynamics::SE3 l = sole(0.085), r = sole(-0.085);
