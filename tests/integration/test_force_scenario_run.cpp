@@ -9,7 +9,18 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "child_process.hpp"
+
 namespace {
+
+/// The service logs of one variant's run folder (for a failure message).
+std::string serviceLogs(const std::string& dir) {
+  std::string logs;
+  for (const char* name : {"sim", "controller", "planner", "monitor"})
+    logs += std::string("--- ") + dir + "/logs/" + name + ".log\n" +
+            passid::cli::fileTail(dir + "/logs/" + name + ".log", 8) + "\n";
+  return logs;
+}
 
 nlohmann::json readJson(const std::string& path) {
   std::ifstream in(path);
@@ -29,7 +40,10 @@ TEST(ForceScenarioRun, PassiveMeetsTheAcceptanceAndClassicIsReported) {
                           out + " > " + out + ".log 2>&1";
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status)) << cmd;
-  ASSERT_EQ(WEXITSTATUS(status), 0) << "see " << out << ".log";
+  ASSERT_EQ(WEXITSTATUS(status), 0)
+      << "see " << out << ".log\n"
+      << passid::cli::fileTail(out + ".log", 12) << "\n"
+      << serviceLogs(out + "/passive") << serviceLogs(out + "/classic");
 
   const auto passive = readJson(out + "/passive/summary.json");
   EXPECT_EQ(passive["mode"], "passive");
