@@ -259,6 +259,7 @@ std::unique_ptr<Controller> buildControllerFromYamlNode(const dynamics::Model& m
     ft.setMask(r.gains(t, f + ".mask", 6, Eigen::VectorXd::Ones(6)));
     controller->setForceTaskActive(name, r.flag(t, f + ".active", false));
   }
+  controller->prepare();  // the first step allocates nothing
   return controller;
 }
 

@@ -27,7 +27,6 @@ TEST(WalkAllocation, WalkingCyclesAllocateNothing) {
   const dynamics::Vector6 no_wrench = dynamics::Vector6::Zero();
   long allocations = 0;
   int cycles = 0;
-  constexpr int kWarmUp = 10;
   // 5 s: the first shift, the first right step (release at 1.8 s, lift 2.0 s, touch-down
   // 3.2 s), the first left step (3.4-4.6 s) and the second right lift-off (4.8 s)
   while (plant.time() < 5.0) {
@@ -41,14 +40,13 @@ TEST(WalkAllocation, WalkingCyclesAllocateNothing) {
       testing::AllocationWindow window;
       supervisor.update(t, q, v, no_wrench);
       const wbc::ControllerOutput& out = controller->step(t, q, v);
-      // the first cycles size the QP's and the tank's workspaces (as in tests/unit/wbc)
-      if (cycles >= kWarmUp) allocations += window.count();
+      allocations += window.count();  // from the first cycle on (Controller::prepare)
       ASSERT_EQ(out.status, wbc::StepStatus::Ok) << "t = " << t;
       plant.step(out.tau);  // (outside the window)
     }
     ++cycles;
   }
-  EXPECT_EQ(allocations, 0) << "over " << cycles - kWarmUp << " walking cycles";
+  EXPECT_EQ(allocations, 0) << "over " << cycles << " walking cycles";
   testing::AllocationWindow window;  // the counter works: building a Data allocates
   const dynamics::Data data(model);
   EXPECT_GT(window.count(), 0);

@@ -54,11 +54,11 @@ struct TankTelemetry {
   double b_sigma = 0.0, b_phi = 0.0;  ///< eq. 25, 26 (W)
   double s = 0.0, s_dot = 0.0;        ///< task potential S and its rate (eq. 18)
   double lambda_dot_term = 0.0;       ///< 1/2 e^T Lambda_dot Kp e (finite differences)
-  double h = 0.0, h_dot = 0.0;        ///< H = beta gamma S + E_tank, Hdot = beta gamma Sdot + dE (eq. 33)
-  double storage_correction = 0.0;    ///< J the tank paid (< 0) or got this cycle outside dE (README)
-  double port_power = 0.0;            ///< -v^T N^T tau of the torque sent
-  double h_ext = 0.0;                 ///< H + kinetic + potential energy (eq. 35)
-  double lambda_kp_min_eig = 0.0;     ///< min eigenvalue of sym(Lambda Kp), last check
+  double h = 0.0, h_dot = 0.0;  ///< H = beta gamma S + E_tank, Hdot = beta gamma Sdot + dE (eq. 33)
+  double storage_correction = 0.0;  ///< J the tank paid (< 0) or got this cycle outside dE (README)
+  double port_power = 0.0;          ///< -v^T N^T tau of the torque sent
+  double h_ext = 0.0;               ///< H + kinetic + potential energy (eq. 35)
+  double lambda_kp_min_eig = 0.0;   ///< min eigenvalue of sym(Lambda Kp), last check
 };
 
 struct StepTimings {
@@ -106,6 +106,12 @@ class Controller {
   void activateContact(const std::string& name, const Eigen::VectorXd& q);
   void releaseContact(const std::string& name, double t, double duration);
   void setMode(ControllerMode mode) { settings_.mode = mode; }
+  /// Sizes every workspace for the current tasks and contacts. step() does it on first use
+  /// after a change of the task set; call it before the real-time loop so that no step
+  /// allocates (buildControllerFromYaml* does).
+  void prepare() {
+    if (!allocated_) allocate();
+  }
   const ControllerSettings& settings() const { return settings_; }
   EnergyTank& tank() { return tank_; }
 
