@@ -188,6 +188,7 @@ void ControllerComponent::build(const Eigen::VectorXd& q0) {
 
 void ControllerComponent::onReferences(const msg::References& part) {
   if (!dds_->assembler.add(part)) return;
+  if (have_plan_ && dds_->assembler.planId() == plan_id_) return;  // the same plan sent again
   auto timeline = std::make_unique<wbc::ReferenceTimeline>();
   for (const auto& m : dds_->assembler.plan()) {
     const std::string error = wbc_messages::appendMessage(m, *timeline);

@@ -152,6 +152,8 @@ void PlannerComponent::configure() {
 
 void PlannerComponent::publishPlan(const std::vector<msg::References>& parts) {
   for (const auto& part : parts) dds_->references->write(part);
+  last_plan_ = parts;
+  last_publish_ = Clock::now();
 }
 
 void PlannerComponent::activate() {
@@ -176,7 +178,16 @@ void PlannerComponent::activate() {
 }
 
 bool PlannerComponent::spinOnce() {
-  if (ready_) ready_->tick();
+  if (!ready_) return true;
+  ready_->tick();
+  // Until the sim starts, the plan in force is sent again every 0.5 s: like "ready", a
+  // transient-local sample can miss a reader that matched a moment ago (a controller once
+  // waited 60 s for a plan published before it; Fast DDS issue #3822 reports the same for
+  // reliable transient-local late joiners); the controller ignores a plan id it holds.
+  if (!ready_->simStarted() && Clock::now() - last_publish_ > std::chrono::milliseconds(500)) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    publishPlan(std::vector<msg::References>(last_plan_));
+  }
   return true;
 }
 

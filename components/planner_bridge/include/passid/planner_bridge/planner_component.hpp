@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -56,7 +57,9 @@ class PlannerComponent : public dds::Component {
   std::unique_ptr<dds::ReadyAnnouncer> ready_;
   std::vector<std::string> known_tasks_;
   unsigned next_plan_id_ = 1;
-  std::mutex mutex_;
+  std::mutex mutex_;  // held by publishPlan's callers once the external readers exist
+  std::vector<msg::References> last_plan_;  // the plan in force, sent again until the sim starts
+  std::chrono::steady_clock::time_point last_publish_;
 };
 
 }  // namespace passid::planner_bridge
