@@ -38,13 +38,11 @@ using Clock = std::chrono::steady_clock;
 
 struct PlannerComponent::Dds {
   std::unique_ptr<dds::Participant> participant;
-  std::atomic<double> sim_time{0.0};  ///< of the newest robot_state (0 before the first)
   std::unique_ptr<dds::Writer<msg::ReferencesPubSubType>> references;
   std::unique_ptr<dds::EventWriter> events;
   std::unique_ptr<dds::Reader<msg::RobotDescriptionPubSubType>> description;
   std::unique_ptr<dds::Reader<msg::ReferencesPubSubType>> external;
   std::unique_ptr<dds::Reader<msg::WalkPlanRequestPubSubType>> external_walk;
-  std::unique_ptr<dds::Reader<msg::RobotStatePubSubType>> state;  // the sim clock
   std::mutex mutex;
   msg::RobotDescription description_msg;
   bool have_description = false;
@@ -157,12 +155,6 @@ void PlannerComponent::publishPlan(const std::vector<msg::References>& parts) {
 }
 
 void PlannerComponent::activate() {
-  dds_->state = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
-      *dds_->participant, topics::kRobotState, topics::kRobotState,
-      [this](const msg::RobotState& s, const eprosima::fastdds::dds::SampleInfo&) {
-        dds_->sim_time.store(s.t());
-      },
-      /*newest_only=*/true);
   dds_->external = std::make_unique<dds::Reader<msg::ReferencesPubSubType>>(
       *dds_->participant, topics::kExternalPlan, topics::kReferences,
       [this](const msg::References& r, const eprosima::fastdds::dds::SampleInfo&) {
@@ -177,9 +169,39 @@ void PlannerComponent::activate() {
   ready_ = std::make_unique<dds::ReadyAnnouncer>(*dds_->participant, "planner");
 }
 
+double PlannerComponent::readSimTime(std::chrono::milliseconds wait) {
+  std::atomic<bool> seen{false};
+  std::atomic<double> t{0.0};
+  {
+    dds::Reader<msg::RobotStatePubSubType> state(
+        *dds_->participant, topics::kRobotState, topics::kRobotState,
+        [&](const msg::RobotState& s, const eprosima::fastdds::dds::SampleInfo&) {
+          t.store(s.t());
+          seen.store(true);
+        },
+        /*newest_only=*/true);
+    const auto end = Clock::now() + wait;
+    while (!seen.load() && Clock::now() < end)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }  // the reader (and its callbacks) end here
+  return t.load();
+}
+
 bool PlannerComponent::spinOnce() {
   if (!ready_) return true;
   ready_->tick();
+  std::vector<msg::WalkPlanRequest> walks;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    walks.swap(pending_walks_);
+  }
+  if (!walks.empty()) {
+    // before the sim's start the clock is 0; after it, in lockstep a stalled sim re-sends its
+    // state every 200 ms: 1 s is enough to hear it
+    const double now = ready_->simStarted() ? readSimTime(std::chrono::milliseconds(1000)) : 0.0;
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& w : walks) handleWalkPlan(w, now);
+  }
   // Until the sim starts, the plan in force is sent again every 0.5 s: like "ready", a
   // transient-local sample can miss a reader that matched a moment ago (a controller once
   // waited 60 s for a plan published before it; Fast DDS issue #3822 reports the same for
@@ -228,7 +250,10 @@ void PlannerComponent::onExternalPlan(const msg::References& part) {
 
 void PlannerComponent::onExternalWalkPlan(const msg::WalkPlanRequest& request) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const double now = dds_->sim_time.load();
+  pending_walks_.push_back(request);  // spinOnce reads the sim time, then handles it
+}
+
+void PlannerComponent::handleWalkPlan(const msg::WalkPlanRequest& request, double now) {
   const std::string who = "external walk plan " + std::to_string(request.plan_id()) + ": ";
   auto reject = [&](const std::string& why) {
     dds_->events->publish(now, "plan_rejected", who + why);
@@ -278,7 +303,6 @@ void PlannerComponent::deactivate() {
   if (!dds_) return;
   dds_->external_walk.reset();
   dds_->external.reset();
-  dds_->state.reset();
 }
 
 void PlannerComponent::shutdown() {

@@ -48,6 +48,11 @@ class PlannerComponent : public dds::Component {
   struct Walk;
   void onExternalPlan(const msg::References& part);
   void onExternalWalkPlan(const msg::WalkPlanRequest& request);
+  /// Checks and publishes a walk plan request at sim time `now` (mutex_ held).
+  void handleWalkPlan(const msg::WalkPlanRequest& request, double now);
+  /// The sim time from a robot_state reader made for the occasion (0 when none comes within
+  /// `wait`: the sim has not started): the planner does not follow the 1 kHz topic.
+  double readSimTime(std::chrono::milliseconds wait);
   void publishPlan(const std::vector<msg::References>& parts);
 
   PlannerOptions options_;
@@ -60,6 +65,7 @@ class PlannerComponent : public dds::Component {
   std::mutex mutex_;  // held by publishPlan's callers once the external readers exist
   std::vector<msg::References> last_plan_;  // the plan in force, sent again until the sim starts
   std::chrono::steady_clock::time_point last_publish_;
+  std::vector<msg::WalkPlanRequest> pending_walks_;  // received, handled by spinOnce (mutex_)
 };
 
 }  // namespace passid::planner_bridge
