@@ -23,6 +23,7 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -214,8 +215,13 @@ TEST(RealtimeDeadline, KilledControllerTripsDampingAndARestartResumes) {
                    << passid::cli::fileTail(logs + "controller2.log", 20) << "\n"
                    << passid::cli::fileTail(logs + "sim.log", 20);
   const double restart_s = it::ms(off->wall - t_restart) / 1000.0;
-  const auto rebuilt = waitEvent("controller:rebuilt", t_restart, 1s);
-  EXPECT_TRUE(rebuilt) << "the new controller did not rebuild at the current state";
+  // the event, or (a fresh writer's first transient-local sample can be lost, Fast DDS #3822;
+  // seen once) the same event in the controller's log, which EventWriter writes too
+  const auto rebuilt = waitEvent("controller:rebuilt", t_restart, 3s);
+  const bool logged =
+      passid::cli::fileTail(logs + "controller2.log", 50).find(" rebuilt") != std::string::npos;
+  EXPECT_TRUE(rebuilt || logged) << "the new controller did not rebuild at the current state";
+  if (!rebuilt && logged) std::cout << "note: 'rebuilt' in the log but not on the events topic\n";
   EXPECT_LT(max_speed, 20.0) << "the damping fallback made a joint spin at " << max_speed
                              << " rad/s";
 
