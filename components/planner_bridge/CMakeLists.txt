@@ -10,7 +10,8 @@ add_library(passid_planner_core
   src/zmp_preview.cpp
   src/walk_plan.cpp
   src/walk_timeline.cpp
-  src/tank_design.cpp)
+  src/tank_design.cpp
+  src/scenario_controller.cpp)
 add_library(passid::planner_core ALIAS passid_planner_core)
 target_include_directories(passid_planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${PROJECT_SOURCE_DIR}/sim_bridge/include)  # run_analysis.hpp: RunSamples (header only)

@@ -7,13 +7,11 @@
 #include <vector>
 
 #include "passid/dynamics/urdf_loader.hpp"
-#include "passid/planner_bridge/force_contact_supervisor.hpp"
 #include "passid/planner_bridge/run_analysis.hpp"
 #include "passid/planner_bridge/run_inprocess.hpp"
-#include "passid/planner_bridge/tank_design.hpp"
+#include "passid/planner_bridge/scenario_controller.hpp"
 #include "passid/planner_bridge/walk_timeline.hpp"
 #include "passid/sim_bridge/plant.hpp"
-#include "passid/wbc/controller_config.hpp"
 
 namespace {
 
@@ -51,22 +49,17 @@ void BM_WalkControllerStep(benchmark::State& st) {
     sim_bridge::Plant plant(pb::scenarioPlantConfig(s));
     const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
     const Eigen::VectorXd q0 = plant.q();
-    auto controller = wbc::buildControllerFromYamlNode(
-        model, pb::scenarioControllerNode(s, model, q0), q0, s.controller_source);
-    pb::ForceContactSupervisor supervisor(s, *controller, q0, "wrist_left_ft_link");
-    const int nj = model.nj;
+    pb::ScenarioController built = pb::buildScenarioController(s, model, q0, "wrist_left_ft_link");
+    wbc::Controller& controller = *built.controller;
+    pb::ForceContactSupervisor& supervisor = *built.supervisor;
     Eigen::VectorXd q(model.nq), v(model.nv);
     const dynamics::Vector6 no_wrench = dynamics::Vector6::Zero();
     for (int k = 0; k < 4500; ++k) {
       const double t = plant.time();
-      const sim_bridge::SensorReadings& sens = plant.sensors();
-      q.head<7>() = plant.q().head<7>();
-      q.tail(nj) = sens.joint_position;
-      v.head<6>() = plant.v().head<6>();
-      v.tail(nj) = sens.joint_velocity;
+      pb::readControllerState(plant, q, v);
       const auto a = std::chrono::steady_clock::now();
       supervisor.update(t, q, v, no_wrench);
-      const wbc::ControllerOutput& out = controller->step(t, q, v);
+      const wbc::ControllerOutput& out = controller.step(t, q, v);
       const auto b = std::chrono::steady_clock::now();
       if (t >= 2.0) samples.push_back(std::chrono::duration<double, std::micro>(b - a).count());
       if (out.status != wbc::StepStatus::Ok) {

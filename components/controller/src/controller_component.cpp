@@ -1,6 +1,7 @@
 // ControllerComponent: the control cycle on the state's DDS thread, plans adopted between cycles.
 #include "passid/controller/controller_component.hpp"
 
+#include <array>
 #include <chrono>
 #include <iostream>
 #include <limits>
@@ -14,10 +15,9 @@
 #include "passid/dds/shutdown_signal.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
-#include "passid/dynamics/kinematics.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/planner_bridge/run_inprocess.hpp"
-#include "passid/planner_bridge/tank_design.hpp"
+#include "passid/planner_bridge/scenario_controller.hpp"
 #include "passid/wbc/controller_config.hpp"
 #include "passid/wbc_messages/reference_messages.hpp"
 #include "passid/wbc_messages/state_messages.hpp"
@@ -165,22 +165,17 @@ void ControllerComponent::configure() {
 void ControllerComponent::build(const Eigen::VectorXd& q0) {
   // Both built before either replaces the current pair: a failure (e.g. the scenario's hand
   // goal out of reach from a fallen robot) leaves the running controller as it was.
-  auto controller = wbc::buildControllerFromYamlNode(
-      *model_, planner_bridge::scenarioControllerNode(scenario_, *model_, q0), q0,
-      scenario_.controller_source);
-  auto supervisor = std::make_unique<planner_bridge::ForceContactSupervisor>(scenario_, *controller,
-                                                                             q0, wrist_frame_);
+  planner_bridge::ScenarioController built =
+      planner_bridge::buildScenarioController(scenario_, *model_, q0, wrist_frame_);
   supervisor_.reset();
-  controller_ = std::move(controller);
-  supervisor_ = std::move(supervisor);
+  controller_ = std::move(built.controller);
+  supervisor_ = std::move(built.supervisor);
   // resolved once per build: the status message is filled every cycle
   com_task_ = dynamic_cast<const wbc::ComTask*>(controller_->task("com"));
   contacts_.clear();
   for (const auto& n : contact_names_)
     if (const wbc::Contact* c = controller_->contact(n); c != nullptr) contacts_.push_back(c);
-  const auto& walk = supervisor_->info().walk_settings;  // the foot contacts (walk or not)
-  soles_[0] = controller_->contact(walk.left_contact);
-  soles_[1] = controller_->contact(walk.right_contact);
+  soles_.emplace(*controller_, supervisor_->info());
   ramps_.configure(*controller_, task_names_);  // a rebuilt controller drops running ramps
   adopted_ = false;
   adoptPlan();  // the planner's plan replaces the scenario's own script
@@ -343,22 +338,14 @@ void ControllerComponent::publish(const msg::RobotState& state, const wbc::Contr
     s.com_reference().x(r.x()), s.com_reference().y(r.y()), s.com_reference().z(r.z());
   }
   // the soles and their references (walk: the plan's sole trajectories; else the contacts' hold)
-  const planner_bridge::ScriptInfo& info = supervisor_->info();
-  msg::Vector3* position[2] = {&s.left_sole(), &s.right_sole()};
-  msg::Vector3* reference[2] = {&s.left_sole_reference(), &s.right_sole_reference()};
-  const std::string* foot_task[2] = {&info.walk_settings.left_task, &info.walk_settings.right_task};
+  std::array<Eigen::Vector3d, 2> position, reference;
+  soles_->read(*controller_, position, reference);
+  msg::Vector3* out_position[2] = {&s.left_sole(), &s.right_sole()};
+  msg::Vector3* out_reference[2] = {&s.left_sole_reference(), &s.right_sole_reference()};
   for (int k = 0; k < 2; ++k) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    Eigen::Vector3d p = Eigen::Vector3d::Constant(nan), r = p;
-    if (soles_[k] != nullptr) {
-      p = dynamics::framePlacement(*model_, controller_->data(), soles_[k]->frame()).p;
-      r = soles_[k]->motionTask().referencePlacement().p;
-    }
-    wbc::SegmentSample x;
-    if (info.walk && supervisor_->timeline().evaluate(*foot_task[k], out.t, x))
-      r << x.x[0], x.x[1], x.x[2];
-    position[k]->x(p.x()), position[k]->y(p.y()), position[k]->z(p.z());
-    reference[k]->x(r.x()), reference[k]->y(r.y()), reference[k]->z(r.z());
+    const Eigen::Vector3d &p = position[k], &r = reference[k];
+    out_position[k]->x(p.x()), out_position[k]->y(p.y()), out_position[k]->z(p.z());
+    out_reference[k]->x(r.x()), out_reference[k]->y(r.y()), out_reference[k]->z(r.z());
   }
   s.active_tasks().clear();
   for (const auto& n : task_names_)

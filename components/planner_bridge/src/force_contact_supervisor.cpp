@@ -16,48 +16,69 @@ dynamics::Vector6 wrenchAtFrame(const dynamics::SE3& oMsensor, const dynamics::S
   return out;
 }
 
+namespace {
+
+std::pair<ScriptInfo, wbc::ReferenceTimeline> script(const Scenario& s, const dynamics::Model& m,
+                                                     const Eigen::VectorXd& q0) {
+  std::pair<ScriptInfo, wbc::ReferenceTimeline> out;
+  out.first = buildScriptedTimeline(s, m, q0, out.second);
+  return out;
+}
+
+}  // namespace
+
 ForceContactSupervisor::ForceContactSupervisor(const Scenario& scenario,
                                                wbc::Controller& controller,
                                                const Eigen::VectorXd& q0,
                                                const std::string& wrist_frame)
+    : ForceContactSupervisor(scenario, controller, script(scenario, controller.model(), q0),
+                             wrist_frame) {}
+
+ForceContactSupervisor::ForceContactSupervisor(const Scenario& scenario,
+                                               wbc::Controller& controller,
+                                               std::pair<ScriptInfo, wbc::ReferenceTimeline> built,
+                                               const std::string& wrist_frame)
+    : ForceContactSupervisor(scenario, controller, std::move(built.first), std::move(built.second),
+                             wrist_frame) {}
+
+ForceContactSupervisor::ForceContactSupervisor(const Scenario& scenario,
+                                               wbc::Controller& controller, ScriptInfo info,
+                                               wbc::ReferenceTimeline timeline,
+                                               const std::string& wrist_frame)
     : scenario_(scenario),
       controller_(controller),
+      timeline_(std::move(timeline)),
       detector_(scenario.contact_loss),
+      info_(std::move(info)),
       data_(controller.model()) {
   const dynamics::Model& model = controller.model();
-  info_ = buildScriptedTimeline(scenario, model, q0, timeline_);
   wrist_frame_ = model.requireFrame(wrist_frame);
   const double dt = controller.settings().dt, tau = scenario.force_sensor.filter_time_constant;
   filter_gain_ = dt / (tau + dt);
-  if (info_.walk) {  // no tool, no force task: the timeline only
-    try {
-      applier_.configure(controller, timeline_);
-    } catch (const std::invalid_argument& e) {
-      throw ScenarioError(scenario.file + ": planner.walk: " + e.what());
-    }
-    return;
+  try {
+    applier_.configure(controller, timeline_);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(scenario.file + (info_.walk ? ": planner.walk: " : ": planner.timeline: ") +
+                        e.what());
   }
+  if (info_.force_task.empty()) return;  // a walk: no tool, no force task, the timeline only
   tool_frame_ = model.requireFrame(info_.tool_frame);
   force_task_ = controller.forceTask(info_.force_task);
   if (!force_task_)
     throw ScenarioError(scenario.file + ": planner.force_task: the controller has no force task '" +
                         info_.force_task + "'");
-  if (!controller.contact(info_.contact))
+  contact_ = controller.contact(info_.contact);
+  if (!contact_)
     throw ScenarioError(scenario.file + ": planner.contact: the controller has no contact '" +
                         info_.contact + "'");
   if (!controller.task(info_.hand_task))
     throw ScenarioError(scenario.file + ": planner.hand_task: the controller has no task '" +
                         info_.hand_task + "'");
-  try {
-    applier_.configure(controller, timeline_);
-  } catch (const std::invalid_argument& e) {
-    throw ScenarioError(scenario.file + ": planner.timeline: " + e.what());
-  }
 }
 
 void ForceContactSupervisor::update(double t, const Eigen::VectorXd& q, const Eigen::VectorXd&,
                                     const dynamics::Vector6& wrist_wrench) {
-  if (info_.walk) {
+  if (force_task_ == nullptr) {  // nothing to measure or detect
     applier_.apply(controller_, timeline_, t, q);
     return;
   }
@@ -74,7 +95,6 @@ void ForceContactSupervisor::update(double t, const Eigen::VectorXd& q, const Ei
   }
   force_task_->setMeasurement(contact_wrench_);
 
-  const wbc::Contact* contact = controller_.contact(info_.contact);
   bool force_active = false;
   const wbc::TaskSegment* seg = timeline_.find(info_.force_task, t);
   wbc::SegmentSample sample;
@@ -83,7 +103,7 @@ void ForceContactSupervisor::update(double t, const Eigen::VectorXd& q, const Ei
     wbc::evaluate(*seg, t, sample);
     desired_normal_ = sample.x[2];
   }
-  force_active = !responded_ && contact->state() == wbc::Contact::State::Active &&
+  force_active = !responded_ && contact_->state() == wbc::Contact::State::Active &&
                  controller_.forceTaskActive(info_.force_task);
   const bool lost = detector_.update(t, force_active, desired_normal_, contact_wrench_[2], tool_.p,
                                      tool_.R.col(2));

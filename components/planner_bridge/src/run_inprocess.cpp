@@ -12,8 +12,7 @@
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/planner_bridge/force_contact_supervisor.hpp"
 #include "passid/planner_bridge/run_analysis.hpp"
-#include "passid/planner_bridge/tank_design.hpp"
-#include "passid/planner_bridge/walk_timeline.hpp"
+#include "passid/planner_bridge/scenario_controller.hpp"
 #include "passid/sim_bridge/plant.hpp"
 #include "passid/wbc/controller_config.hpp"
 
@@ -42,18 +41,29 @@ sim_bridge::PlantConfig scenarioPlantConfig(const Scenario& s) {
   return config;
 }
 
+void readControllerState(const sim_bridge::Plant& plant, Eigen::VectorXd& q, Eigen::VectorXd& v) {
+  const sim_bridge::SensorReadings& sens = plant.sensors();
+  const auto nj = sens.joint_position.size();
+  q.head<7>() = plant.q().head<7>();
+  q.tail(nj) = sens.joint_position;
+  v.head<6>() = plant.v().head<6>();
+  v.tail(nj) = sens.joint_velocity;
+}
+
 RunResult runInProcess(const Scenario& s) {
   const auto wall0 = std::chrono::steady_clock::now();
   sim_bridge::Plant plant(scenarioPlantConfig(s));
   const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
   const Eigen::VectorXd q0 = plant.q();
-  auto controller = wbc::buildControllerFromYamlNode(model, scenarioControllerNode(s, model, q0),
-                                                     q0, s.controller_source);
   const int wrist = plant.forceTorqueIndex("left_wrist");
   std::string wrist_frame;
   for (const auto& ft : plant.config().force_torque)
     if (ft.name == "left_wrist") wrist_frame = ft.frame;
-  ForceContactSupervisor supervisor(s, *controller, q0, wrist_frame);
+  ScenarioController built = buildScenarioController(s, model, q0, wrist_frame);
+  wbc::Controller* controller = built.controller.get();
+  ForceContactSupervisor& supervisor = *built.supervisor;
+  const SoleTracker soles(*controller, supervisor.info());
+  const auto* com_task = dynamic_cast<const wbc::ComTask*>(controller->task("com"));
 
   RunResult result;
   RunSummary& sum = result.summary;
@@ -63,20 +73,14 @@ RunResult runInProcess(const Scenario& s) {
   const auto n = static_cast<std::size_t>(std::ceil(s.duration / dt)) + 2;
   rec.reserve(n);
 
-  const int nj = model.nj;
-  const bool walk = supervisor.info().walk;
-  const WalkSettings& walk_settings = supervisor.info().walk_settings;
-  const SoleFrames soles = walk ? soleFrames(s, walk_settings, model) : SoleFrames{};
   Eigen::VectorXd q(model.nq), v(model.nv);
+  std::array<Eigen::Vector3d, 2> sole, sole_ref;
+  const Eigen::Vector3d nan3 = Eigen::Vector3d::Constant(std::nan(""));
   double stop_at = s.duration;
   while (plant.time() < stop_at - 0.5 * dt) {
     const double t = plant.time();
-    const sim_bridge::SensorReadings& sens = plant.sensors();
-    q.head<7>() = plant.q().head<7>();  // base pose: ground truth (no estimator)
-    q.tail(nj) = sens.joint_position;
-    v.head<6>() = plant.v().head<6>();
-    v.tail(nj) = sens.joint_velocity;
-    supervisor.update(t, q, v, sens.force_torque[wrist]);
+    readControllerState(plant, q, v);
+    supervisor.update(t, q, v, plant.sensors().force_torque[wrist]);
     const wbc::ControllerOutput& out = controller->step(t, q, v);
 
     rec.t.push_back(t);
@@ -96,22 +100,12 @@ RunResult runInProcess(const Scenario& s) {
     rec.tool_position.push_back(supervisor.toolPlacement().p);
     rec.status.push_back(static_cast<int>(out.status));
     rec.base_position.push_back(q.head<3>());
-    auto reference = [&](const std::string& task, const Eigen::Vector3d& otherwise) {
-      wbc::SegmentSample x;
-      if (task.empty() || !supervisor.timeline().evaluate(task, t, x)) return otherwise;
-      return Eigen::Vector3d(x.x[0], x.x[1], x.x[2]);
-    };
-    const Eigen::Vector3d nan3 = Eigen::Vector3d::Constant(std::nan(""));
-    rec.com_reference.push_back(reference(walk ? walk_settings.com_task : "", nan3));
-    if (walk) {
-      rec.left_foot.push_back(dynamics::framePlacement(model, controller->data(), soles.left).p);
-      rec.right_foot.push_back(dynamics::framePlacement(model, controller->data(), soles.right).p);
-    } else {
-      rec.left_foot.push_back(nan3);
-      rec.right_foot.push_back(nan3);
-    }
-    rec.left_foot_ref.push_back(reference(walk ? walk_settings.left_task : "", nan3));
-    rec.right_foot_ref.push_back(reference(walk ? walk_settings.right_task : "", nan3));
+    rec.com_reference.push_back(com_task ? com_task->referencePosition() : nan3);
+    soles.read(*controller, sole, sole_ref);
+    rec.left_foot.push_back(sole[0]);
+    rec.right_foot.push_back(sole[1]);
+    rec.left_foot_ref.push_back(sole_ref[0]);
+    rec.right_foot_ref.push_back(sole_ref[1]);
 
     plant.step(out.tau);
     const double height = plant.q()[2] - plant.config().ground.height;

@@ -23,14 +23,9 @@ class Reader {
     return n;
   }
   double number(const YAML::Node& node, const std::string& key, const std::string& field) const {
-    const YAML::Node n = require(node, key, field);
     double x = NAN;
-    try {
-      x = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(field + "." + key, "'" + YAML::Dump(n) + "' is not a number");
-    }
-    if (!std::isfinite(x)) fail(field + "." + key, "value " + YAML::Dump(n) + " is not finite");
+    if (const std::string e = readFiniteNumber(require(node, key, field), &x); !e.empty())
+      fail(field + "." + key, e);
     return x;
   }
   std::string text(const YAML::Node& node, const std::string& key, const std::string& field) const {

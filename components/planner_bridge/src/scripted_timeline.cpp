@@ -24,12 +24,7 @@ class Phase {
     const YAML::Node n = node_[key];
     if (!n) fail(key, "missing");
     double x = NAN;
-    try {
-      x = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, "'" + YAML::Dump(n) + "' is not a number");
-    }
-    if (!std::isfinite(x)) fail(key, "value " + YAML::Dump(n) + " is not finite");
+    if (const std::string e = readFiniteNumber(n, &x); !e.empty()) fail(key, e);
     return x;
   }
   std::string text(const std::string& key) const {

@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "passid/planner_bridge/walk_timeline.hpp"
-
 namespace passid::planner_bridge {
 namespace {
 
@@ -28,12 +26,10 @@ double limbMass(const dynamics::Model& model, int frame) {
 }  // namespace
 
 TankDesign designWalkTank(const WalkPlan& plan, const WalkSettings& walk,
-                          const dynamics::Model& model, const Eigen::VectorXd&,
-                          const TankDesignSettings& settings, const std::string& left_frame,
-                          const std::string& right_frame) {
+                          const dynamics::Model& model, const SoleFrames& soles) {
   TankDesign d;
-  const double leg[2] = {limbMass(model, model.requireFrame(left_frame)),
-                         limbMass(model, model.requireFrame(right_frame))};
+  const TankDesignSettings& settings = walk.tank_design;
+  const double leg[2] = {limbMass(model, soles.left), limbMass(model, soles.right)};
   d.leg_mass = std::max(leg[0], leg[1]);
   double swing_power = 0.0;
   for (const Footstep& s : plan.steps) {
@@ -59,51 +55,6 @@ TankDesign designWalkTank(const WalkPlan& plan, const WalkSettings& walk,
   d.e_init = d.e_max;
   d.p_low = -settings.power_margin * d.peak_power;
   return d;
-}
-
-TankDesignSettings parseTankDesign(const Scenario& s) {
-  TankDesignSettings t;
-  const YAML::Node n = s.planner["walk"] ? s.planner["walk"]["tank_design"] : YAML::Node();
-  if (!n) return t;
-  const std::string f = s.file + ": planner.walk.tank_design";
-  if (!n.IsMap()) throw ScenarioError(f + ": not a map");
-  for (const auto& kv : n) {
-    const std::string k = kv.first.as<std::string>();
-    try {
-      if (k == "enabled") {
-        t.enabled = kv.second.as<bool>();
-      } else if (k == "energy_margin" || k == "power_margin") {
-        const double x = kv.second.as<double>();
-        if (!(std::isfinite(x) && x > 0.0))
-          throw ScenarioError(f + "." + k + ": value " + YAML::Dump(kv.second) + " must be > 0");
-        (k == "energy_margin" ? t.energy_margin : t.power_margin) = x;
-      } else {
-        throw ScenarioError(f + "." + k + ": unknown key (enabled, energy_margin, power_margin)");
-      }
-    } catch (const YAML::Exception&) {
-      throw ScenarioError(f + "." + k + ": '" + YAML::Dump(kv.second) + "' is not valid");
-    }
-  }
-  return t;
-}
-
-YAML::Node scenarioControllerNode(const Scenario& s, const dynamics::Model& model,
-                                  const Eigen::VectorXd& q0, TankDesign* design) {
-  if (!s.planner["walk"]) return s.controller;
-  const TankDesignSettings settings = parseTankDesign(s);
-  if (!settings.enabled) return s.controller;
-  const WalkSettings walk = parseWalkSettings(s);
-  const WalkPlan plan = planScenarioWalk(s, walk, model, q0, scenarioSupport(s, walk));
-  const SoleFrames soles = soleFrames(s, walk, model);
-  const TankDesign d =
-      designWalkTank(plan, walk, model, q0, settings, model.frames[soles.left].name,
-                     model.frames[soles.right].name);
-  if (design) *design = d;
-  YAML::Node out = YAML::Clone(s.controller);
-  out["tank"]["e_max"] = d.e_max;
-  out["tank"]["e_init"] = d.e_init;
-  out["tank"]["p_low"] = d.p_low;
-  return out;
 }
 
 }  // namespace passid::planner_bridge

@@ -202,12 +202,7 @@ TerrainSettings parseTerrainSettings(const YAML::Node& node, const std::string& 
   auto number = [&](const YAML::Node& n, const std::string& field) {
     if (!n.IsScalar()) fail(field, "'" + YAML::Dump(n) + "' is not a number");
     double x = NAN;
-    try {
-      x = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(field, "'" + YAML::Dump(n) + "' is not a number");
-    }
-    if (!std::isfinite(x)) fail(field, "value " + YAML::Dump(n) + " is not finite");
+    if (const std::string e = readFiniteNumber(n, &x); !e.empty()) fail(field, e);
     return x;
   };
   auto vec3 = [&](const std::string& key, Eigen::Vector3d& v) {

@@ -24,14 +24,19 @@ class WalkNode {
     used_.insert(key);
     const YAML::Node n = node_[key];
     if (!n) return;
-    try {
-      x = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, "'" + YAML::Dump(n) + "' is not a number");
-    }
-    if (!std::isfinite(x)) fail(key, "value " + YAML::Dump(n) + " is not finite");
+    if (const std::string e = readFiniteNumber(n, &x); !e.empty()) fail(key, e);
     if (positive && !(x > 0.0)) fail(key, "value " + YAML::Dump(n) + " must be > 0");
     if (!positive && x < 0.0) fail(key, "value " + YAML::Dump(n) + " must be >= 0");
+  }
+  void flag(const std::string& key, bool& x) {
+    used_.insert(key);
+    const YAML::Node n = node_[key];
+    if (!n) return;
+    try {
+      x = n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(key, "'" + YAML::Dump(n) + "' is not true or false");
+    }
   }
   void text(const std::string& key, std::string& x) {
     used_.insert(key);
@@ -93,8 +98,9 @@ WalkSettings parseWalkSettings(const Scenario& s) {
   n.number("max_adjust", w.max_adjust, false);
   if (const YAML::Node z = n.child("zmp_offset")) {
     if (!z.IsSequence() || z.size() != 2) n.fail("zmp_offset", "needs [x, y] in the sole frame");
-    w.zmp_offset << z[0].as<double>(), z[1].as<double>();
-    if (!w.zmp_offset.allFinite()) n.fail("zmp_offset", "not finite");
+    for (int i = 0; i < 2; ++i)
+      if (const std::string e = readFiniteNumber(z[i], &w.zmp_offset[i]); !e.empty())
+        n.fail("zmp_offset[" + std::to_string(i) + "]", e);
   }
   if (const YAML::Node p = n.child("preview")) {
     WalkNode pn(s, p, "planner.walk.preview.");
@@ -117,7 +123,13 @@ WalkSettings parseWalkSettings(const Scenario& s) {
     cn.rejectUnknown();
   }
   n.text("com_task", w.com_task);
-  n.child("tank_design");  // read by parseTankDesign (tank_design.hpp)
+  if (const YAML::Node t = n.child("tank_design")) {
+    WalkNode tn(s, t, "planner.walk.tank_design.");
+    tn.flag("enabled", w.tank_design.enabled);
+    tn.number("energy_margin", w.tank_design.energy_margin);
+    tn.number("power_margin", w.tank_design.power_margin);
+    tn.rejectUnknown();
+  }
   if (const YAML::Node l = n.child("limits")) {
     WalkNode ln(s, l, "planner.walk.limits.");
     ln.number("max_step_length", w.max_step_length);

@@ -5,11 +5,9 @@
 #include "../allocation_counter.hpp"
 #include "passid/dynamics/data.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
-#include "passid/planner_bridge/force_contact_supervisor.hpp"
 #include "passid/planner_bridge/run_inprocess.hpp"
-#include "passid/planner_bridge/tank_design.hpp"
+#include "passid/planner_bridge/scenario_controller.hpp"
 #include "passid/sim_bridge/plant.hpp"
-#include "passid/wbc/controller_config.hpp"
 
 namespace passid::planner_bridge {
 namespace {
@@ -19,10 +17,9 @@ TEST(WalkAllocation, WalkingCyclesAllocateNothing) {
   sim_bridge::Plant plant(scenarioPlantConfig(s));
   const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
   const Eigen::VectorXd q0 = plant.q();
-  auto controller = wbc::buildControllerFromYamlNode(model, scenarioControllerNode(s, model, q0),
-                                                     q0, s.controller_source);
-  ForceContactSupervisor supervisor(s, *controller, q0, "wrist_left_ft_link");
-  const int nj = model.nj;
+  ScenarioController built = buildScenarioController(s, model, q0, "wrist_left_ft_link");
+  wbc::Controller* controller = built.controller.get();
+  ForceContactSupervisor& supervisor = *built.supervisor;
   Eigen::VectorXd q(model.nq), v(model.nv);
   const dynamics::Vector6 no_wrench = dynamics::Vector6::Zero();
   long allocations = 0;
@@ -31,11 +28,7 @@ TEST(WalkAllocation, WalkingCyclesAllocateNothing) {
   // 3.2 s), the first left step (3.4-4.6 s) and the second right lift-off (4.8 s)
   while (plant.time() < 5.0) {
     const double t = plant.time();
-    const sim_bridge::SensorReadings& sens = plant.sensors();
-    q.head<7>() = plant.q().head<7>();
-    q.tail(nj) = sens.joint_position;
-    v.head<6>() = plant.v().head<6>();
-    v.tail(nj) = sens.joint_velocity;
+    readControllerState(plant, q, v);
     {
       testing::AllocationWindow window;
       supervisor.update(t, q, v, no_wrench);

@@ -8,7 +8,7 @@
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/planner_bridge/run_inprocess.hpp"
 #include "passid/planner_bridge/scenario.hpp"
-#include "passid/planner_bridge/tank_design.hpp"
+#include "passid/planner_bridge/scenario_controller.hpp"
 #include "passid/sim_bridge/plant.hpp"
 
 namespace passid::planner_bridge {
@@ -48,9 +48,8 @@ TEST(WalkScenario, PassiveWalksOneMetreWithoutFalling) {
 }
 
 TEST(WalkScenario, StepsUpTheFiveCentimetrePlatformWithHeightsFromTheOctoMap) {
-  const Scenario s =
-      loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_platform.yaml",
-                   extraOverrides());
+  const Scenario s = loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_platform.yaml",
+                                  extraOverrides());
   const RunResult r = runInProcess(s);
   std::cout << describe(r.summary);
   maybeCsv(r, "walk_platform");
@@ -77,25 +76,28 @@ TEST(WalkScenario, ThePapersTankEmptiesAtTheFirstLiftOff) {
   maybeCsv(r, "walk_paper_tank");
   EXPECT_GT(r.summary.beta_zero_time, 0.05);
   EXPECT_NEAR(r.summary.tank_min, 0.1, 0.02);  // E_min
-  EXPECT_LT(r.summary.distance_x, 0.5);         // it does not get far
+  EXPECT_LT(r.summary.distance_x, 0.5);        // it does not get far
 }
 
 TEST(WalkScenario, DesignedTankCoversTheReferences) {
   const Scenario s = loadScenario(kWalk);
   sim_bridge::Plant plant(scenarioPlantConfig(s));
   const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
-  TankDesign d;
-  const YAML::Node c = scenarioControllerNode(s, model, plant.q(), &d);
-  std::cout << "leg " << d.leg_mass << " kg, swing " << d.swing_energy << " J, CoM "
-            << d.com_energy << " J, peak " << d.peak_power << " W -> E_max " << d.e_max
-            << " J, P_low " << d.p_low << " W\n";
+  const ScenarioController built =
+      buildScenarioController(s, model, plant.q(), "wrist_left_ft_link");
+  ASSERT_TRUE(built.tank_designed);
+  const TankDesign& d = built.tank;
+  const wbc::TankParameters& c = built.controller->settings().tank;
+  std::cout << "leg " << d.leg_mass << " kg, swing " << d.swing_energy << " J, CoM " << d.com_energy
+            << " J, peak " << d.peak_power << " W -> E_max " << d.e_max << " J, P_low " << d.p_low
+            << " W\n";
   EXPECT_GT(d.leg_mass, 5.0);
   EXPECT_LT(d.leg_mass, 30.0);
   // TALOS leg lifted 5 cm: a few joules; the margins multiply
   EXPECT_GT(d.swing_energy, 2.0);
-  EXPECT_NEAR(c["tank"]["e_max"].as<double>(), 3.0 * (d.swing_energy + d.com_energy), 1e-9);
-  EXPECT_DOUBLE_EQ(c["tank"]["p_low"].as<double>(), -2.0 * d.peak_power);
-  EXPECT_DOUBLE_EQ(c["tank"]["e_min"].as<double>(), 0.1);
+  EXPECT_NEAR(c.e_max, 3.0 * (d.swing_energy + d.com_energy), 1e-9);
+  EXPECT_DOUBLE_EQ(c.p_low, -2.0 * d.peak_power);
+  EXPECT_DOUBLE_EQ(c.e_min, 0.1);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "passid/dds/ready_announcer.hpp"
 #include "passid/planner_bridge/force_contact_supervisor.hpp"
 #include "passid/planner_bridge/scenario.hpp"
+#include "passid/planner_bridge/scenario_controller.hpp"
 #include "passid/wbc/controller.hpp"
 
 namespace passid::msg {
@@ -71,7 +73,7 @@ class ControllerComponent : public dds::Component {
   std::vector<std::string> task_names_, contact_names_;
   const wbc::ComTask* com_task_ = nullptr;  // the "com" task of the current build, if any
   std::vector<const wbc::Contact*> contacts_;
-  const wbc::Contact* soles_[2] = {nullptr, nullptr};  // left, right foot contacts, if any
+  std::optional<planner_bridge::SoleTracker> soles_;  // of the current build
   GainRamps ramps_;  ///< runtime gain changes (README.md, "Runtime gain changes")
 
   Eigen::VectorXd q_, v_;

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
+#include <utility>
 
 #include "passid/dynamics/data.hpp"
 #include "passid/dynamics/model.hpp"
@@ -29,6 +31,10 @@ class ForceContactSupervisor {
   /// `wrist_frame` is the F/T sensor frame (e.g. wrist_left_ft_link).
   ForceContactSupervisor(const Scenario& scenario, wbc::Controller& controller,
                          const Eigen::VectorXd& q0, const std::string& wrist_frame);
+  /// The same with the script already built (buildScriptedTimeline into `timeline`, whose
+  /// capacity is kept): a caller that needs the script first plans only once.
+  ForceContactSupervisor(const Scenario& scenario, wbc::Controller& controller, ScriptInfo info,
+                         wbc::ReferenceTimeline timeline, const std::string& wrist_frame);
 
   /// One cycle at time t with the robot state (q, v) and the wrist F/T reading (sensor frame,
   /// environment on the robot): sets the force task's measurement, runs the detector; on a
@@ -52,6 +58,10 @@ class ForceContactSupervisor {
   const dynamics::SE3& toolPlacement() const { return tool_; }
 
  private:
+  ForceContactSupervisor(const Scenario& scenario, wbc::Controller& controller,
+                         std::pair<ScriptInfo, wbc::ReferenceTimeline> built,
+                         const std::string& wrist_frame);
+
   const Scenario& scenario_;
   wbc::Controller& controller_;
   wbc::ReferenceTimeline timeline_;
@@ -60,7 +70,8 @@ class ForceContactSupervisor {
   ScriptInfo info_;
   dynamics::Data data_;
   int wrist_frame_ = -1, tool_frame_ = -1;
-  wbc::ForceTask* force_task_ = nullptr;
+  wbc::ForceTask* force_task_ = nullptr;  // null: no force task (a walk), the timeline only
+  const wbc::Contact* contact_ = nullptr;
   bool responded_ = false;
   dynamics::Vector6 contact_wrench_ = dynamics::Vector6::Zero(), raw_wrench_ = contact_wrench_;
   double filter_gain_ = 1.0;

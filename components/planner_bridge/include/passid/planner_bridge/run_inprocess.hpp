@@ -9,6 +9,10 @@
 #include "passid/planner_bridge/scenario.hpp"
 #include "passid/sim_bridge/plant_config.hpp"
 
+namespace passid::sim_bridge {
+class Plant;
+}
+
 namespace passid::planner_bridge {
 
 /// One entry per control cycle (all vectors have the same length).
@@ -56,6 +60,10 @@ struct RunResult {
   RunSummary summary;
   RunSamples samples;
 };
+
+/// What the controller reads of the plant: the joint positions and velocities from its sensors,
+/// the base pose and twist from its ground truth (no base estimator). q, v sized nq, nv.
+void readControllerState(const sim_bridge::Plant& plant, Eigen::VectorXd& q, Eigen::VectorXd& v);
 
 /// The plant configuration of a scenario: sim.config with sim.bodies added to its world.
 sim_bridge::PlantConfig scenarioPlantConfig(const Scenario& scenario);

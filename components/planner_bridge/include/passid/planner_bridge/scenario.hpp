@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,6 +19,19 @@ class ScenarioError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// The finite number at `n` into *x; "" or why not ("'abc' is not a number", "value .nan is not
+/// finite"), for the caller to prefix with its file and field. Every scenario section reads its
+/// numbers with it.
+inline std::string readFiniteNumber(const YAML::Node& n, double* x) {
+  try {
+    *x = n.as<double>();
+  } catch (const YAML::Exception&) {
+    return "'" + YAML::Dump(n) + "' is not a number";
+  }
+  if (!std::isfinite(*x)) return "value " + YAML::Dump(n) + " is not finite";
+  return "";
+}
 
 /// A box of the scenario's world (sim.bodies), as far as the planner needs it.
 struct ScenarioBody {

@@ -11,6 +11,14 @@
 
 namespace passid::planner_bridge {
 
+/// planner.walk.tank_design: off, the controller's tank is used as configured (the paper's
+/// 5 J / -1 W); on, E_max, E_init and P_low come from designWalkTank (tank_design.hpp).
+struct TankDesignSettings {
+  bool enabled = false;
+  double energy_margin = 3.0;  ///< E_max = energy_margin * the largest energy one step draws
+  double power_margin = 2.0;   ///< P_low = -power_margin * the largest power the references ask
+};
+
 /// The walk's parameters (planner.walk of a scenario; components/planner_bridge/README.md).
 struct WalkSettings {
   double distance = 1.0;     ///< [m] forward travel of each foot (the goal)
@@ -41,6 +49,7 @@ struct WalkSettings {
   double max_step_height = 0.15;  ///< [m] |height change| of one step
   double min_step_width = 0.10;   ///< [m] lateral distance between the feet
   double max_com_offset = 0.40;   ///< [m] CoM to the feet's midpoint, horizontal
+  TankDesignSettings tank_design;
 };
 
 /// One step: `side` 0 = left, 1 = right; the foot leaves `from` at t_lift and lands at `to`
