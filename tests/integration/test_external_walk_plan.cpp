@@ -50,7 +50,9 @@ struct Seen {
   bool have_description = false;
   std::string urdf;
   std::vector<double> initial_q;
-  std::map<unsigned, std::vector<pm::References>> plans;  // by plan_id, parts in arrival order
+  // by plan_id, then part: the planner sends its plan in force again every 0.5 s until the sim
+  // starts, so a part may arrive more than once
+  std::map<unsigned, std::map<unsigned, pm::References>> plans;
   std::map<unsigned, std::pair<std::string, std::string>> verdicts;  // walk plan_id: kind, text
   double state_t = 0.0;
 };
@@ -72,27 +74,21 @@ bool waitUntil(Seen& seen, const std::function<bool()>& done) {
   return false;
 }
 
-bool planComplete(const std::vector<pm::References>& parts) {
-  return !parts.empty() && parts.size() == parts.front().part_count();
-}
+using PlanParts = std::map<unsigned, pm::References>;
 
-// The parts of a plan in part order.
-std::vector<pm::References> ordered(std::vector<pm::References> parts) {
-  std::sort(parts.begin(), parts.end(),
-            [](const pm::References& a, const pm::References& b) { return a.part() < b.part(); });
-  return parts;
+bool planComplete(const PlanParts& parts) {
+  return !parts.empty() && parts.size() == parts.begin()->second.part_count();
 }
 
 // "" or the first difference between two plans' segments and events (coefficients to 1e-9).
-std::string comparePlans(const std::vector<pm::References>& a,
-                         const std::vector<pm::References>& b) {
+std::string comparePlans(const PlanParts& a, const PlanParts& b) {
   std::vector<pm::TaskSegment> sa, sb;
   std::vector<pm::ReferenceEvent> ea, eb;
-  for (const auto& p : ordered(a)) {
+  for (const auto& [part, p] : a) {
     sa.insert(sa.end(), p.segments().begin(), p.segments().end());
     ea.insert(ea.end(), p.events().begin(), p.events().end());
   }
-  for (const auto& p : ordered(b)) {
+  for (const auto& [part, p] : b) {
     sb.insert(sb.end(), p.segments().begin(), p.segments().end());
     eb.insert(eb.end(), p.events().begin(), p.events().end());
   }
@@ -142,7 +138,7 @@ TEST(ExternalWalkPlan, ValidatedBeforeUse) {
       p, pd::topics::kReferences, pd::topics::kReferences,
       [&](const pm::References& r, const eprosima::fastdds::dds::SampleInfo&) {
         std::lock_guard<std::mutex> l(seen.m);
-        seen.plans[r.plan_id()].push_back(r);
+        seen.plans[r.plan_id()][r.part()] = r;
       });
   pd::Reader<pm::EventPubSubType> events(
       p, pd::topics::kEvents, pd::topics::kEvents,
@@ -255,7 +251,7 @@ TEST(ExternalWalkPlan, ValidatedBeforeUse) {
   {
     std::lock_guard<std::mutex> l(seen.m);
     size_t n_events = 0;
-    for (const auto& part : seen.plans[2]) {
+    for (const auto& [index, part] : seen.plans[2]) {
       EXPECT_TRUE(part.replace());
       n_events += part.events().size();
     }
