@@ -87,6 +87,8 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <!-- a late joiner that missed a sample gets it again within 100 ms, not the default 3 s -->
+      <times><heartbeatPeriod><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="robot_description">
       <qos>
@@ -170,6 +172,8 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <!-- a late joiner that missed a sample gets it again within 100 ms, not the default 3 s -->
+      <times><heartbeatPeriod><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="references">
       <qos>
@@ -238,6 +242,8 @@
           <max_samples_per_instance>1</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
+      <!-- a late joiner that missed a sample gets it again within 100 ms, not the default 3 s -->
+      <times><heartbeatPeriod><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="parameter_event">
       <qos>
@@ -262,6 +268,8 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+      <!-- a late joiner that missed a sample gets it again within 100 ms, not the default 3 s -->
+      <times><heartbeatPeriod><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="events">
       <qos>

@@ -188,3 +188,25 @@ TEST(DdsRuntime, ParametersAreValidatedAppliedAndReadableByLateJoiners) {
   EXPECT_EQ(verdict(1)->values()[2], 62.0);
   EXPECT_DOUBLE_EQ(verdict(1)->t(), 1.5);
 }
+
+// The profiles file sets what its comments say: 1 kHz topics best-effort, the plan, the
+// description, events and parameter values reliable and kept for late joiners, which a
+// heartbeat every 100 ms repairs when they missed a sample.
+TEST(DdsRuntime, ProfilesGiveTheDocumentedQos) {
+  pd::Participant p(options("qos", 183));
+  pd::Writer<pm::RobotStatePubSubType> state(p, pd::topics::kRobotState, pd::topics::kRobotState);
+  const auto sq = state.get()->get_qos();
+  EXPECT_EQ(sq.reliability().kind, eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(sq.durability().kind, eprosima::fastdds::dds::VOLATILE_DURABILITY_QOS);
+  pd::Writer<pm::EventPubSubType> events(p, pd::topics::kEvents, pd::topics::kEvents);
+  pd::Writer<pm::RobotDescriptionPubSubType> description(p, pd::topics::kRobotDescription,
+                                                         pd::topics::kRobotDescription);
+  for (const eprosima::fastdds::dds::DataWriter* w : {events.get(), description.get()}) {
+    const auto q = w->get_qos();
+    EXPECT_EQ(q.reliability().kind, eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS);
+    EXPECT_EQ(q.durability().kind, eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS);
+    const auto& hb = q.reliable_writer_qos().times.heartbeatPeriod;
+    EXPECT_EQ(hb.seconds, 0);
+    EXPECT_EQ(hb.nanosec, 100000000u) << "heartbeat of " << w->get_topic()->get_name();
+  }
+}
