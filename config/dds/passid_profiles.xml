@@ -37,7 +37,10 @@
         <builtin>
           <discovery_config>
             <leaseDuration><sec>10</sec></leaseDuration>
-            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+            <!-- a participant that joins late (a restarted controller) learns of the others
+                 from their next announcement: every 200 ms, a restart takes over within
+                 ~0.3 s (every 1 s, 0.5-0.7 s in 5 of 20 restarts: TALOS fell meanwhile) -->
+            <leaseAnnouncement><nanosec>200000000</nanosec></leaseAnnouncement>
             <initialAnnouncements>
               <count>10</count>
               <period><nanosec>100000000</nanosec></period>
@@ -98,18 +101,23 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_reader>
 
-    <!-- robot_state (1 kHz, plain type: data sharing on one host). Best-effort: reliability's
-         acknowledgements cost ~100 us per round trip here (BM_DdsRoundTrip, components/dds
-         README); the lockstep sim re-sends a state whose command does not come, and the
-         controller re-sends the command of a re-sent state. The writer keeps a second of
-         history (the data-sharing pool); the controller reads the newest, recorders and the
-         monitor may lag up to a second before they lose (and count) samples. -->
+    <!-- robot_state (1 kHz, plain type). Best-effort: reliability's acknowledgements cost
+         ~100 us per round trip here (BM_DdsRoundTrip, components/dds README); the lockstep
+         sim re-sends a state whose command does not come, and the controller re-sends the
+         command of a re-sent state. The writer keeps a second of history; the controller
+         reads the newest, recorders and the monitor may lag up to a second before they lose
+         (and count) samples.
+         Data sharing is OFF on every topic: its notifications take a process-shared mutex of
+         the peer, and a process killed while holding one (a SIGKILLed controller, ~1 in 8
+         kills) made every process that wrote to it abort ("Interprocess mutex timeout when
+         locking", the sim included). The shared-memory transport survives a dead peer; it
+         costs ~60 us more per round trip (median 135 us against 75 us). -->
     <data_writer profile_name="robot_state">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>1</sec></period></deadline>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
@@ -118,14 +126,14 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <deadline><period><sec>1</sec></period></deadline>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
     </data_reader>
     <data_reader profile_name="robot_state_recorder">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     </data_reader>
@@ -140,7 +148,7 @@
           <lease_duration><sec>1</sec></lease_duration>
           <announcement_period><nanosec>250000000</nanosec></announcement_period>
         </liveliness>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
@@ -153,14 +161,14 @@
           <kind>AUTOMATIC</kind>
           <lease_duration><sec>1</sec></lease_duration>
         </liveliness>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
     </data_reader>
     <data_reader profile_name="joint_command_recorder">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     </data_reader>
@@ -187,7 +195,7 @@
     <data_writer profile_name="telemetry">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
@@ -195,14 +203,14 @@
     <data_reader profile_name="telemetry">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_reader>
     <data_reader profile_name="telemetry_recorder">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     </data_reader>

@@ -12,11 +12,13 @@
 // (liveliness, 1 s, or never).
 //
 // Damping: the sim's default fallback (10 N.m.s/rad) lets TALOS collapse ~0.5 s after the trip
-// (sim event "fell", base below 0.55 m), and a new controller process needs 0.2-0.7 s on this
-// loaded VM to send its first command; one that starts on a robot already on the ground cannot
-// plan the scenario from there (it rebuilds at the current state, the hand goal is then out of
-// reach). The test runs the fallback at 50 N.m.s/rad, which slows the collapse to ~1 s, so the
-// restart catches TALOS still standing; the joint speeds under it are checked to stay sane.
+// (sim event "fell", base below 0.55 m), and a new controller process needs 0.1-0.4 s on this
+// VM to send its first command (it hears the sim and the planner from their next discovery
+// announcement, every 200 ms; with 1 s it took up to 0.8 s, and TALOS fell meanwhile). One
+// that starts on a robot already on the ground cannot plan the scenario from there (it
+// rebuilds at the current state, the hand goal is then out of reach). The test runs the
+// fallback at 50 N.m.s/rad, which slows the collapse to ~1 s, so the restart catches TALOS
+// still standing; the joint speeds under it are checked to stay sane.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -118,8 +118,15 @@ void ControllerComponent::configure() {
       });
 
   // The description and a complete plan must be in before the controller is ready.
+  const auto t_wait = Clock::now();
   const auto end = Clock::now() + std::chrono::duration<double>(options_.start_timeout_s);
+  double description_ms = 0.0, plan_ms = 0.0,
+         matched_ms = 0.0;  // when each came (10 ms resolution)
   while (!(have_description_ && have_plan_)) {
+    const double waited = std::chrono::duration<double, std::milli>(Clock::now() - t_wait).count();
+    if (!have_description_) description_ms = waited;
+    if (!have_plan_) plan_ms = waited;
+    if (dds_->references->matched() < 1) matched_ms = waited;
     if (dds::ShutdownSignal::requested())
       throw std::runtime_error(std::string("stopped while starting, waiting for ") +
                                (have_description_ ? "" : "robot_description ") +
@@ -155,7 +162,13 @@ void ControllerComponent::configure() {
     Eigen::VectorXd q0(model_->nq);
     for (int i = 0; i < model_->nq; ++i) q0[i] = d.initial_q()[static_cast<size_t>(i)];
     q_initial_ = q0;
+    const auto t_build = Clock::now();
     build(q0);
+    std::cout << "passid-controller: robot_description in " << description_ms << " ms, plan "
+              << plan_id_ << " in " << plan_ms << " ms (planner matched in " << matched_ms
+              << " ms), built in "
+              << std::chrono::duration<double, std::milli>(Clock::now() - t_build).count() << " ms"
+              << std::endl;
   }
   parameters_ = std::make_unique<dds::ParameterServer>(p, "controller");
   declareControllerParameters(*this, *parameters_);
@@ -266,9 +279,12 @@ void ControllerComponent::onState(const msg::RobotState& state) {
   if (bad.empty() && cycles_.load() == 0 && (q_ - q_initial_).norm() > 1e-3) {
     // started (or restarted) in mid-run: the contacts and references start from this state
     try {
+      const auto t_build = Clock::now();
       build(q_);
+      const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t_build).count();
       dds_->events->publish(t, "rebuilt",
-                            "the first state is not the plant's initial configuration");
+                            "the first state is not the plant's initial configuration (built in " +
+                                std::to_string(static_cast<int>(ms)) + " ms)");
     } catch (const std::exception& e) {
       // no exception may leave the DDS thread: keep the controller built at the initial state
       dds_->events->publish(t, "rebuild_failed", e.what());

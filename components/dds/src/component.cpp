@@ -26,10 +26,19 @@ const char* to_string(LifecycleState state) {
 int Component::run() {
   ShutdownSignal::install();
   try {
+    // how long each transition took: a slow start (discovery, a late plan) shows in the log
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
     configure();
     state_ = LifecycleState::Inactive;
+    const auto t1 = Clock::now();
     activate();
     state_ = LifecycleState::Active;
+    const auto ms = [](Clock::duration d) {
+      return std::chrono::duration_cast<std::chrono::milliseconds>(d).count();
+    };
+    std::cout << "passid-" << name_ << ": configured in " << ms(t1 - t0) << " ms, active in "
+              << ms(Clock::now() - t1) << " ms" << std::endl;
   } catch (const std::exception& e) {
     std::cerr << "passid-" << name_ << ": " << e.what() << "\n";
     try {

@@ -189,15 +189,26 @@ TEST(DdsRuntime, ParametersAreValidatedAppliedAndReadableByLateJoiners) {
   EXPECT_DOUBLE_EQ(verdict(1)->t(), 1.5);
 }
 
-// The profiles file sets what its comments say: 1 kHz topics best-effort, the plan, the
-// description, events and parameter values reliable and kept for late joiners, which a
-// heartbeat every 100 ms repairs when they missed a sample.
+// The profiles file sets what its comments say: announcements every 200 ms, 1 kHz topics
+// best-effort without data sharing; the description, events and parameter values reliable and kept
+// for late joiners, which a heartbeat every 100 ms repairs when they missed a sample.
 TEST(DdsRuntime, ProfilesGiveTheDocumentedQos) {
   pd::Participant p(options("qos", 183));
+  // a late joiner (a restarted controller) hears the others within 200 ms
+  const auto& announce =
+      p.get()->get_qos().wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod;
+  EXPECT_EQ(announce.seconds, 0);
+  EXPECT_EQ(announce.nanosec, 200000000u);
   pd::Writer<pm::RobotStatePubSubType> state(p, pd::topics::kRobotState, pd::topics::kRobotState);
   const auto sq = state.get()->get_qos();
   EXPECT_EQ(sq.reliability().kind, eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(sq.durability().kind, eprosima::fastdds::dds::VOLATILE_DURABILITY_QOS);
+  // no data sharing: a peer killed while it held a notification mutex aborted the others
+  pd::Writer<pm::JointCommandPubSubType> command(p, pd::topics::kJointCommand,
+                                                 pd::topics::kJointCommand);
+  for (const eprosima::fastdds::dds::DataWriter* w : {state.get(), command.get()})
+    EXPECT_EQ(w->get_qos().data_sharing().kind(), eprosima::fastdds::dds::OFF)
+        << w->get_topic()->get_name();
   pd::Writer<pm::EventPubSubType> events(p, pd::topics::kEvents, pd::topics::kEvents);
   pd::Writer<pm::RobotDescriptionPubSubType> description(p, pd::topics::kRobotDescription,
                                                          pd::topics::kRobotDescription);
