@@ -3,11 +3,15 @@
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
-      <!-- shared memory between the components of one host -->
+      <!-- shared memory between the components of one host. A reader's port queues 4096
+           messages and a writer's segment holds 8 MB: a second of the four 1 kHz topics, as
+           their writers' histories, so a recorder that lags loses nothing (with the default
+           512 a recorder starved for a few ms on a loaded machine lost 2-3 samples a topic) -->
       <transport_descriptor>
         <transport_id>passid_shm</transport_id>
         <type>SHM</type>
-        <segment_size>4194304</segment_size>
+        <segment_size>8388608</segment_size>
+        <port_queue_capacity>4096</port_queue_capacity>
       </transport_descriptor>
       <!-- UDP bound to the loopback address only: nothing leaves the machine -->
       <transport_descriptor>

@@ -146,6 +146,12 @@ Outcome runOnce(const RunOptions& o, const pb::Scenario& scenario,
     } else {
       for (auto& c : group.children)
         if (c->poll()) {
+          // the sim exits right after its scenario_end event: give the event a moment
+          std::this_thread::sleep_for(std::chrono::milliseconds(300));
+          if (recorder.scenarioEnded()) {
+            end_reason = "scenario_end";
+            break;
+          }
           end_reason = c->name() + " exited";
           code = 1;
           std::cerr << "\npassid: error: " << c->name() << " stopped on its own ("

@@ -17,7 +17,9 @@ struct EventWriter::Impl {
 EventWriter::EventWriter(Participant& participant, std::string source, bool log)
     : source_(std::move(source)), log_(log), impl_(std::make_unique<Impl>(participant)) {}
 
-EventWriter::~EventWriter() = default;
+EventWriter::~EventWriter() {
+  impl_->writer.waitForAcknowledgments(std::chrono::milliseconds(500));
+}
 
 void EventWriter::publish(double t, const std::string& kind, const std::string& text,
                           double value) {

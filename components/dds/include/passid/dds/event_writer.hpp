@@ -12,6 +12,8 @@ class EventWriter {
  public:
   /// log: also print "passid-<source>: t=<t> <kind>: <text>" (never for "ready").
   EventWriter(Participant& participant, std::string source, bool log = true);
+  /// Waits (up to 500 ms) until the matched readers acknowledged the events: a component that
+  /// exits right after its last event (the sim's scenario_end) must not take it along.
   ~EventWriter();
   EventWriter(const EventWriter&) = delete;
   EventWriter& operator=(const EventWriter&) = delete;

@@ -52,6 +52,14 @@ class Writer {
     }
     return true;
   }
+  /// Waits until every matched reliable reader acknowledged what was written; false on timeout
+  /// (a reader that died stays matched until its lease ends).
+  bool waitForAcknowledgments(std::chrono::milliseconds timeout) const {
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+               static_cast<int32_t>(ns / 1000000000), static_cast<uint32_t>(ns % 1000000000))) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
   eprosima::fastdds::dds::DataWriter* get() const { return writer_; }
   const std::string& topic() const { return topic_name_; }
 
