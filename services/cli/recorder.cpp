@@ -121,14 +121,18 @@ Recorder::~Recorder() {
   }
 }
 
-void Recorder::publishReady() {
+bool Recorder::readyOnceMatched() {
+  if (ready_sent_) return true;
+  for (std::size_t k = 0; k < 4; ++k)  // the 1 kHz topics, the first four sinks
+    if (sinks_[k]->matchedWriters() < 1) return false;
   msg::Event e;
   e.t(0.0);
   e.source("recorder");
   e.kind("ready");
   e.text(
       "recording robot_state joint_command tank_state controller_status passivity_report events");
-  events_->writer.write(e);
+  ready_sent_ = events_->writer.write(e);
+  return ready_sent_;
 }
 
 void Recorder::markFell(double t) {

@@ -37,8 +37,10 @@ class Recorder {
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
-  /// Publishes Event{source "recorder", kind "ready"} (the readers exist already).
-  void publishReady();
+  /// Publishes Event{source "recorder", kind "ready"} once each 1 kHz reader (robot_state,
+  /// joint_command, tank_state, controller_status) has matched a writer: the sim waits for it
+  /// before its first step, so nothing of the run is missed. Call until it returns true.
+  bool readyOnceMatched();
   RecorderProgress progress() const;
   /// The sim published "scenario_end".
   bool scenarioEnded() const { return scenario_end_.load(); }
@@ -57,6 +59,7 @@ class Recorder {
   std::vector<std::unique_ptr<TopicSink>> sinks_;
   struct EventWriter;
   std::unique_ptr<EventWriter> events_;
+  bool ready_sent_ = false;
   RecordedRun run_;
   std::thread writer_;
   std::atomic<bool> stop_{false}, finished_{false}, scenario_end_{false};

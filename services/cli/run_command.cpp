@@ -106,7 +106,6 @@ Outcome runOnce(const RunOptions& o, const pb::Scenario& scenario,
   dds_options.domain = o.domain;
   dds_options.ns = o.ns;
   Recorder recorder(dds_options, (fs::path(dir) / "topics").string());
-  recorder.publishReady();
 
   ChildGroup group;
   for (const Service& s : services) {
@@ -125,7 +124,7 @@ Outcome runOnce(const RunOptions& o, const pb::Scenario& scenario,
   auto last_print = start, last_state_wall = start;
   std::uint64_t last_states = 0;
   while (end_reason.empty()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(recorder.readyOnceMatched() ? 50 : 5));
     const RecorderProgress p = recorder.progress();
     const auto now = Clock::now();
     if (p.states != last_states) {

@@ -27,6 +27,8 @@ class TopicSink {
   /// Writes the header if no sample came, flushes and closes the file.
   virtual void close() = 0;
   virtual TopicStats stats() const = 0;
+  /// Writers the reader has matched (0 once reading stopped).
+  virtual int matchedWriters() const = 0;
 };
 
 template <class PST>
@@ -84,6 +86,7 @@ class TopicRecorder : public TopicSink {
     });
   }
   void stopReading() override { reader_.reset(); }
+  int matchedWriters() const override { return reader_ ? reader_->matched() : 0; }
   void close() override {
     if (file_ == nullptr) return;
     if (!first_) writeLine(csvHeader(Sample{}));

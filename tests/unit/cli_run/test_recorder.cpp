@@ -100,14 +100,9 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
       });
 
   pc::Recorder recorder(options("recorder"), (dir / "topics").string());
-  recorder.publishReady();
-  ASSERT_TRUE(waitUntil(
-      [&] {
-        std::lock_guard<std::mutex> l(m);
-        return std::find(seen_events.begin(), seen_events.end(), "recorder:ready") !=
-               seen_events.end();
-      },
-      10s));
+  // not ready while no writer of the 1 kHz topics is there
+  std::this_thread::sleep_for(300ms);
+  EXPECT_FALSE(recorder.readyOnceMatched());
 
   pd::Writer<pm::RobotStatePubSubType> states(tool, pd::topics::kRobotState,
                                               pd::topics::kRobotState);
@@ -126,7 +121,15 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   ASSERT_TRUE(statuses.waitForReaders(1, 10s));
   ASSERT_TRUE(reports.waitForReaders(1, 10s));
   ASSERT_TRUE(events.waitForReaders(2, 10s));  // the recorder and our own reader
-  std::this_thread::sleep_for(300ms);          // samples right after matching can be lost
+  ASSERT_TRUE(waitUntil([&] { return recorder.readyOnceMatched(); }, 10s));
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        std::lock_guard<std::mutex> l(m);
+        return std::find(seen_events.begin(), seen_events.end(), "recorder:ready") !=
+               seen_events.end();
+      },
+      10s));
+  std::this_thread::sleep_for(300ms);  // samples right after matching can be lost
 
   constexpr int kSamples = 400, kJoints = 32;
   pm::RobotState s;
