@@ -4,13 +4,14 @@
   <profiles>
     <transport_descriptors>
       <!-- shared memory between the components of one host. A reader's port queues 4096
-           messages and a writer's segment holds 8 MB: a second of the four 1 kHz topics, as
-           their writers' histories, so a recorder that lags loses nothing (with the default
-           512 a recorder starved for a few ms on a loaded machine lost 2-3 samples a topic) -->
+           messages, and a writer's segment (16 MB) has room for as many buffers of the
+           largest 1 kHz sample (robot_state, ~2.1 kB): about a second of the four 1 kHz
+           topics, so a recorder that lags loses nothing (with the default 512 and 4 MB a walk
+           run beside two busy loops lost 9 samples, a CI force run 11) -->
       <transport_descriptor>
         <transport_id>passid_shm</transport_id>
         <type>SHM</type>
-        <segment_size>8388608</segment_size>
+        <segment_size>16777216</segment_size>
         <port_queue_capacity>4096</port_queue_capacity>
       </transport_descriptor>
       <!-- UDP bound to the loopback address only: nothing leaves the machine -->

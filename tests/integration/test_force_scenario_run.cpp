@@ -55,8 +55,10 @@ TEST(ForceScenarioRun, PassiveMeetsTheAcceptanceAndClassicIsReported) {
   EXPECT_EQ(passive["passivity_violations"].get<int>(), 0);
   EXPECT_GT(passive["contact_loss_detect_delay"].get<double>(), 0.0);
   EXPECT_LT(passive["contact_loss_detect_delay"].get<double>(), 0.5);
-  EXPECT_TRUE(passive["commands_per_state"]["ok"].get<bool>());
-  EXPECT_EQ(passive["dropped_samples"].get<int>(), 0);
+  EXPECT_TRUE(passive["commands_per_state"]["ok"].get<bool>())
+      << passive["commands_per_state"].dump() << "\n"
+      << passive["topics"].dump(1);
+  EXPECT_EQ(passive["dropped_samples"].get<int>(), 0) << passive["topics"].dump(1);
   // the real-time factor is measured (and printed), not asserted: the test's timing depends on
   // the machine's load (1.7-2.5 here when quiet, 0.8 with a build beside it)
   EXPECT_GT(passive["real_time_factor"].get<double>(), 0.0) << "no real-time factor";

@@ -120,8 +120,8 @@ void ControllerComponent::configure() {
   // The description and a complete plan must be in before the controller is ready.
   const auto t_wait = Clock::now();
   const auto end = Clock::now() + std::chrono::duration<double>(options_.start_timeout_s);
-  double description_ms = 0.0, plan_ms = 0.0,
-         matched_ms = 0.0;  // when each came (10 ms resolution)
+  // when the description and the plan came and the planner's writer matched (10 ms resolution)
+  double description_ms = 0.0, plan_ms = 0.0, matched_ms = 0.0;
   while (!(have_description_ && have_plan_)) {
     const double waited = std::chrono::duration<double, std::milli>(Clock::now() - t_wait).count();
     if (!have_description_) description_ms = waited;
