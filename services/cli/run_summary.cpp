@@ -112,13 +112,17 @@ CommandCheck checkCommandsPerState(const RecordedRun& run) {
   if (!states.empty()) states.pop_back();
   std::unordered_map<std::uint64_t, int> commands;
   for (std::uint64_t seq : run.command_seqs) ++commands[seq];
+  std::vector<std::uint64_t> recorded(run.command_seqs);
+  std::sort(recorded.begin(), recorded.end());
   CommandCheck check;
   check.states = states.size();
   for (std::uint64_t seq : states) {
     const auto it = commands.find(seq);
-    if (it == commands.end())
-      ++check.missing;
-    else if (it->second > 1)
+    if (it == commands.end()) {
+      // inside a gap of the recorded commands: the recorder lost it (a counted seq gap)
+      const bool in_gap = !recorded.empty() && seq > recorded.front() && seq < recorded.back();
+      ++(in_gap ? check.unrecorded : check.missing);
+    } else if (it->second > 1)
       check.duplicate += static_cast<std::uint64_t>(it->second - 1);
   }
   return check;
@@ -245,6 +249,7 @@ json summaryJson(const pb::Scenario& s, const RecordedRun& run, const std::strin
   j["commands_per_state"] = {{"states", cmd.states},
                              {"missing", cmd.missing},
                              {"duplicate", cmd.duplicate},
+                             {"unrecorded", cmd.unrecorded},
                              {"ok", cmd.missing == 0 && cmd.states > 0}};
   j["topics"] = topics;
   return j;
@@ -281,8 +286,9 @@ std::string describeSummary(const json& j) {
     << "  samples " << j["samples"].get<std::uint64_t>() << ", dropped "
     << j["dropped_samples"].get<std::uint64_t>()
     << "; commands per state: " << j["commands_per_state"]["missing"].get<std::uint64_t>()
-    << " missing, " << j["commands_per_state"]["duplicate"].get<std::uint64_t>() << " duplicate of "
-    << j["commands_per_state"]["states"].get<std::uint64_t>() << "\n";
+    << " missing, " << j["commands_per_state"]["unrecorded"].get<std::uint64_t>()
+    << " lost by the recorder, " << j["commands_per_state"]["duplicate"].get<std::uint64_t>()
+    << " duplicate of " << j["commands_per_state"]["states"].get<std::uint64_t>() << "\n";
   return o.str();
 }
 

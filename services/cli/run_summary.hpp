@@ -26,7 +26,10 @@ struct CommandCheck {
   /// duplicate: commands seen again for a state (the controller re-sends the same command when
   /// the lockstep sim re-sends a state whose command was lost on the best-effort 1 kHz topics;
   /// it never computes a state twice). ok means no state went without a command.
-  std::uint64_t states = 0, missing = 0, duplicate = 0;
+  /// unrecorded: states whose command fell in a gap of the recorded joint_command seqs (the
+  /// recorder lost it, counted in seq_gaps), not missing; a command missing before the first
+  /// or after the last recorded one is missing.
+  std::uint64_t states = 0, missing = 0, duplicate = 0, unrecorded = 0;
 };
 CommandCheck checkCommandsPerState(const RecordedRun& run);
 

@@ -245,3 +245,23 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   EXPECT_GT(summary["real_time_factor"].get<double>(), 0.0);
   fs::remove_all(dir);
 }
+
+// A command the recorder lost inside a gap of its joint_command seqs is unrecorded (counted in
+// the seq gaps); one missing before the first recorded command (the recorder was not yet
+// listening) or never sent is missing.
+TEST(CommandCheck, GapsOfTheRecordingAreNotMissingCommands) {
+  pc::RecordedRun run;
+  for (std::uint64_t k = 0; k <= 20; ++k) run.states.push_back({k, 0.001 * k, 1.0, 0, {}});
+  for (std::uint64_t k = 3; k <= 20; ++k)
+    if (k < 8 || k > 11) run.command_seqs.push_back(k);  // 8..11 lost by the recorder
+  pc::CommandCheck check = pc::checkCommandsPerState(run);
+  EXPECT_EQ(check.states, 20u);  // the last state's command may still be on its way
+  EXPECT_EQ(check.unrecorded, 4u);
+  EXPECT_EQ(check.missing, 3u);  // 0, 1, 2: before the first recorded command
+  run.command_seqs.insert(run.command_seqs.begin(), {0, 1, 2});
+  run.command_seqs.push_back(5);  // a command sent twice
+  check = pc::checkCommandsPerState(run);
+  EXPECT_EQ(check.missing, 0u);
+  EXPECT_EQ(check.unrecorded, 4u);
+  EXPECT_EQ(check.duplicate, 1u);
+}

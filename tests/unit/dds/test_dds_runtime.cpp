@@ -14,6 +14,7 @@
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/ParametersPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
+#include "passid_msgs/TelemetryPubSubTypes.h"
 
 namespace pd = passid::dds;
 namespace pm = passid::msg;
@@ -206,7 +207,10 @@ TEST(DdsRuntime, ProfilesGiveTheDocumentedQos) {
   // no data sharing: a peer killed while it held a notification mutex aborted the others
   pd::Writer<pm::JointCommandPubSubType> command(p, pd::topics::kJointCommand,
                                                  pd::topics::kJointCommand);
-  for (const eprosima::fastdds::dds::DataWriter* w : {state.get(), command.get()})
+  // nor on a plain type whose profile does not mention it (Fast DDS's default is AUTOMATIC)
+  pd::Writer<pm::PassivityReportPubSubType> report(p, pd::topics::kPassivityReport,
+                                                   pd::topics::kPassivityReport);
+  for (const eprosima::fastdds::dds::DataWriter* w : {state.get(), command.get(), report.get()})
     EXPECT_EQ(w->get_qos().data_sharing().kind(), eprosima::fastdds::dds::OFF)
         << w->get_topic()->get_name();
   pd::Writer<pm::EventPubSubType> events(p, pd::topics::kEvents, pd::topics::kEvents);

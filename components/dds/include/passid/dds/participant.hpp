@@ -46,9 +46,6 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
   const ParticipantOptions& options() const { return options_; }
-  /// False with a discovery server (multi-host): endpoints then turn data sharing off, so
-  /// nothing crosses through shared memory.
-  bool sharesMemory() const { return options_.discovery_server.empty(); }
 
   /// The topic `name` (relative to the namespace) of type PST, registering the type once.
   template <class PST>

@@ -34,7 +34,10 @@ class Reader {
         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
       throw DdsError("dds: no data_reader profile '" + profile + "' in " +
                      participant.options().profiles_file);
-    if (!participant.sharesMemory()) qos.data_sharing().off();
+    // never data sharing, whatever the profile says (Fast DDS's default is AUTOMATIC for plain
+    // types): a peer killed while it held a notification mutex made the others abort
+    // (components/dds/README.md); processes of one host use the shared-memory transport
+    qos.data_sharing().off();
     reader_ = participant.subscriber()->create_datareader(t, qos, &listener_,
                                                           StatusMask::data_available()
                                                               << StatusMask::subscription_matched()

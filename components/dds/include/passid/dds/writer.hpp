@@ -26,7 +26,10 @@ class Writer {
         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
       throw DdsError("dds: no data_writer profile '" + profile + "' in " +
                      participant.options().profiles_file);
-    if (!participant.sharesMemory()) qos.data_sharing().off();
+    // never data sharing, whatever the profile says (Fast DDS's default is AUTOMATIC for plain
+    // types): a peer killed while it held a notification mutex made the others abort
+    // (components/dds/README.md); processes of one host use the shared-memory transport
+    qos.data_sharing().off();
     writer_ = participant.publisher()->create_datawriter(t, qos, &listener_, matchedMask());
     if (writer_ == nullptr)
       throw DdsError("dds: cannot create a writer on topic '" + topic + "' with profile '" +
