@@ -123,7 +123,7 @@ Recorder::~Recorder() {
 
 bool Recorder::readyOnceMatched() {
   if (ready_sent_) return true;
-  for (std::size_t k = 0; k < 4; ++k)  // the 1 kHz topics, the first four sinks
+  for (std::size_t k = 0; k < kHighRateSinks; ++k)
     if (sinks_[k]->matchedWriters() < 1) return false;
   msg::Event e;
   e.t(0.0);

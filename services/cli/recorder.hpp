@@ -56,7 +56,8 @@ class Recorder {
   void markFell(double t);
 
   std::unique_ptr<dds::Participant> participant_;
-  std::vector<std::unique_ptr<TopicSink>> sinks_;
+  std::vector<std::unique_ptr<TopicSink>> sinks_;   ///< the 1 kHz topics first, in this order:
+  static constexpr std::size_t kHighRateSinks = 4;  ///< robot_state .. controller_status
   struct EventWriter;
   std::unique_ptr<EventWriter> events_;
   bool ready_sent_ = false;
