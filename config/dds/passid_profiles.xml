@@ -66,7 +66,7 @@
 
     <!-- Across hosts: a client of a Fast DDS discovery server (fast-discovery-server, started by
          the launcher); the server's address and port come from the command line
-         (--discovery-server ip:port), which fills the remote server list of this profile.
+         (option discovery-server, ip:port), which fills the remote server list of this profile.
          UDP only: hosts share no memory (and network namespaces of one machine would otherwise
          talk through /dev/shm past a cut link). -->
     <participant profile_name="passid_discovery_client">
@@ -112,7 +112,8 @@
          command of a re-sent state. The writer keeps a second of history; the controller
          reads the newest, recorders and the monitor may lag up to a second before they lose
          (and count) samples.
-         Data sharing is OFF on every topic: its notifications take a process-shared mutex of
+         Data sharing is off on every topic (passid::dds::Writer and Reader turn it off, the
+         profiles do not say it): its notifications take a process-shared mutex of
          the peer, and a process killed while holding one (a SIGKILLed controller, ~1 in 8
          kills) made every process that wrote to it abort ("Interprocess mutex timeout when
          locking", the sim included). The shared-memory transport survives a dead peer; it
@@ -122,7 +123,6 @@
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>1</sec></period></deadline>
-        <data_sharing><kind>OFF</kind></data_sharing>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
@@ -131,14 +131,12 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <deadline><period><sec>1</sec></period></deadline>
-        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
     </data_reader>
     <data_reader profile_name="robot_state_recorder">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     </data_reader>
@@ -153,7 +151,6 @@
           <lease_duration><sec>1</sec></lease_duration>
           <announcement_period><nanosec>250000000</nanosec></announcement_period>
         </liveliness>
-        <data_sharing><kind>OFF</kind></data_sharing>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
@@ -166,14 +163,12 @@
           <kind>AUTOMATIC</kind>
           <lease_duration><sec>1</sec></lease_duration>
         </liveliness>
-        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
     </data_reader>
     <data_reader profile_name="joint_command_recorder">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     </data_reader>
@@ -200,7 +195,6 @@
     <data_writer profile_name="telemetry">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <data_sharing><kind>OFF</kind></data_sharing>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
@@ -208,14 +202,12 @@
     <data_reader profile_name="telemetry">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_reader>
     <data_reader profile_name="telemetry_recorder">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     </data_reader>

@@ -122,10 +122,7 @@ TEST(ExternalWalkPlan, ValidatedBeforeUse) {
   const std::string logs = ::testing::TempDir() + "/passid_external_walk_";
   for (const char* who : {"planner", "sim"}) std::ofstream(logs + who + ".log", std::ios::trunc);
   Seen seen;
-  pd::ParticipantOptions o;
-  o.name = "test_external_walk";
-  o.domain = kDomain;
-  pd::Participant p(o);
+  pd::Participant p({.name = "test_external_walk", .domain = kDomain});
   pd::Reader<pm::RobotDescriptionPubSubType> description(
       p, pd::topics::kRobotDescription, pd::topics::kRobotDescription,
       [&](const pm::RobotDescription& d, const eprosima::fastdds::dds::SampleInfo&) {
@@ -428,11 +425,7 @@ TEST(ExternalWalkPlan, RejectedWhenTheScenarioIsNoWalk) {
   const std::string force = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
   const std::string ns = "/talos_nowalk";
   Seen seen;
-  pd::ParticipantOptions o;
-  o.name = "test_external_walk_nowalk";
-  o.domain = kDomain;
-  o.ns = ns;
-  pd::Participant p(o);
+  pd::Participant p({.name = "test_external_walk_nowalk", .domain = kDomain, .ns = ns});
   pd::Reader<pm::EventPubSubType> events(
       p, pd::topics::kEvents, pd::topics::kEvents,
       [&](const pm::Event& e, const eprosima::fastdds::dds::SampleInfo&) {

@@ -45,10 +45,7 @@ TEST(LockstepLoop, FiveSecondsBalancedOneCommandPerState) {
   const int domain = 150;
   const std::string logs = ::testing::TempDir() + "/passid_lockstep_";
   Observed seen;
-  pd::ParticipantOptions o;
-  o.name = "test_observer";
-  o.domain = domain;
-  pd::Participant p(o);
+  pd::Participant p({.name = "test_observer", .domain = domain});
   pd::Reader<pm::RobotStatePubSubType> states(
       p, pd::topics::kRobotState, pd::topics::kRobotStateRecorderProfile,
       [&](const pm::RobotState& s, const eprosima::fastdds::dds::SampleInfo&) {

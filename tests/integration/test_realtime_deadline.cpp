@@ -88,10 +88,7 @@ TEST(RealtimeDeadline, KilledControllerTripsDampingAndARestartResumes) {
   for (const char* n : {"planner", "controller", "controller2", "sim"})
     std::filesystem::remove(logs + n + ".log");
   Observed seen;
-  pd::ParticipantOptions o;
-  o.name = "test_observer";
-  o.domain = domain;
-  pd::Participant p(o);
+  pd::Participant p({.name = "test_observer", .domain = domain});
   pd::Reader<pm::RobotStatePubSubType> states(
       p, pd::topics::kRobotState, pd::topics::kRobotStateRecorderProfile,
       [&](const pm::RobotState& s, const eprosima::fastdds::dds::SampleInfo&) {

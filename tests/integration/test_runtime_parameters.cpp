@@ -75,10 +75,7 @@ TEST(RuntimeParameters, GainChangesRampedRejectedReportedAndPassive) {
   for (const char* who : {"planner", "controller", "monitor", "sim"})
     std::ofstream(logs + who + ".log", std::ios::trunc);  // the children append
   Seen seen;
-  pd::ParticipantOptions o;
-  o.name = "test_parameters";
-  o.domain = kDomain;
-  pd::Participant p(o);
+  pd::Participant p({.name = "test_parameters", .domain = kDomain});
   pd::Reader<pm::ParameterEventPubSubType> param_events(
       p, pd::topics::kParameterEvent, pd::topics::kParameterEvent,
       [&](const pm::ParameterEvent& e, const eprosima::fastdds::dds::SampleInfo&) {

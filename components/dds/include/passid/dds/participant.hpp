@@ -21,12 +21,12 @@ class DdsError : public std::runtime_error {
 };
 
 struct ParticipantOptions {
-  std::string name;           ///< component name (participant name: passid_<name>)
-  int domain = 0;             ///< DDS domain id
-  std::string ns = "/talos";  ///< topic namespace
-  std::string profiles_file;  ///< empty: defaultProfilesFile()
+  std::string name{};           ///< component name (participant name: passid_<name>)
+  int domain = 0;               ///< DDS domain id
+  std::string ns = "/talos";    ///< topic namespace
+  std::string profiles_file{};  ///< empty: defaultProfilesFile()
   std::string participant_profile = "passid_localhost";
-  std::string discovery_server;  ///< "ip:port": client of this Fast DDS discovery server
+  std::string discovery_server{};  ///< "ip:port": client of this Fast DDS discovery server
 };
 
 /// $PASSID_DDS_PROFILES if set, else the source tree's config/dds/passid_profiles.xml.
