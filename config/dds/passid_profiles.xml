@@ -3,16 +3,13 @@
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
-      <!-- shared memory between the components of one host. A reader's port queues 4096
-           messages, and a writer's segment (16 MB) has room for as many buffers of the
-           largest 1 kHz sample (robot_state, ~2.1 kB): about a second of the four 1 kHz
-           topics, so a recorder that lags loses nothing (with the default 512 and 4 MB a walk
-           run beside two busy loops lost 9 samples, a CI force run 11) -->
+      <!-- shared memory between the components of one host (Fast DDS's default port queue
+           of 512 messages: with 4096 and 16 MB segments the recorder and the monitor lost
+           bursts of ~270 consecutive samples under load, components/dds/README.md) -->
       <transport_descriptor>
         <transport_id>passid_shm</transport_id>
         <type>SHM</type>
-        <segment_size>16777216</segment_size>
-        <port_queue_capacity>4096</port_queue_capacity>
+        <segment_size>4194304</segment_size>
       </transport_descriptor>
       <!-- UDP bound to the loopback address only: nothing leaves the machine -->
       <transport_descriptor>
