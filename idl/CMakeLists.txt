@@ -1,7 +1,4 @@
 # passid_msgs: the C++ types of idl/*.idl, generated at build time by fastddsgen (never committed).
-find_program(FASTDDSGEN fastddsgen REQUIRED)
-find_package(fastcdr REQUIRED)
-find_package(fastrtps REQUIRED)
 
 set(idl_names Common Robot References Telemetry Parameters Events WalkPlan)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/passid_msgs)
@@ -22,6 +19,7 @@ foreach(name ${idl_names})
 endforeach()
 
 add_library(passid_msgs STATIC ${gen_sources})
+add_library(passid::msgs ALIAS passid_msgs)
 target_include_directories(passid_msgs SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(passid_msgs PUBLIC fastrtps fastcdr)
 # generated code is not ours to keep warning-free

@@ -1,43 +1,57 @@
-# services: the `passid` command-line tool and one executable per DDS component. Each target
-# joins when the libraries it needs are part of this build (PASSID_COMPONENTS).
-if(TARGET passid_dynamics)
-  add_executable(passid
-    cli/main.cpp
-    cli/json_io.cpp
-    cli/model_command.cpp)
-  target_link_libraries(passid PRIVATE passid_dynamics CLI11::CLI11 nlohmann_json::nlohmann_json)
-  set_target_properties(passid PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  # topics, echo, param over the DDS runtime; run also needs the scenario files (planner_core)
-  if(TARGET passid_dds)
-    target_sources(passid PRIVATE cli/msg_json.cpp cli/topics_command.cpp cli/echo_command.cpp
-      cli/param_command.cpp)
-    target_link_libraries(passid PRIVATE passid_dds)
-    target_compile_definitions(passid PRIVATE PASSID_CLI_DDS)
-    if(TARGET passid_planner_core)
-      target_sources(passid PRIVATE cli/run_command.cpp cli/recorder.cpp cli/msg_csv.cpp
-        cli/child_process.cpp cli/run_folder.cpp cli/run_summary.cpp cli/plot_runner.cpp)
-      target_link_libraries(passid PRIVATE passid_planner_core)
-      target_compile_definitions(passid PRIVATE PASSID_CLI_RUN
-        PASSID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    endif()
-  endif()
-endif()
+# services: passid::cli (the `passid` tool's commands, a library the tests link), the `passid`
+# executable and one executable per DDS component; their install rules and the systemd units.
+add_library(passid_cli
+  cli/src/json_io.cpp
+  cli/src/model_command.cpp
+  cli/src/msg_json.cpp
+  cli/src/topics_command.cpp
+  cli/src/echo_command.cpp
+  cli/src/param_command.cpp
+  cli/src/run_command.cpp
+  cli/src/recorder.cpp
+  cli/src/msg_csv.cpp
+  cli/src/child_process.cpp
+  cli/src/run_folder.cpp
+  cli/src/run_summary.cpp
+  cli/src/plot_runner.cpp)
+add_library(passid::cli ALIAS passid_cli)
+target_include_directories(passid_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
+target_link_libraries(passid_cli PUBLIC passid::dds passid::scenario passid::planning
+  passid::run_analysis passid::dynamics passid::config CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE passid::sim_bridge_core yaml-cpp)
+target_compile_definitions(passid_cli PRIVATE PASSID_VERSION="${PROJECT_VERSION}")
 
-# passid_add_service(<exe> <main.cpp> LIBS ...): one component executable in build/services/.
+add_executable(passid cli/main.cpp)
+target_link_libraries(passid PRIVATE passid::cli)
+target_compile_definitions(passid PRIVATE PASSID_VERSION="${PROJECT_VERSION}")
+set_target_properties(passid PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# One component executable in build/services/.
 function(passid_add_service exe main)
-  cmake_parse_arguments(S "" "" "LIBS" ${ARGN})
-  foreach(lib ${S_LIBS})
-    if(NOT TARGET ${lib})
-      return()
-    endif()
-  endforeach()
   add_executable(${exe} ${main})
-  target_link_libraries(${exe} PRIVATE ${S_LIBS})
+  target_link_libraries(${exe} PRIVATE ${ARGN})
   set_target_properties(${exe} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/services)
 endfunction()
+passid_add_service(passid-sim sim/main.cpp passid::sim_component)
+passid_add_service(passid-controller controller/main.cpp passid::controller)
+passid_add_service(passid-planner planner/main.cpp passid::planner_bridge)
+passid_add_service(passid-monitor monitor/main.cpp passid::passivity_monitor)
 
-file(GLOB passid_service_files ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
-foreach(f ${passid_service_files})
-  get_filename_component(dir ${f} DIRECTORY)
-  add_subdirectory(${dir})
-endforeach()
+install(TARGETS passid passid-sim passid-controller passid-planner passid-monitor
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# systemd unit templates and an example instance file, with the paths of the prefix they are
+# installed to (cmake --install --prefix, or /usr in the .deb): configured at install time.
+set(passid_units passid-sim@.service passid-controller@.service passid-planner@.service
+  passid-monitor@.service passid@.target)
+install(CODE "
+  set(PASSID_INSTALLED_BINDIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}\")
+  set(PASSID_INSTALLED_DATADIR \"\${CMAKE_INSTALL_PREFIX}/${PASSID_DATA_INSTALL_DIR}\")
+  foreach(unit ${passid_units})
+    configure_file(${CMAKE_CURRENT_SOURCE_DIR}/systemd/\${unit}
+      \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/lib/systemd/system/\${unit}\" @ONLY)
+  endforeach()
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/systemd/example.env
+    \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${PASSID_DATA_INSTALL_DIR}/systemd/example.env\" @ONLY)
+  message(STATUS \"Installing: systemd units to \${CMAKE_INSTALL_PREFIX}/lib/systemd/system\")
+")

@@ -1,12 +1,12 @@
-# Tests: unit/ (one folder per library), integration/ (multi-process), benchmarks/ (JSON).
+# Tests: unit/ (one folder per library), integration/ (multi-process), interop/ (an external DDS
+# tool), layering/ (the folders' include rules), package/ (install and .deb), benchmarks/.
 if(PASSID_BUILD_TESTS)
-  find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(unit)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
-    add_subdirectory(integration)
-  endif()
+  add_subdirectory(integration)
   add_subdirectory(interop)
+  add_subdirectory(layering)
+  add_subdirectory(package)
 endif()
 if(PASSID_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -10,6 +10,4 @@ add_library(passid_dds
   src/event_writer.cpp)
 add_library(passid::dds ALIAS passid_dds)
 target_include_directories(passid_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(passid_dds PUBLIC passid_msgs fastrtps CLI11::CLI11)
-target_compile_definitions(passid_dds PRIVATE
-  PASSID_DEFAULT_PROFILES="${PASSID_CONFIG_DIR}/dds/passid_profiles.xml")
+target_link_libraries(passid_dds PUBLIC passid::msgs fastrtps CLI11::CLI11 PRIVATE passid::config)

@@ -2,31 +2,24 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "exit_status.hpp"
-#include "json_io.hpp"
-#include "model_command.hpp"
-#ifdef PASSID_CLI_DDS
-#include "echo_command.hpp"
-#include "param_command.hpp"
-#include "topics_command.hpp"
-#endif
-#ifdef PASSID_CLI_RUN
-#include "run_command.hpp"
-#endif
+#include "passid/cli/exit_status.hpp"
+#include "passid/cli/json_io.hpp"
+#include "passid/cli/model_command.hpp"
+#include "passid/cli/echo_command.hpp"
+#include "passid/cli/param_command.hpp"
+#include "passid/cli/run_command.hpp"
+#include "passid/cli/topics_command.hpp"
 #include "passid/dynamics/model.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"passid: passive whole-body control of the TALOS humanoid"};
+  app.set_version_flag("--version", std::string("passid ") + PASSID_VERSION);
   app.require_subcommand(1);
   passid::cli::addModelCommand(app);
-#ifdef PASSID_CLI_DDS
   passid::cli::addTopicsCommand(app);
   passid::cli::addEchoCommand(app);
   passid::cli::addParamCommand(app);
-#endif
-#ifdef PASSID_CLI_RUN
   passid::cli::addRunCommand(app);
-#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

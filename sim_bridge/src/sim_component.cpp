@@ -13,9 +13,9 @@
 #include "passid/dds/shutdown_signal.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
-#include "passid/planner_bridge/run_analysis.hpp"
-#include "passid/planner_bridge/run_inprocess.hpp"
-#include "passid/planner_bridge/scenario.hpp"
+#include "passid/run_analysis/quantile.hpp"
+#include "passid/scenario/scenario.hpp"
+#include "passid/sim_bridge/scenario_plant_config.hpp"
 #include "passid/wbc_messages/state_messages.hpp"
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
@@ -62,9 +62,9 @@ SimComponent::~SimComponent() {
 }
 
 void SimComponent::configure() {
-  const auto scenario = planner_bridge::loadScenario(options_.common.config, options_.overrides);
+  const auto scenario = scenario::loadScenario(options_.common.config, options_.overrides);
   duration_ = options_.duration >= 0.0 ? options_.duration : scenario.duration;
-  plant_ = std::make_unique<Plant>(planner_bridge::scenarioPlantConfig(scenario));
+  plant_ = std::make_unique<Plant>(scenarioPlantConfig(scenario));
   const int nj = plant_->model().nj;
   command_tau_ = Eigen::VectorXd::Zero(nj);
   tau_ = Eigen::VectorXd::Zero(nj);
@@ -254,8 +254,8 @@ std::string quantiles(const std::vector<double>& us) {
   if (us.empty()) return "no samples";
   std::ostringstream o;
   o.precision(4);
-  o << "median " << planner_bridge::quantile(us, 0.5) << " us, p99 "
-    << planner_bridge::quantile(us, 0.99) << " us";
+  o << "median " << run_analysis::quantile(us, 0.5) << " us, p99 "
+    << run_analysis::quantile(us, 0.99) << " us";
   return o.str();
 }
 }  // namespace

@@ -6,32 +6,32 @@
 #include <string>
 #include <vector>
 
+#include "passid/sim_bridge/scenario_plant_config.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
-#include "passid/planner_bridge/run_analysis.hpp"
-#include "passid/planner_bridge/run_inprocess.hpp"
-#include "passid/planner_bridge/scenario_controller.hpp"
-#include "passid/planner_bridge/walk_timeline.hpp"
+#include "passid/run_analysis/run_analysis.hpp"
+#include "passid/inprocess/run_inprocess.hpp"
+#include "passid/control/scenario_controller.hpp"
+#include "passid/planning/walk_timeline.hpp"
 #include "passid/sim_bridge/plant.hpp"
 
 namespace {
 
 using namespace passid;
-namespace pb = passid::planner_bridge;
 
 const std::string kWalk = std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_20cm.yaml";
 
 /// BM_WalkPlan: footsteps, the ZMP preview CoM (Riccati gains included) and the timeline of
 /// walk_20cm (11 steps, 21 s), as the planner and the controller build it at start.
 void BM_WalkPlan(benchmark::State& st) {
-  const pb::Scenario s = pb::loadScenario(kWalk);
-  sim_bridge::Plant plant(pb::scenarioPlantConfig(s));
+  const scenario::Scenario s = scenario::loadScenario(kWalk);
+  sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
   const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
   const Eigen::VectorXd q0 = plant.q();
-  const pb::WalkSettings w = pb::parseWalkSettings(s);
+  const planning::WalkSettings w = planning::parseWalkSettings(s);
   for (auto _ : st) {
     wbc::ReferenceTimeline timeline;
-    const pb::WalkPlan plan = pb::planScenarioWalk(s, w, model, q0, pb::flatGround());
-    pb::appendWalkTimeline(w, plan, timeline);
+    const planning::WalkPlan plan = planning::planScenarioWalk(s, w, model, q0, planning::flatGround());
+    planning::appendWalkTimeline(w, plan, timeline);
     benchmark::DoNotOptimize(timeline.segments().data());
   }
 }
@@ -41,22 +41,22 @@ BENCHMARK(BM_WalkPlan)->Unit(benchmark::kMillisecond);
 /// while walk_20cm walks on the Bullet plant (the plant's step is not counted); 2.5 s of walking
 /// from the first lift-off (single and double supports, swings, contacts added and released).
 void BM_WalkControllerStep(benchmark::State& st) {
-  const pb::Scenario s = pb::loadScenario(kWalk);
+  const scenario::Scenario s = scenario::loadScenario(kWalk);
   std::vector<double> samples;
   samples.reserve(1 << 16);
   for (auto _ : st) {
     st.PauseTiming();
-    sim_bridge::Plant plant(pb::scenarioPlantConfig(s));
+    sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
     const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
     const Eigen::VectorXd q0 = plant.q();
-    pb::ScenarioController built = pb::buildScenarioController(s, model, q0, "wrist_left_ft_link");
+    control::ScenarioController built = control::buildScenarioController(s, model, q0, "wrist_left_ft_link");
     wbc::Controller& controller = *built.controller;
-    pb::ForceContactSupervisor& supervisor = *built.supervisor;
+    control::ForceContactSupervisor& supervisor = *built.supervisor;
     Eigen::VectorXd q(model.nq), v(model.nv);
     const dynamics::Vector6 no_wrench = dynamics::Vector6::Zero();
     for (int k = 0; k < 4500; ++k) {
       const double t = plant.time();
-      pb::readControllerState(plant, q, v);
+      inprocess::readControllerState(plant, q, v);
       const auto a = std::chrono::steady_clock::now();
       supervisor.update(t, q, v, no_wrench);
       const wbc::ControllerOutput& out = controller.step(t, q, v);
@@ -70,8 +70,8 @@ void BM_WalkControllerStep(benchmark::State& st) {
     }
     st.ResumeTiming();
   }
-  st.counters["median_us"] = pb::quantile(samples, 0.5);
-  st.counters["p99_us"] = pb::quantile(samples, 0.99);
+  st.counters["median_us"] = run_analysis::quantile(samples, 0.5);
+  st.counters["p99_us"] = run_analysis::quantile(samples, 0.99);
   st.counters["cycles"] = static_cast<double>(samples.size());
 }
 BENCHMARK(BM_WalkControllerStep)->Unit(benchmark::kMillisecond)->Iterations(1);

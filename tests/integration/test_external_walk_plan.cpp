@@ -18,15 +18,15 @@
 #include <mutex>
 #include <thread>
 
-#include "child_process.hpp"
+#include "passid/cli/child_process.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
-#include "passid/planner_bridge/scenario.hpp"
+#include "passid/scenario/scenario.hpp"
 #include "passid/planner_bridge/walk_plan_messages.hpp"
-#include "passid/planner_bridge/walk_timeline.hpp"
+#include "passid/planning/walk_timeline.hpp"
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/ReferencesPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
@@ -184,26 +184,26 @@ TEST(ExternalWalkPlan, ValidatedBeforeUse) {
   ASSERT_TRUE(walk.waitForReaders(1, kWait)) << tails();
 
   // The outside planner: the scenario's walk from the description's initial configuration.
-  const pb::Scenario scenario = pb::loadScenario(kScenario, {});
-  const pb::WalkSettings settings = pb::parseWalkSettings(scenario);
-  pb::WalkPlan plan, far_walk;
+  const scenario::Scenario scenario = scenario::loadScenario(kScenario, {});
+  const planning::WalkSettings settings = planning::parseWalkSettings(scenario);
+  planning::WalkPlan plan, far_walk;
   {
     std::lock_guard<std::mutex> l(seen.m);
     const auto model = passid::dynamics::buildModelFromUrdfString(seen.urdf);
     const Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(
         seen.initial_q.data(), static_cast<Eigen::Index>(seen.initial_q.size()));
-    const pb::SupportQuery flat = [](const Eigen::Vector2d&, double, double& h,
+    const planning::SupportQuery flat = [](const Eigen::Vector2d&, double, double& h,
                                      Eigen::Vector3d& n) {
       h = 0.0;
       n = Eigen::Vector3d::UnitZ();
       return true;
     };
-    plan = pb::planScenarioWalk(scenario, settings, model, q0, flat);
+    plan = planning::planScenarioWalk(scenario, settings, model, q0, flat);
     // a 4 m walk (41 steps), its CoM every 0.1 s: valid, but more than a timeline holds
-    pb::WalkSettings four = settings;
+    planning::WalkSettings four = settings;
     four.distance = 4.0;
-    const pb::WalkPlan fine =
-        pb::planWalk(four, pb::planFootsteps(four, plan.left0, plan.right0, flat), plan.left0,
+    const planning::WalkPlan fine =
+        planning::planWalk(four, planning::planFootsteps(four, plan.left0, plan.right0, flat), plan.left0,
                      plan.right0, plan.com.front());
     far_walk = fine;
     far_walk.dt = settings.com_segment;
@@ -288,7 +288,7 @@ TEST(ExternalWalkPlan, ValidatedBeforeUse) {
 
   // (g) the 4 m walk: well-formed and reachable, but its 41 steps need 164 timeline events and
   // its CoM 600 pieces; the controller's timeline holds 128 events and 512 segments
-  ASSERT_EQ(pb::validateWalkPlan(settings, far_walk), "");
+  ASSERT_EQ(planning::validateWalkPlan(settings, far_walk), "");
   v = send(pb::walkPlanToMessage(far_walk, 13));
   EXPECT_EQ(v.first, "plan_rejected");
   EXPECT_NE(v.second.find("too long for the controller's timeline"), std::string::npos) << v.second;
@@ -375,7 +375,7 @@ TEST(ExternalWalkPlan, MalformedRequestsNameTheField) {
   st.target().position().y(0.1);
   r.steps().push_back(st);
   r.com().resize(321);  // 0 .. 3.2 s
-  pb::WalkPlan plan;
+  planning::WalkPlan plan;
   ASSERT_EQ(pb::walkPlanFromMessage(r, left0, right0, plan), "");
   // each step starts where the same foot stood: the initial sole, then its previous landing
   EXPECT_TRUE(plan.steps[0].from.p.isApprox(right0.p));

@@ -9,9 +9,9 @@
 
 #include "../unit/allocation_counter.hpp"
 #include "../unit/wbc/test_support.hpp"
-#include "passid/controller/gain_ramps.hpp"
+#include "passid/control/gain_ramps.hpp"
 
-namespace passid::controller {
+namespace passid::control {
 namespace {
 
 
@@ -94,4 +94,4 @@ TEST(GainRamps, RampIsAllocationFreeAndReachesTheTarget) {
 }
 
 }  // namespace
-}  // namespace passid::controller
+}  // namespace passid::control

@@ -8,7 +8,7 @@
 #include <set>
 #include <thread>
 
-#include "child_process.hpp"
+#include "passid/cli/child_process.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
 #include "passid/dds/topics.hpp"

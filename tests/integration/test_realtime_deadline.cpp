@@ -31,7 +31,7 @@
 #include <optional>
 #include <thread>
 
-#include "child_process.hpp"
+#include "passid/cli/child_process.hpp"
 #include "integration_util.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"

@@ -16,7 +16,7 @@
 #include <sstream>
 #include <thread>
 
-#include "child_process.hpp"
+#include "passid/cli/child_process.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
 #include "passid/dds/topics.hpp"

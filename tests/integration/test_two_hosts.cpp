@@ -17,7 +17,7 @@
 #include <memory>
 #include <thread>
 
-#include "child_process.hpp"
+#include "passid/cli/child_process.hpp"
 #include "integration_util.hpp"
 
 namespace it = passid::itest;

@@ -1,9 +1,6 @@
 # Issue #6, an external DDS tool: passid_cyclone_echo, an Eclipse Cyclone DDS (Debian's
 # cyclonedds-dev, idlc from cyclonedds-tools) subscriber of talos/robot_state and
 # talos/tank_state, and a test that runs it against the Fast DDS services (README of idl/).
-enable_language(C)
-find_package(CycloneDDS QUIET)
-find_program(PASSID_CYCLONE_IDLC idlc)
 if(NOT CycloneDDS_FOUND OR NOT PASSID_CYCLONE_IDLC)
   message(STATUS "tests/interop skipped: Cyclone DDS (cyclonedds-dev, cyclonedds-tools) not found")
   return()
@@ -34,13 +31,8 @@ target_compile_definitions(passid_cyclone_echo PRIVATE
   PASSID_CYCLONE_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds_loopback.xml")
 
 # the services and the echo as child processes (like tests/integration)
-if(NOT TARGET passid-sim OR NOT TARGET passid-controller OR NOT TARGET passid-planner)
-  return()  # a part of it is not in this build (PASSID_COMPONENTS)
-endif()
-add_executable(test_cyclone_interop test_cyclone_interop.cpp
-  ${PROJECT_SOURCE_DIR}/services/cli/child_process.cpp)
-target_include_directories(test_cyclone_interop PRIVATE ${PROJECT_SOURCE_DIR}/services/cli)
-target_link_libraries(test_cyclone_interop PRIVATE GTest::gtest GTest::gtest_main)
+add_executable(test_cyclone_interop test_cyclone_interop.cpp)
+target_link_libraries(test_cyclone_interop PRIVATE passid::cli GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_cyclone_interop PRIVATE PASSID_CONFIG_DIR="${PASSID_CONFIG_DIR}"
   PASSID_SERVICES_DIR="${PROJECT_BINARY_DIR}/services"
   PASSID_CYCLONE_ECHO="$<TARGET_FILE:passid_cyclone_echo>"

@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "child_process.hpp"
+#include "passid/cli/child_process.hpp"
 
 using namespace std::chrono_literals;
 

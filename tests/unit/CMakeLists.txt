@@ -1,4 +1,4 @@
-# Unit tests, one folder per library; each folder with a CMakeLists.txt joins.
+# Unit tests, one folder per library.
 # passid_add_test(<name> SOURCES ... LIBS ...): a GoogleTest binary registered with ctest.
 function(passid_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
@@ -9,14 +9,7 @@ function(passid_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-file(GLOB passid_unit_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(SORT passid_unit_dirs)
-foreach(dir ${passid_unit_dirs})
-  get_filename_component(name ${dir} NAME)
-  if(PASSID_COMPONENTS AND NOT name IN_LIST PASSID_COMPONENTS)
-    continue()
-  endif()
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+foreach(dir dynamics qp wbc robot_model dynamics_oracle sim_bridge wbc_messages
+    force_scenario walk terrain passivity_monitor dds cli cli_run)
+  add_subdirectory(${dir})
 endforeach()

@@ -1,4 +1,5 @@
 // ControllerComponent: the control cycle on the state's DDS thread, plans adopted between cycles.
+#include "passid/sim_bridge/scenario_plant_config.hpp"
 #include "passid/controller/controller_component.hpp"
 
 #include <array>
@@ -16,8 +17,7 @@
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
-#include "passid/planner_bridge/run_inprocess.hpp"
-#include "passid/planner_bridge/scenario_controller.hpp"
+#include "passid/control/scenario_controller.hpp"
 #include "passid/wbc/controller_config.hpp"
 #include "passid/wbc_messages/reference_messages.hpp"
 #include "passid/wbc_messages/state_messages.hpp"
@@ -74,8 +74,8 @@ ControllerComponent::~ControllerComponent() {
 }
 
 void ControllerComponent::configure() {
-  scenario_ = planner_bridge::loadScenario(options_.common.config, options_.overrides);
-  const auto plant_config = planner_bridge::scenarioPlantConfig(scenario_);
+  scenario_ = scenario::loadScenario(options_.common.config, options_.overrides);
+  const auto plant_config = sim_bridge::scenarioPlantConfig(scenario_);
   model_ = std::make_unique<dynamics::Model>(dynamics::buildModelFromUrdfFile(plant_config.urdf));
   for (const auto& ft : plant_config.force_torque)
     if (ft.name == options_.wrist_sensor) wrist_frame_ = ft.frame;
@@ -178,8 +178,8 @@ void ControllerComponent::configure() {
 void ControllerComponent::build(const Eigen::VectorXd& q0) {
   // Both built before either replaces the current pair: a failure (e.g. the scenario's hand
   // goal out of reach from a fallen robot) leaves the running controller as it was.
-  planner_bridge::ScenarioController built =
-      planner_bridge::buildScenarioController(scenario_, *model_, q0, wrist_frame_);
+  control::ScenarioController built =
+      control::buildScenarioController(scenario_, *model_, q0, wrist_frame_);
   supervisor_.reset();
   controller_ = std::move(built.controller);
   supervisor_ = std::move(built.supervisor);

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <set>
 
+#include "passid/config/paths.hpp"
+
 namespace passid::dds {
 
 using namespace eprosima::fastdds::dds;
@@ -17,7 +19,7 @@ using eprosima::fastrtps::types::ReturnCode_t;
 std::string defaultProfilesFile() {
   if (const char* env = std::getenv("PASSID_DDS_PROFILES"); env != nullptr && *env != '\0')
     return env;
-  return PASSID_DEFAULT_PROFILES;
+  return config::configDir() + "/dds/passid_profiles.xml";  // installed or the source tree
 }
 
 std::string topicName(const std::string& ns, const std::string& topic) {

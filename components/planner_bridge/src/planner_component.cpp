@@ -22,9 +22,9 @@
 #include "passid/dynamics/data.hpp"
 #include "passid/dynamics/kinematics.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
-#include "passid/planner_bridge/scripted_timeline.hpp"
+#include "passid/planning/scripted_timeline.hpp"
 #include "passid/planner_bridge/walk_plan_messages.hpp"
-#include "passid/planner_bridge/walk_timeline.hpp"
+#include "passid/planning/walk_timeline.hpp"
 #include "passid/wbc_messages/reference_messages.hpp"
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/ReferencesPubSubTypes.h"
@@ -51,7 +51,7 @@ struct PlannerComponent::Dds {
 
 // A walk scenario: what an external walk plan is checked against and starts from.
 struct PlannerComponent::Walk {
-  WalkSettings settings;
+  planning::WalkSettings settings;
   dynamics::SE3 left0, right0;  ///< the soles at the description's initial_q
   /// When the plan in force first releases a foot contact (+inf: never): from then on the feet
   /// may have left left0/right0, which an external walk's first steps start from.
@@ -61,7 +61,7 @@ struct PlannerComponent::Walk {
 namespace {
 
 // The earliest release of either foot contact in a timeline (+inf without one).
-double firstFootRelease(const WalkSettings& w, const wbc::ReferenceTimeline& timeline) {
+double firstFootRelease(const planning::WalkSettings& w, const wbc::ReferenceTimeline& timeline) {
   double t = std::numeric_limits<double>::infinity();
   for (const auto& e : timeline.events())
     if (e.kind == wbc::TimelineEvent::RemoveContact &&
@@ -89,7 +89,7 @@ PlannerComponent::~PlannerComponent() {
 }
 
 void PlannerComponent::configure() {
-  scenario_ = loadScenario(options_.common.config, options_.overrides);
+  scenario_ = scenario::loadScenario(options_.common.config, options_.overrides);
   dds_ = std::make_unique<Dds>();
   auto o = options_.common.dds;
   o.name = "planner";
@@ -130,13 +130,13 @@ void PlannerComponent::configure() {
     throw std::runtime_error("robot_description: initial_q has " + std::to_string(q0.size()) +
                              " values, the model needs " + std::to_string(model.nq));
   wbc::ReferenceTimeline timeline;
-  buildScriptedTimeline(scenario_, model, q0, timeline);
+  planning::buildScriptedTimeline(scenario_, model, q0, timeline);
   known_tasks_ = timeline.taskNames();
   if (scenario_.planner["walk"]) {
     // external walks start from the soles at q0, as the scenario's own walk does
     walk_ = std::make_unique<Walk>();
-    walk_->settings = parseWalkSettings(scenario_);
-    const SoleFrames frames = soleFrames(scenario_, walk_->settings, model);
+    walk_->settings = planning::parseWalkSettings(scenario_);
+    const planning::SoleFrames frames = planning::soleFrames(scenario_, walk_->settings, model);
     dynamics::Data data(model);
     dynamics::forwardKinematics(model, data, q0);
     walk_->left0 = dynamics::framePlacement(model, data, frames.left);
@@ -260,8 +260,8 @@ void PlannerComponent::handleWalkPlan(const msg::WalkPlanRequest& request, doubl
   };
   if (!walk_)
     return reject("the scenario '" + scenario_.name + "' is not a walk (no planner.walk)");
-  const WalkSettings& w = walk_->settings;
-  WalkPlan plan;
+  const planning::WalkSettings& w = walk_->settings;
+  planning::WalkPlan plan;
   if (const std::string e = walkPlanFromMessage(request, walk_->left0, walk_->right0, plan);
       !e.empty())
     return reject(e);
@@ -270,10 +270,10 @@ void PlannerComponent::handleWalkPlan(const msg::WalkPlanRequest& request, doubl
     m << "dt: " << plan.dt << " s, coarser than planner.walk.com_segment " << w.com_segment << " s";
     return reject(m.str());
   }
-  if (const std::string e = validateWalkPlan(w, plan); !e.empty()) return reject(e);
+  if (const std::string e = planning::validateWalkPlan(w, plan); !e.empty()) return reject(e);
   // Nothing of the plan may lie in the past: its first event is the release of the stance
   // contact, release_duration before the lift-off.
-  const Footstep& first = plan.steps.front();
+  const planning::Footstep& first = plan.steps.front();
   const double release = first.t_lift - w.release_duration;
   if (release < now) {
     m << "steps[0]: lift-off at " << first.t_lift << " s (contact release from " << release
@@ -288,7 +288,7 @@ void PlannerComponent::handleWalkPlan(const msg::WalkPlanRequest& request, doubl
   }
   wbc::ReferenceTimeline timeline;  // the capacity of the controller's
   try {
-    appendWalkTimeline(w, plan, timeline);
+    planning::appendWalkTimeline(w, plan, timeline);
   } catch (const std::length_error& e) {
     return reject(std::string("too long for the controller's timeline (") + e.what() + ")");
   }

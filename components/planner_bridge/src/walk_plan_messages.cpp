@@ -32,8 +32,8 @@ std::string finite3(const std::string& field, const std::array<double, 3>& v) {
 }  // namespace
 
 std::string walkPlanFromMessage(const msg::WalkPlanRequest& r, const dynamics::SE3& left0,
-                                const dynamics::SE3& right0, WalkPlan& plan) {
-  plan = WalkPlan{};
+                                const dynamics::SE3& right0, planning::WalkPlan& plan) {
+  plan = planning::WalkPlan{};
   if (!(std::isfinite(r.dt()) && r.dt() > 0.0)) return bad("dt", r.dt(), "s is not > 0");
   if (r.steps().empty()) return "steps: none";
   if (r.steps().size() > kMaxPlannedSteps)
@@ -62,7 +62,7 @@ std::string walkPlanFromMessage(const msg::WalkPlanRequest& r, const dynamics::S
     const double norm = quat.norm();
     if (!std::isfinite(norm) || std::abs(norm - 1.0) > 1e-6)
       return bad(f + ".target.orientation", norm, "is the norm, not 1 (a unit quaternion x y z w)");
-    Footstep st;
+    planning::Footstep st;
     st.side = m.side();
     st.t_lift = m.t_lift();
     st.t_land = m.t_land();
@@ -103,7 +103,7 @@ std::string walkPlanFromMessage(const msg::WalkPlanRequest& r, const dynamics::S
   return "";
 }
 
-msg::WalkPlanRequest walkPlanToMessage(const WalkPlan& plan, unsigned plan_id,
+msg::WalkPlanRequest walkPlanToMessage(const planning::WalkPlan& plan, unsigned plan_id,
                                        std::size_t samples) {
   if (samples == 0) samples = plan.com.size();
   if (samples > plan.com.size() || plan.com_vel.size() < samples || plan.com_acc.size() < samples)
@@ -120,7 +120,7 @@ msg::WalkPlanRequest walkPlanToMessage(const WalkPlan& plan, unsigned plan_id,
   r.plan_id(plan_id);
   r.dt(plan.dt);
   r.steps().reserve(plan.steps.size());
-  for (const Footstep& st : plan.steps) {
+  for (const planning::Footstep& st : plan.steps) {
     msg::PlannedFootstep m;
     m.side(static_cast<uint8_t>(st.side));
     m.t_lift(st.t_lift);

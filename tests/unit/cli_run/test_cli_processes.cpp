@@ -10,7 +10,7 @@
 #include <sstream>
 #include <thread>
 
-#include "child_process.hpp"
+#include "passid/cli/child_process.hpp"
 #include "passid/dds/parameter_server.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"

@@ -10,14 +10,14 @@
 #include "passid/dds/reader.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
-#include "passid/planner_bridge/scenario.hpp"
+#include "passid/scenario/scenario.hpp"
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
 #include "passid_msgs/TelemetryPubSubTypes.h"
-#include "recorder.hpp"
-#include "run_folder.hpp"
-#include "run_summary.hpp"
-#include "sample_ring.hpp"
+#include "passid/cli/recorder.hpp"
+#include "passid/cli/run_folder.hpp"
+#include "passid/cli/run_summary.hpp"
+#include "passid/cli/sample_ring.hpp"
 
 namespace pc = passid::cli;
 namespace pd = passid::dds;
@@ -221,7 +221,7 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   EXPECT_EQ(check.states, static_cast<std::uint64_t>(kSamples - 1));
   EXPECT_EQ(check.missing, 0u);
   EXPECT_EQ(check.duplicate, 0u);
-  const auto scenario = passid::planner_bridge::loadScenario(std::string(PASSID_CONFIG_DIR) +
+  const auto scenario = scenario::loadScenario(std::string(PASSID_CONFIG_DIR) +
                                                              "/scenarios/force_contact.yaml");
   const nlohmann::json summary = pc::summaryJson(scenario, run, "", "scenario_end");
   pc::writeJsonFile((dir / "summary.json").string(), summary);

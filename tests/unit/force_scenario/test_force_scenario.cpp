@@ -7,21 +7,21 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "passid/planner_bridge/run_inprocess.hpp"
+#include "passid/inprocess/run_inprocess.hpp"
 
-namespace passid::planner_bridge {
+namespace passid::inprocess {
 namespace {
 
 std::string scenarioFile() {
   return std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
 }
 
-void maybeWriteCsv(const RunResult& r, const std::string& tag) {
+void maybeWriteCsv(const run_analysis::RunResult& r, const std::string& tag) {
   if (const char* prefix = std::getenv("PASSID_SCENARIO_CSV"))
-    writeCsv(std::string(prefix) + "_" + tag + ".csv", r.samples);
+    run_analysis::writeCsv(std::string(prefix) + "_" + tag + ".csv", r.samples);
 }
 
-bool allFinite(const RunSamples& r) {
+bool allFinite(const run_analysis::RunSamples& r) {
   for (std::size_t k = 0; k < r.size(); ++k)
     if (!std::isfinite(r.e_tank[k]) || !std::isfinite(r.force_measured[k]) ||
         !std::isfinite(r.base_height[k]) || !std::isfinite(r.h_dot[k]))
@@ -32,10 +32,10 @@ bool allFinite(const RunSamples& r) {
 // Acceptance: no fall through 45 s, 30 N plateau tracked within 2 N RMS, the tank within its
 // bounds, Hdot <= -v^T N^T tau at every cycle, the loss detected after the block's removal.
 TEST(ForceScenario, PassiveStandsTracksTheForceAndDetectsTheLoss) {
-  const Scenario s = loadScenario(scenarioFile(), {"controller.mode=passive"});
-  const RunResult r = runInProcess(s);
-  const RunSummary& sum = r.summary;
-  std::cout << describe(sum);
+  const scenario::Scenario s = scenario::loadScenario(scenarioFile(), {"controller.mode=passive"});
+  const run_analysis::RunResult r = runInProcess(s);
+  const run_analysis::RunSummary& sum = r.summary;
+  std::cout << run_analysis::describe(sum);
   maybeWriteCsv(r, "passive");
 
   EXPECT_EQ(sum.cycles, 45000);
@@ -60,9 +60,9 @@ TEST(ForceScenario, PassiveStandsTracksTheForceAndDetectsTheLoss) {
 // The paper's robot falls without the tank and the passivity constraint. Here: recorded and
 // printed only (2.2 s after the removal), with finite values.
 TEST(ForceScenario, ClassicIsRecorded) {
-  const Scenario s = loadScenario(scenarioFile(), {"controller.mode=classic", "duration=34.5"});
-  const RunResult r = runInProcess(s);
-  std::cout << describe(r.summary);
+  const scenario::Scenario s = scenario::loadScenario(scenarioFile(), {"controller.mode=classic", "duration=34.5"});
+  const run_analysis::RunResult r = runInProcess(s);
+  std::cout << run_analysis::describe(r.summary);
   maybeWriteCsv(r, "classic");
   EXPECT_GT(r.summary.cycles, 0);
   EXPECT_TRUE(allFinite(r.samples));
@@ -72,7 +72,7 @@ TEST(ForceScenario, ClassicIsRecorded) {
 // contact's normal-force bound ramp to 0 over 0.5 s; then the force task goes off and the hand
 // task lifts the tool 2 cm off the block.
 TEST(ForceScenario, PlannedReleaseRampsTheContactForceDown) {
-  Scenario s = loadScenario(scenarioFile(), {"duration=15.0", "sim.bodies.0.remove_at=100.0"});
+  scenario::Scenario s = scenario::loadScenario(scenarioFile(), {"duration=15.0", "sim.bodies.0.remove_at=100.0"});
   YAML::Node timeline = s.planner["timeline"];
   for (const char* phase :
        {"{at: 12.0, do: force_ramp, duration: 0.5, to: 0.0}",
@@ -81,13 +81,13 @@ TEST(ForceScenario, PlannedReleaseRampsTheContactForceDown) {
         "{at: 12.5, do: activate_task, name: hand_motion}",
         "{at: 12.5, do: hand_move, duration: 1.5, above_target: 0.02, orientation: keep}"})
     timeline.push_back(YAML::Load(phase));
-  const RunResult r = runInProcess(s);
-  std::cout << describe(r.summary);
+  const run_analysis::RunResult r = runInProcess(s);
+  std::cout << run_analysis::describe(r.summary);
   maybeWriteCsv(r, "release");
   EXPECT_FALSE(r.summary.fell);
   EXPECT_EQ(r.summary.passivity_violations, 0);
   EXPECT_LT(r.summary.contact_loss_time, 0.0) << "a planned release is not a loss";
-  const RunSamples& rec = r.samples;
+  const run_analysis::RunSamples& rec = r.samples;
   // Mean raw force before; peaks of the filtered force (the raw reading has single-step spikes
   // of a few N from Bullet's contact solver).
   double before = 0.0, ramp = 0.0, lift = 0.0, after = 0.0;
@@ -112,4 +112,4 @@ TEST(ForceScenario, PlannedReleaseRampsTheContactForceDown) {
 }
 
 }  // namespace
-}  // namespace passid::planner_bridge
+}  // namespace passid::inprocess

@@ -5,8 +5,8 @@
 #include "passid/dynamics/configuration.hpp"
 #include "passid/dynamics/kinematics.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
-#include "passid/planner_bridge/force_contact_supervisor.hpp"
-#include "passid/planner_bridge/scenario.hpp"
+#include "passid/control/force_contact_supervisor.hpp"
+#include "passid/scenario/scenario.hpp"
 #include "passid/wbc/contact_loss_detector.hpp"
 #include "passid/wbc/controller_config.hpp"
 #include "passid/wbc/reference_timeline.hpp"
@@ -188,7 +188,7 @@ TEST(ContactLossDetector, DebouncedLowForceOrTravelThroughTheSurface) {
 }
 
 TEST(Scenario, LoadsWithOverridesAndMergesTheControllerSection) {
-  using planner_bridge::loadScenario;
+  using scenario::loadScenario;
   const auto s =
       loadScenario(scenarioFile(), {"controller.mode=classic", "controller.tank.e_init=2.5",
                                     "sim.bodies.0.remove_at=30.0", "duration=10"});
@@ -215,7 +215,7 @@ TEST(Scenario, LoadsWithOverridesAndMergesTheControllerSection) {
   auto message = [](const std::vector<std::string>& o) {
     try {
       loadScenario(scenarioFile(), o);
-    } catch (const planner_bridge::ScenarioError& e) {
+    } catch (const scenario::ScenarioError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
@@ -238,15 +238,15 @@ TEST(Scenario, WrenchAtTheToolTipAndTheScriptedTimeline) {
   tip.R = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   dynamics::Vector6 w;
   w << 1.0, 0.0, 0.0, 0.0, -0.2, 0.0;  // force 1 N along x at z = -0.2: moment (0, -0.2, 0)
-  const dynamics::Vector6 at_tip = planner_bridge::wrenchAtFrame(sensor, tip, w);
+  const dynamics::Vector6 at_tip = control::wrenchAtFrame(sensor, tip, w);
   EXPECT_NEAR((at_tip.head<3>() - Eigen::Vector3d(0, -1, 0)).norm(), 0.0, 1e-12);
   EXPECT_NEAR(at_tip.tail<3>().norm(), 0.0, 1e-12);
 
-  const auto s = planner_bridge::loadScenario(scenarioFile());
+  const auto s = scenario::loadScenario(scenarioFile());
   const dynamics::Model& m = talos();
   const Eigen::VectorXd q = standing(m);
   auto c = wbc::buildControllerFromYamlNode(m, s.controller, q, s.controller_source);
-  planner_bridge::ForceContactSupervisor sup(s, *c, q, "wrist_left_ft_link");
+  control::ForceContactSupervisor sup(s, *c, q, "wrist_left_ft_link");
   const auto& info = sup.info();
   ASSERT_EQ(info.plateaus.size(), 2u);
   EXPECT_EQ(info.plateaus[0].force, 10.0);

@@ -1,14 +1,12 @@
 # The passivity monitor: the DDS-free core, its allocation freedom, and the executable over DDS.
 passid_add_test(test_passivity_balance
   SOURCES test_passivity_balance.cpp test_sample_matcher.cpp test_monitor_config.cpp
-  LIBS passid_passivity_monitor_core)
+  LIBS passid::passivity_monitor_core)
 passid_add_test(test_monitor_allocation
   SOURCES test_monitor_allocation.cpp
-  LIBS passid_passivity_monitor_core)
-if(TARGET passid-monitor)
-  passid_add_test(test_monitor_dds SOURCES test_monitor_dds.cpp LIBS passid_dds passid_passivity_monitor_core
-    nlohmann_json::nlohmann_json)
-  target_compile_definitions(test_monitor_dds PRIVATE
-    PASSID_MONITOR_EXE="$<TARGET_FILE:passid-monitor>")
-  add_dependencies(test_monitor_dds passid-monitor)
-endif()
+  LIBS passid::passivity_monitor_core)
+passid_add_test(test_monitor_dds SOURCES test_monitor_dds.cpp
+  LIBS passid::dds passid::passivity_monitor_core nlohmann_json::nlohmann_json)
+target_compile_definitions(test_monitor_dds PRIVATE
+  PASSID_MONITOR_EXE="$<TARGET_FILE:passid-monitor>")
+add_dependencies(test_monitor_dds passid-monitor)

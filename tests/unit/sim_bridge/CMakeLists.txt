@@ -1,7 +1,4 @@
 # The Bullet plant of TALOS (sim_bridge): standing, momentum, model consistency, F/T, world, config.
-if(NOT TARGET passid_sim_bridge_core)
-  return()
-endif()
 passid_add_test(test_sim_plant
   SOURCES test_standing.cpp test_free_floating.cpp test_force_torque.cpp test_config.cpp test_events.cpp
-  LIBS passid_sim_bridge_core passid_dynamics)
+  LIBS passid::sim_bridge_core passid::dynamics)

@@ -1,5 +1,2 @@
-# The OctoMap terrain map of the planner bridge (real octomap, no mocks).
-if(NOT TARGET passid_planner_terrain)
-  return()
-endif()
-passid_add_test(test_terrain_map SOURCES test_terrain_map.cpp LIBS passid_planner_terrain)
+# The OctoMap terrain map of the planning library (real octomap, no mocks).
+passid_add_test(test_terrain_map SOURCES test_terrain_map.cpp LIBS passid::planning yaml-cpp)

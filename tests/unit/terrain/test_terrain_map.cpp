@@ -1,6 +1,6 @@
 // TerrainMap on a real OctoMap octree: heights at voxel boundaries, foot support on flat
 // ground, a platform's edge and a tilted box, the .bt round trip, settings and file errors.
-#include "passid/planner_bridge/terrain_map.hpp"
+#include "passid/planning/terrain_map.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -14,7 +14,6 @@
 #include <iostream>
 #include <string>
 
-namespace pb = passid::planner_bridge;
 namespace fs = std::filesystem;
 
 namespace {
@@ -22,10 +21,10 @@ namespace {
 constexpr double kExact = 1e-9;
 constexpr double kPi = 3.14159265358979323846;
 
-pb::ScenarioBody box(const std::string& name, const Eigen::Vector3d& size,
+scenario::ScenarioBody box(const std::string& name, const Eigen::Vector3d& size,
                      const Eigen::Vector3d& position,
                      const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity()) {
-  pb::ScenarioBody b;
+  scenario::ScenarioBody b;
   b.name = name;
   b.size = size;
   b.position = position;
@@ -34,18 +33,18 @@ pb::ScenarioBody box(const std::string& name, const Eigen::Vector3d& size,
 }
 
 // The 5 cm platform: x in [0.5, 1.1], y in [-0.5, 0.5], z in [0, 0.05].
-pb::ScenarioBody platform() {
+scenario::ScenarioBody platform() {
   return box("platform", {0.6, 1.0, 0.05}, {0.8, 0.0, 0.025});
 }
 
 constexpr double kTilt = 10.0 * kPi / 180.0;
 // A box pitched by kTilt about y; its top face (normal (sin, 0, cos)) is centred at tiltedTop().
-pb::ScenarioBody tiltedBox() {
+scenario::ScenarioBody tiltedBox() {
   return box("ramp", {0.6, 0.6, 0.1}, {-0.3, 0.0, 0.25},
              Eigen::Quaterniond(Eigen::AngleAxisd(kTilt, Eigen::Vector3d::UnitY())));
 }
 Eigen::Vector3d tiltedTop() {
-  const pb::ScenarioBody b = tiltedBox();
+  const scenario::ScenarioBody b = tiltedBox();
   return b.position + b.orientation * Eigen::Vector3d(0.0, 0.0, 0.05);
 }
 
@@ -65,7 +64,7 @@ void expectError(const std::function<void()>& f, std::initializer_list<std::stri
   try {
     f();
     ADD_FAILURE() << "no ScenarioError thrown";
-  } catch (const pb::ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     const std::string msg = e.what();
     for (const std::string& p : parts)
       EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
@@ -79,17 +78,17 @@ YAML::Node yaml(const std::string& text) {
 }  // namespace
 
 TEST(TerrainMap, FlatGroundIsAtZeroWithUpNormal) {
-  const pb::TerrainMap map = pb::TerrainMap::build(pb::TerrainSettings{}, {});
+  const planning::TerrainMap map = planning::TerrainMap::build(planning::TerrainSettings{}, {});
   EXPECT_DOUBLE_EQ(map.resolution(), 0.01);
   EXPECT_TRUE(map.extentMin().isApprox(Eigen::Vector3d(-1.0, -1.0, -0.02), kExact));
   EXPECT_TRUE(map.extentMax().isApprox(Eigen::Vector3d(2.5, 1.0, 0.0), kExact));
   for (const auto& [x, y] : {std::pair{0.0, 0.0}, {0.333, -0.71}, {-0.995, 0.995}, {2.49, 0.0}}) {
-    pb::TerrainMap::Surface s;
+    planning::TerrainMap::Surface s;
     ASSERT_TRUE(map.surfaceAt(x, y, s)) << x << " " << y;
     EXPECT_NEAR(s.height, 0.0, kExact);
     EXPECT_NEAR((s.normal - Eigen::Vector3d::UnitZ()).norm(), 0.0, kExact);
   }
-  pb::TerrainMap::Support sup;
+  planning::TerrainMap::Support sup;
   ASSERT_TRUE(map.supportAt(0.2, 0.1, 0.7, 0.1, 0.065, sup));
   EXPECT_NEAR(sup.height, 0.0, kExact);
   EXPECT_TRUE(sup.flat);
@@ -98,8 +97,8 @@ TEST(TerrainMap, FlatGroundIsAtZeroWithUpNormal) {
 }
 
 TEST(TerrainMap, PlatformIsFiveCentimetresHighAndGroundBesideIt) {
-  const pb::TerrainMap map = pb::TerrainMap::build(pb::TerrainSettings{}, {platform()});
-  pb::TerrainMap::Surface s;
+  const planning::TerrainMap map = planning::TerrainMap::build(planning::TerrainSettings{}, {platform()});
+  planning::TerrainMap::Surface s;
   for (const auto& [x, y] : {std::pair{0.8, 0.0}, {0.505, 0.495}, {1.095, -0.495}}) {
     ASSERT_TRUE(map.surfaceAt(x, y, s));
     EXPECT_NEAR(s.height, 0.05, kExact) << x << " " << y;
@@ -112,7 +111,7 @@ TEST(TerrainMap, PlatformIsFiveCentimetresHighAndGroundBesideIt) {
   }
   EXPECT_NEAR(map.extentMax().z(), 0.05, kExact);
 
-  pb::TerrainMap::Support sup;
+  planning::TerrainMap::Support sup;
   ASSERT_TRUE(map.supportAt(0.8, 0.1, 0.4, 0.1, 0.065, sup));
   EXPECT_NEAR(sup.height, 0.05, kExact);
   EXPECT_TRUE(sup.flat);
@@ -121,8 +120,8 @@ TEST(TerrainMap, PlatformIsFiveCentimetresHighAndGroundBesideIt) {
 }
 
 TEST(TerrainMap, SoleStraddlingThePlatformEdgeIsNotFlat) {
-  const pb::TerrainMap map = pb::TerrainMap::build(pb::TerrainSettings{}, {platform()});
-  pb::TerrainMap::Support sup;
+  const planning::TerrainMap map = planning::TerrainMap::build(planning::TerrainSettings{}, {platform()});
+  planning::TerrainMap::Support sup;
   // Across the x = 0.5 edge (sole along x) and across the y = 0.5 edge (sole turned 90 deg).
   ASSERT_TRUE(map.supportAt(0.5, 0.0, 0.0, 0.1, 0.065, sup));
   EXPECT_FALSE(sup.flat);
@@ -139,11 +138,11 @@ TEST(TerrainMap, SoleStraddlingThePlatformEdgeIsNotFlat) {
 }
 
 TEST(TerrainMap, TiltedBoxGivesItsNormal) {
-  const pb::TerrainMap map = pb::TerrainMap::build(pb::TerrainSettings{}, {tiltedBox()});
+  const planning::TerrainMap map = planning::TerrainMap::build(planning::TerrainSettings{}, {tiltedBox()});
   const Eigen::Vector3d expected(std::sin(kTilt), 0.0, std::cos(kTilt));
   const Eigen::Vector3d top = tiltedTop();
   for (double yaw : {0.0, 0.5, -1.2}) {
-    pb::TerrainMap::Support sup;
+    planning::TerrainMap::Support sup;
     ASSERT_TRUE(map.supportAt(top.x(), top.y(), yaw, 0.1, 0.065, sup));
     EXPECT_LT(angleDeg(sup.normal, expected), 2.0)
         << "yaw " << yaw << ": " << sup.normal.transpose();
@@ -154,7 +153,7 @@ TEST(TerrainMap, TiltedBoxGivesItsNormal) {
         std::tan(kTilt) * (0.1 * std::abs(std::cos(yaw)) + 0.065 * std::abs(std::sin(yaw)));
     EXPECT_NEAR(sup.height, top.z() + rise, 0.015) << "yaw " << yaw;
   }
-  pb::TerrainMap::Surface s;
+  planning::TerrainMap::Surface s;
   ASSERT_TRUE(map.surfaceAt(top.x(), top.y(), s));
   EXPECT_NEAR(s.height, top.z(), 0.015);
   EXPECT_LT(angleDeg(s.normal, expected), 4.0) << s.normal.transpose();  // +-5 cm fit
@@ -162,13 +161,13 @@ TEST(TerrainMap, TiltedBoxGivesItsNormal) {
 }
 
 TEST(TerrainMap, HeightsAreQuantisedToTheResolution) {
-  pb::TerrainSettings coarse;
+  planning::TerrainSettings coarse;
   coarse.resolution = 0.02;
   // A face between voxel boundaries reads as the top of the last voxel whose centre is inside.
-  const pb::TerrainMap map =
-      pb::TerrainMap::build(coarse, {box("a", {0.2, 0.2, 0.03}, {0.0, 0.0, 0.015}),
+  const planning::TerrainMap map =
+      planning::TerrainMap::build(coarse, {box("a", {0.2, 0.2, 0.03}, {0.0, 0.0, 0.015}),
                                      box("b", {0.2, 0.2, 0.029}, {0.5, 0.0, 0.0145})});
-  pb::TerrainMap::Surface s;
+  planning::TerrainMap::Surface s;
   ASSERT_TRUE(map.surfaceAt(0.0, 0.0, s));
   EXPECT_NEAR(s.height, 0.04, kExact);
   ASSERT_TRUE(map.surfaceAt(0.5, 0.0, s));
@@ -178,24 +177,24 @@ TEST(TerrainMap, HeightsAreQuantisedToTheResolution) {
 TEST(TerrainMap, SaveThenLoadGivesTheSameMap) {
   const fs::path dir = scratchDir();
   const std::string bt = (dir / "saved.bt").string();
-  pb::TerrainSettings settings;
+  planning::TerrainSettings settings;
   settings.save_bt = (dir / "built.bt").string();
-  const pb::TerrainMap map = pb::TerrainMap::build(settings, {platform(), tiltedBox()});
+  const planning::TerrainMap map = planning::TerrainMap::build(settings, {platform(), tiltedBox()});
   ASSERT_TRUE(fs::exists(settings.save_bt));
   map.save(bt);
-  const pb::TerrainMap loaded = pb::TerrainMap::load(bt);
-  pb::TerrainSettings from_file;
+  const planning::TerrainMap loaded = planning::TerrainMap::load(bt);
+  planning::TerrainSettings from_file;
   from_file.bt_file = settings.save_bt;
-  const pb::TerrainMap rebuilt = pb::TerrainMap::build(from_file, {});  // bodies not used
+  const planning::TerrainMap rebuilt = planning::TerrainMap::build(from_file, {});  // bodies not used
 
-  for (const pb::TerrainMap* other : {&loaded, &rebuilt}) {
+  for (const planning::TerrainMap* other : {&loaded, &rebuilt}) {
     EXPECT_DOUBLE_EQ(other->resolution(), map.resolution());
     EXPECT_TRUE(other->extentMin().isApprox(map.extentMin(), kExact));
     EXPECT_TRUE(other->extentMax().isApprox(map.extentMax(), kExact));
     int compared = 0;
     for (double x = -0.995; x < 2.5; x += 0.0137)
       for (double y = -0.995; y < 1.0; y += 0.0211) {
-        pb::TerrainMap::Surface a, b;
+        planning::TerrainMap::Surface a, b;
         ASSERT_TRUE(map.surfaceAt(x, y, a));
         ASSERT_TRUE(other->surfaceAt(x, y, b));
         ASSERT_EQ(a.height, b.height) << x << " " << y;
@@ -203,7 +202,7 @@ TEST(TerrainMap, SaveThenLoadGivesTheSameMap) {
         ++compared;
       }
     EXPECT_GT(compared, 20000);
-    pb::TerrainMap::Support a, b;
+    planning::TerrainMap::Support a, b;
     ASSERT_TRUE(map.supportAt(0.5, 0.0, 0.2, 0.1, 0.065, a));
     ASSERT_TRUE(other->supportAt(0.5, 0.0, 0.2, 0.1, 0.065, b));
     EXPECT_EQ(a.height, b.height);
@@ -214,22 +213,22 @@ TEST(TerrainMap, SaveThenLoadGivesTheSameMap) {
 }
 
 TEST(TerrainMap, OutsideTheExtentIsFalse) {
-  const pb::TerrainMap map = pb::TerrainMap::build(pb::TerrainSettings{}, {platform()});
-  pb::TerrainMap::Surface s;
+  const planning::TerrainMap map = planning::TerrainMap::build(planning::TerrainSettings{}, {platform()});
+  planning::TerrainMap::Surface s;
   EXPECT_FALSE(map.surfaceAt(2.5, 0.0, s));
   EXPECT_FALSE(map.surfaceAt(3.0, 0.0, s));
   EXPECT_FALSE(map.surfaceAt(0.0, -1.01, s));
   EXPECT_FALSE(map.surfaceAt(0.0, 1.5, s));
   EXPECT_FALSE(map.surfaceAt(NAN, 0.0, s));
   EXPECT_TRUE(map.surfaceAt(2.499, 0.999, s));
-  pb::TerrainMap::Support sup;
+  planning::TerrainMap::Support sup;
   EXPECT_FALSE(map.supportAt(2.45, 0.0, 0.0, 0.1, 0.065, sup));  // the toe is beyond x = 2.5
   EXPECT_FALSE(map.supportAt(0.0, 0.97, kPi / 2, 0.1, 0.065, sup));
   EXPECT_TRUE(map.supportAt(2.35, 0.0, 0.0, 0.1, 0.065, sup));
   EXPECT_THROW(map.supportAt(0.0, 0.0, 0.0, -0.1, 0.065, sup), std::invalid_argument);
   EXPECT_THROW(map.supportAt(0.0, 0.0, 0.0, 0.1, 0.065, sup, NAN), std::invalid_argument);
 
-  const pb::TerrainMap empty;
+  const planning::TerrainMap empty;
   EXPECT_EQ(empty.resolution(), 0.0);
   EXPECT_FALSE(empty.surfaceAt(0.0, 0.0, s));
   EXPECT_FALSE(empty.supportAt(0.0, 0.0, 0.0, 0.1, 0.065, sup));
@@ -238,12 +237,12 @@ TEST(TerrainMap, OutsideTheExtentIsFalse) {
 }
 
 TEST(TerrainMap, BoxesAreClippedToTheExtent) {
-  pb::TerrainSettings settings;
+  planning::TerrainSettings settings;
   settings.max.z() = 0.2;
   // Half beyond x = 2.5 and taller than the extent's top (z up to 0.3).
-  const pb::TerrainMap map =
-      pb::TerrainMap::build(settings, {box("wall", {0.4, 0.2, 0.3}, {2.5, 0.0, 0.15})});
-  pb::TerrainMap::Surface s;
+  const planning::TerrainMap map =
+      planning::TerrainMap::build(settings, {box("wall", {0.4, 0.2, 0.3}, {2.5, 0.0, 0.15})});
+  planning::TerrainMap::Surface s;
   ASSERT_TRUE(map.surfaceAt(2.4, 0.0, s));
   EXPECT_NEAR(s.height, 0.2, kExact);
   EXPECT_FALSE(map.surfaceAt(2.6, 0.0, s));
@@ -251,15 +250,15 @@ TEST(TerrainMap, BoxesAreClippedToTheExtent) {
 }
 
 TEST(TerrainMap, BadSettingsAndBodiesThrow) {
-  pb::TerrainSettings bad;
+  planning::TerrainSettings bad;
   bad.resolution = 0.0;
-  expectError([&] { pb::TerrainMap::build(bad, {}); }, {"resolution", "0"});
+  expectError([&] { planning::TerrainMap::build(bad, {}); }, {"resolution", "0"});
   bad = {};
   bad.min.x() = 3.0;
-  expectError([&] { pb::TerrainMap::build(bad, {}); }, {"min", "3", "on x"});
+  expectError([&] { planning::TerrainMap::build(bad, {}); }, {"min", "3", "on x"});
   expectError(
       [&] {
-        pb::TerrainMap::build({}, {box("flat", {0.5, 0.0, 0.1}, {0.0, 0.0, 0.0})});
+        planning::TerrainMap::build({}, {box("flat", {0.5, 0.0, 0.1}, {0.0, 0.0, 0.0})});
       },
       {"flat", "size"});
 }
@@ -267,24 +266,24 @@ TEST(TerrainMap, BadSettingsAndBodiesThrow) {
 TEST(TerrainMap, LoadOfAMissingOrGarbageFileNamesIt) {
   const fs::path dir = scratchDir();
   const std::string missing = (dir / "nowhere.bt").string();
-  expectError([&] { pb::TerrainMap::load(missing); }, {missing});
+  expectError([&] { planning::TerrainMap::load(missing); }, {missing});
   const std::string garbage = (dir / "garbage.bt").string();
   std::ofstream(garbage) << "this is not an octree\n1 2 3\n";
-  expectError([&] { pb::TerrainMap::load(garbage); }, {garbage, "not an OctoMap"});
+  expectError([&] { planning::TerrainMap::load(garbage); }, {garbage, "not an OctoMap"});
   const std::string empty = (dir / "empty.bt").string();
   std::ofstream(empty).close();
-  expectError([&] { pb::TerrainMap::load(empty); }, {empty});
-  expectError([&] { pb::TerrainMap::load(dir.string()); }, {dir.string()});  // a folder
-  pb::TerrainSettings settings;
+  expectError([&] { planning::TerrainMap::load(empty); }, {empty});
+  expectError([&] { planning::TerrainMap::load(dir.string()); }, {dir.string()});  // a folder
+  planning::TerrainSettings settings;
   settings.bt_file = garbage;
-  expectError([&] { pb::TerrainMap::build(settings, {platform()}); }, {garbage});
+  expectError([&] { planning::TerrainMap::build(settings, {platform()}); }, {garbage});
   fs::remove_all(dir);
 }
 
 TEST(TerrainSettings, ParsesEveryKeyAndResolvesPaths) {
   const fs::path dir = scratchDir();
   std::ofstream(dir / "terrain.bt") << "x";
-  const pb::TerrainSettings s = pb::parseTerrainSettings(
+  const planning::TerrainSettings s = planning::parseTerrainSettings(
       yaml("{min: [-0.5, -0.6, -0.1], max: [3, 0.7, 1], resolution: 0.02, bt_file: terrain.bt, "
            "save_bt: out/saved.bt}"),
       "scene.yaml", dir.string());
@@ -294,23 +293,23 @@ TEST(TerrainSettings, ParsesEveryKeyAndResolvesPaths) {
   EXPECT_EQ(fs::path(s.bt_file), fs::weakly_canonical(dir / "terrain.bt"));
   EXPECT_EQ(fs::path(s.save_bt), fs::weakly_canonical(dir / "out/saved.bt"));
 
-  const pb::TerrainSettings defaults = pb::parseTerrainSettings(YAML::Node(), "scene.yaml", "/");
-  EXPECT_EQ(defaults.min, pb::TerrainSettings{}.min);
-  EXPECT_EQ(defaults.max, pb::TerrainSettings{}.max);
+  const planning::TerrainSettings defaults = planning::parseTerrainSettings(YAML::Node(), "scene.yaml", "/");
+  EXPECT_EQ(defaults.min, planning::TerrainSettings{}.min);
+  EXPECT_EQ(defaults.max, planning::TerrainSettings{}.max);
   EXPECT_EQ(defaults.resolution, 0.01);
   EXPECT_TRUE(defaults.bt_file.empty());
   EXPECT_TRUE(defaults.save_bt.empty());
-  const pb::TerrainSettings partial =
-      pb::parseTerrainSettings(yaml("{resolution: 0.05, save_bt: /tmp/a.bt}"), "f.yaml", "/");
+  const planning::TerrainSettings partial =
+      planning::parseTerrainSettings(yaml("{resolution: 0.05, save_bt: /tmp/a.bt}"), "f.yaml", "/");
   EXPECT_EQ(partial.resolution, 0.05);
-  EXPECT_EQ(partial.max, pb::TerrainSettings{}.max);
+  EXPECT_EQ(partial.max, planning::TerrainSettings{}.max);
   EXPECT_EQ(partial.save_bt, "/tmp/a.bt");
   fs::remove_all(dir);
 }
 
 TEST(TerrainSettings, ErrorsNameTheFileTheFieldAndTheValue) {
   auto parse = [](const std::string& text) {
-    return [text] { pb::parseTerrainSettings(yaml(text), "scene.yaml", "/nonexistent"); };
+    return [text] { planning::parseTerrainSettings(yaml(text), "scene.yaml", "/nonexistent"); };
   };
   expectError(parse("{resolution: 0}"), {"scene.yaml", "planner.terrain.resolution", "0"});
   expectError(parse("{resolution: -0.01}"), {"planner.terrain.resolution", "-0.01"});
@@ -334,11 +333,11 @@ TEST(TerrainSettings, ErrorsNameTheFileTheFieldAndTheValue) {
 TEST(TerrainMap, BuildTimeOfTheDefaultExtent) {
   // 3.5 x 2 m at 1 cm with the platform and the tilted box: reported, not asserted.
   const auto t0 = std::chrono::steady_clock::now();
-  const pb::TerrainMap map =
-      pb::TerrainMap::build(pb::TerrainSettings{}, {platform(), tiltedBox()});
+  const planning::TerrainMap map =
+      planning::TerrainMap::build(planning::TerrainSettings{}, {platform(), tiltedBox()});
   const auto t1 = std::chrono::steady_clock::now();
   int n = 0;
-  pb::TerrainMap::Support sup;
+  planning::TerrainMap::Support sup;
   for (int k = 0; k < 310; ++k) n += map.supportAt(-0.8 + 0.01 * k, 0.1, 0.3, 0.1, 0.065, sup);
   const auto t2 = std::chrono::steady_clock::now();
   EXPECT_EQ(n, 310);

@@ -3,23 +3,24 @@
 #include <gtest/gtest.h>
 
 #include "../allocation_counter.hpp"
+#include "passid/sim_bridge/scenario_plant_config.hpp"
 #include "passid/dynamics/data.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
-#include "passid/planner_bridge/run_inprocess.hpp"
-#include "passid/planner_bridge/scenario_controller.hpp"
+#include "passid/inprocess/run_inprocess.hpp"
+#include "passid/control/scenario_controller.hpp"
 #include "passid/sim_bridge/plant.hpp"
 
-namespace passid::planner_bridge {
+namespace passid::inprocess {
 namespace {
 
 TEST(WalkAllocation, WalkingCyclesAllocateNothing) {
-  const Scenario s = loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_20cm.yaml");
-  sim_bridge::Plant plant(scenarioPlantConfig(s));
+  const scenario::Scenario s = scenario::loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_20cm.yaml");
+  sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
   const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
   const Eigen::VectorXd q0 = plant.q();
-  ScenarioController built = buildScenarioController(s, model, q0, "wrist_left_ft_link");
+  control::ScenarioController built = control::buildScenarioController(s, model, q0, "wrist_left_ft_link");
   wbc::Controller* controller = built.controller.get();
-  ForceContactSupervisor& supervisor = *built.supervisor;
+  control::ForceContactSupervisor& supervisor = *built.supervisor;
   Eigen::VectorXd q(model.nq), v(model.nv);
   const dynamics::Vector6 no_wrench = dynamics::Vector6::Zero();
   long allocations = 0;
@@ -50,4 +51,4 @@ TEST(WalkAllocation, WalkingCyclesAllocateNothing) {
 }
 
 }  // namespace
-}  // namespace passid::planner_bridge
+}  // namespace passid::inprocess

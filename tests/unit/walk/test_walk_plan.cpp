@@ -3,10 +3,10 @@
 
 #include <cmath>
 
-#include "passid/planner_bridge/walk_plan.hpp"
-#include "passid/planner_bridge/walk_timeline.hpp"
+#include "passid/planning/walk_plan.hpp"
+#include "passid/planning/walk_timeline.hpp"
 
-namespace passid::planner_bridge {
+namespace passid::planning {
 namespace {
 
 const SupportQuery kFlat = [](const Eigen::Vector2d&, double, double& h, Eigen::Vector3d& n) {
@@ -174,4 +174,4 @@ TEST(WalkTimeline, ContactScheduleAndSwingApex) {
 }
 
 }  // namespace
-}  // namespace passid::planner_bridge
+}  // namespace passid::planning

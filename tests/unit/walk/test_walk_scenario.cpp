@@ -4,21 +4,22 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "passid/sim_bridge/scenario_plant_config.hpp"
 #include "passid/dynamics/configuration.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
-#include "passid/planner_bridge/run_inprocess.hpp"
-#include "passid/planner_bridge/scenario.hpp"
-#include "passid/planner_bridge/scenario_controller.hpp"
+#include "passid/inprocess/run_inprocess.hpp"
+#include "passid/scenario/scenario.hpp"
+#include "passid/control/scenario_controller.hpp"
 #include "passid/sim_bridge/plant.hpp"
 
-namespace passid::planner_bridge {
+namespace passid::inprocess {
 namespace {
 
 const std::string kWalk = std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_20cm.yaml";
 
-void maybeCsv(const RunResult& r, const std::string& name) {
+void maybeCsv(const run_analysis::RunResult& r, const std::string& name) {
   if (const char* prefix = std::getenv("PASSID_SCENARIO_CSV"))
-    writeCsv(std::string(prefix) + name + ".csv", r.samples);
+    run_analysis::writeCsv(std::string(prefix) + name + ".csv", r.samples);
 }
 
 /// Extra overrides from PASSID_SCENARIO_SET ("a=1;b=2"), for experiments.
@@ -36,9 +37,9 @@ std::vector<std::string> extraOverrides() {
 }
 
 TEST(WalkScenario, PassiveWalksOneMetreWithoutFalling) {
-  const Scenario s = loadScenario(kWalk, extraOverrides());
-  const RunResult r = runInProcess(s);
-  std::cout << describe(r.summary);
+  const scenario::Scenario s = scenario::loadScenario(kWalk, extraOverrides());
+  const run_analysis::RunResult r = runInProcess(s);
+  std::cout << run_analysis::describe(r.summary);
   maybeCsv(r, "walk_passive");
   EXPECT_FALSE(r.summary.fell) << r.summary.fall_reason;
   EXPECT_GE(r.summary.distance_x, 0.95);
@@ -48,10 +49,10 @@ TEST(WalkScenario, PassiveWalksOneMetreWithoutFalling) {
 }
 
 TEST(WalkScenario, StepsUpTheFiveCentimetrePlatformWithHeightsFromTheOctoMap) {
-  const Scenario s = loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_platform.yaml",
+  const scenario::Scenario s = scenario::loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_platform.yaml",
                                   extraOverrides());
-  const RunResult r = runInProcess(s);
-  std::cout << describe(r.summary);
+  const run_analysis::RunResult r = runInProcess(s);
+  std::cout << run_analysis::describe(r.summary);
   maybeCsv(r, "walk_platform");
   EXPECT_FALSE(r.summary.fell) << r.summary.fall_reason;
   EXPECT_GE(r.summary.distance_x, 0.95);
@@ -70,9 +71,9 @@ TEST(WalkScenario, ThePapersTankEmptiesAtTheFirstLiftOff) {
   auto over = extraOverrides();
   over.push_back("planner.walk.tank_design.enabled=false");
   over.push_back("duration=6.0");
-  const Scenario s = loadScenario(kWalk, over);
-  const RunResult r = runInProcess(s);
-  std::cout << describe(r.summary);
+  const scenario::Scenario s = scenario::loadScenario(kWalk, over);
+  const run_analysis::RunResult r = runInProcess(s);
+  std::cout << run_analysis::describe(r.summary);
   maybeCsv(r, "walk_paper_tank");
   EXPECT_GT(r.summary.beta_zero_time, 0.05);
   EXPECT_NEAR(r.summary.tank_min, 0.1, 0.02);  // E_min
@@ -80,13 +81,13 @@ TEST(WalkScenario, ThePapersTankEmptiesAtTheFirstLiftOff) {
 }
 
 TEST(WalkScenario, DesignedTankCoversTheReferences) {
-  const Scenario s = loadScenario(kWalk);
-  sim_bridge::Plant plant(scenarioPlantConfig(s));
+  const scenario::Scenario s = scenario::loadScenario(kWalk);
+  sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
   const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
-  const ScenarioController built =
-      buildScenarioController(s, model, plant.q(), "wrist_left_ft_link");
+  const control::ScenarioController built =
+      control::buildScenarioController(s, model, plant.q(), "wrist_left_ft_link");
   ASSERT_TRUE(built.tank_designed);
-  const TankDesign& d = built.tank;
+  const planning::TankDesign& d = built.tank;
   const wbc::TankParameters& c = built.controller->settings().tank;
   std::cout << "leg " << d.leg_mass << " kg, swing " << d.swing_energy << " J, CoM " << d.com_energy
             << " J, peak " << d.peak_power << " W -> E_max " << d.e_max << " J, P_low " << d.p_low
@@ -101,4 +102,4 @@ TEST(WalkScenario, DesignedTankCoversTheReferences) {
 }
 
 }  // namespace
-}  // namespace passid::planner_bridge
+}  // namespace passid::inprocess

@@ -1,9 +1,9 @@
 // ZMP preview control: the cart-table ZMP follows a stepped reference, gains are finite.
 #include <gtest/gtest.h>
 
-#include "passid/planner_bridge/zmp_preview.hpp"
+#include "passid/planning/zmp_preview.hpp"
 
-namespace passid::planner_bridge {
+namespace passid::planning {
 namespace {
 
 TEST(ZmpPreview, ZmpTracksAStepWithPreviewAndCoMSettlesOnIt) {
@@ -37,4 +37,4 @@ TEST(ZmpPreview, RejectsBadSettings) {
 }
 
 }  // namespace
-}  // namespace passid::planner_bridge
+}  // namespace passid::planning

@@ -9,14 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "passid/controller/gain_ramps.hpp"
+#include "passid/control/gain_ramps.hpp"
 #include "passid/dds/command_line.hpp"
 #include "passid/dds/component.hpp"
 #include "passid/dds/parameter_server.hpp"
 #include "passid/dds/ready_announcer.hpp"
-#include "passid/planner_bridge/force_contact_supervisor.hpp"
-#include "passid/planner_bridge/scenario.hpp"
-#include "passid/planner_bridge/scenario_controller.hpp"
+#include "passid/control/force_contact_supervisor.hpp"
+#include "passid/scenario/scenario.hpp"
+#include "passid/control/scenario_controller.hpp"
 #include "passid/wbc/controller.hpp"
 
 namespace passid::msg {
@@ -61,10 +61,10 @@ class ControllerComponent : public dds::Component {
   void publish(const msg::RobotState& state, const wbc::ControllerOutput& out);
 
   ControllerOptions options_;
-  planner_bridge::Scenario scenario_;
+  scenario::Scenario scenario_;
   std::unique_ptr<dynamics::Model> model_;
   std::unique_ptr<wbc::Controller> controller_;
-  std::unique_ptr<planner_bridge::ForceContactSupervisor> supervisor_;
+  std::unique_ptr<control::ForceContactSupervisor> supervisor_;
   std::unique_ptr<Dds> dds_;
   std::unique_ptr<dds::ParameterServer> parameters_;
   std::unique_ptr<dds::ReadyAnnouncer> ready_;
@@ -73,8 +73,8 @@ class ControllerComponent : public dds::Component {
   std::vector<std::string> task_names_, contact_names_;
   const wbc::ComTask* com_task_ = nullptr;  // the "com" task of the current build, if any
   std::vector<const wbc::Contact*> contacts_;
-  std::optional<planner_bridge::SoleTracker> soles_;  // of the current build
-  GainRamps ramps_;  ///< runtime gain changes (README.md, "Runtime gain changes")
+  std::optional<control::SoleTracker> soles_;  // of the current build
+  control::GainRamps ramps_;  ///< runtime gain changes (README.md, "Runtime gain changes")
 
   Eigen::VectorXd q_, v_;
   long last_seq_ = -1;

@@ -14,7 +14,7 @@
 #include "passid/dds/command_line.hpp"
 #include "passid/dds/component.hpp"
 #include "passid/dds/ready_announcer.hpp"
-#include "passid/planner_bridge/scenario.hpp"
+#include "passid/scenario/scenario.hpp"
 
 namespace passid::msg {
 class References;
@@ -56,7 +56,7 @@ class PlannerComponent : public dds::Component {
   void publishPlan(const std::vector<msg::References>& parts);
 
   PlannerOptions options_;
-  Scenario scenario_;
+  scenario::Scenario scenario_;
   std::unique_ptr<Dds> dds_;
   std::unique_ptr<Walk> walk_;  ///< a walk scenario's settings and initial soles, else null
   std::unique_ptr<dds::ReadyAnnouncer> ready_;

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "passid/dynamics/spatial.hpp"
-#include "passid/planner_bridge/walk_plan.hpp"
+#include "passid/planning/walk_plan.hpp"
 #include "passid_msgs/WalkPlan.h"
 
 namespace passid::planner_bridge {
@@ -22,11 +22,11 @@ inline constexpr std::size_t kMaxComSamples = 4096;
 /// an orientation that is not a unit quaternion (within 1e-6; it is normalised), CoM samples that
 /// end before the last landing. Times in order and reachability are validateWalkPlan's.
 std::string walkPlanFromMessage(const msg::WalkPlanRequest& request, const dynamics::SE3& left0,
-                                const dynamics::SE3& right0, WalkPlan& plan);
+                                const dynamics::SE3& right0, planning::WalkPlan& plan);
 
 /// The request of a plan (for outside planners and tests): its steps and its first `samples` CoM
 /// samples (0: all). Throws std::length_error beyond the bounds above.
-msg::WalkPlanRequest walkPlanToMessage(const WalkPlan& plan, unsigned plan_id,
+msg::WalkPlanRequest walkPlanToMessage(const planning::WalkPlan& plan, unsigned plan_id,
                                        std::size_t samples = 0);
 
 }  // namespace passid::planner_bridge

@@ -1,0 +1,28 @@
+// The plant as the control cycle sees it (ros2_control's hardware interface): read the state, write the torque.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "passid/dynamics/spatial.hpp"
+#include "passid/wbc/controller.hpp"
+
+namespace passid::control {
+
+/// One cycle's state as the controller reads it.
+struct PlantState {
+  double t = 0.0;                     ///< [s] the plant's (simulation) clock
+  Eigen::VectorXd q, v;               ///< nq, nv: base pose/twist and joint positions/velocities
+  dynamics::Vector6 wrist_wrench = dynamics::Vector6::Zero();  ///< hand F/T, sensor frame
+  bool valid = true;  ///< false: the port got no usable state (the cycle holds the last torque)
+};
+
+/// The plant behind the control cycle. read() fills the state of this cycle (sized by the
+/// cycle), write() sends the torque the cycle computed for it. Neither may allocate.
+class PlantPort {
+ public:
+  virtual ~PlantPort() = default;
+  virtual void read(PlantState& state) = 0;
+  virtual void write(const wbc::ControllerOutput& output) = 0;
+};
+
+}  // namespace passid::control

@@ -1,0 +1,87 @@
+// The analysis of a run (plateau force RMS, contact-loss delay, tank, passivity,
+// step times) from its per-cycle samples: shared by the in-process runner and `passid run`.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "passid/run_analysis/quantile.hpp"
+#include "passid/scenario/scenario.hpp"
+#include "passid/planning/scripted_timeline.hpp"
+
+namespace passid::run_analysis {
+
+/// One entry per control cycle (all vectors have the same length).
+struct RunSamples {
+  /// force_measured: the raw normal force at the tool tip; force_filtered: what the force
+  /// task and the detector saw.
+  std::vector<double> t, force_desired, force_measured, force_filtered, e_tank, alpha, beta, gamma,
+      base_height, port_power, h, h_dot, step_time_us;
+  std::vector<Eigen::Vector3d> com, tool_position;  ///< CoM and tool frame origin (world)
+  /// Walk: base position, the CoM reference and the soles with their references (world).
+  std::vector<Eigen::Vector3d> base_position, com_reference, left_foot, right_foot, left_foot_ref,
+      right_foot_ref;
+  std::vector<int> status;  ///< wbc::StepStatus as int
+  void reserve(std::size_t n);
+  std::size_t size() const { return t.size(); }
+};
+
+struct RunSummary {
+  std::string mode;
+  int cycles = 0;
+  bool fell = false;
+  double fall_time = -1.0;
+  std::string fall_reason;
+  double force_rms_10n = -1.0, force_rms_30n = -1.0;  ///< [N] on the plateaus, after the settle
+  double contact_loss_time = -1.0;                    ///< [s] detector fired (-1: never)
+  double contact_loss_detect_delay = -1.0;            ///< [s] after the block's removal
+  std::string contact_loss_reason;
+  double tank_min = 0.0, tank_max = 0.0;  ///< [J]
+  int passivity_violations = 0;           ///< cycles with Hdot > -v^T N^T tau + tolerance
+  double worst_passivity_excess = 0.0;    ///< [W] max(Hdot - port power)
+  int fallbacks = 0, bad_states = 0;
+  double step_time_median_us = 0.0, step_time_p99_us = 0.0;
+  double min_base_height = 0.0;
+  double wall_time_s = 0.0;
+  // walk scenarios (planner.walk); -1 when not a walk
+  bool walk = false;
+  double distance_x = -1.0;      ///< [m] base forward travel (x) from the first to the last sample
+  double com_rms = -1.0;         ///< [m] RMS of |CoM - reference|
+  double feet_rms = -1.0;        ///< [m] RMS of |sole - reference| over both soles
+  double beta_zero_time = -1.0;  ///< [s] time with beta below 1e-3
+  int steps_planned = 0;
+};
+
+struct RunResult {
+  RunSummary summary;
+  RunSamples samples;
+};
+
+
+/// What happened during the run that the samples do not carry (times in s, < 0: never).
+struct RunEvents {
+  bool fell = false;  ///< the plant reported a fall (the base height is checked as well)
+  double fall_time = -1.0;
+  std::string fall_reason;
+  double contact_loss_time = -1.0;  ///< the controller's detector fired
+  std::string contact_loss_reason;
+};
+
+/// The summary of a run: force RMS on the plateaus of `script` (skipping the scenario's
+/// monitor.force_settle at each start, up to the target body's removal), contact-loss delay after
+/// the removal, tank min/max, passivity violations (cycles with status Ok and
+/// h_dot - port_power > monitor.tolerance), fallbacks, bad states, step-time median and p99, and
+/// a fall when `events` says so or the base height went below monitor.fall_height. mode comes
+/// from the scenario; wall_time_s is left 0.
+RunSummary summarise(const scenario::Scenario& scenario, const planning::ScriptInfo& script, const RunSamples& samples,
+                     const RunEvents& events = {});
+
+
+/// Writes the samples as CSV (one header line, one row per cycle).
+void writeCsv(const std::string& path, const RunSamples& samples);
+
+/// Human-readable summary, one line per figure.
+std::string describe(const RunSummary& summary);
+
+}  // namespace passid::run_analysis

@@ -1,0 +1,201 @@
+// summarise(): the run analysis of the force-contact scenario over recorded samples.
+#include "passid/run_analysis/run_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "passid/wbc/controller.hpp"
+
+namespace passid::run_analysis {
+
+void RunSamples::reserve(std::size_t n) {
+  for (auto* v : {&t, &force_desired, &force_measured, &force_filtered, &e_tank, &alpha, &beta,
+                  &gamma, &base_height, &port_power, &h, &h_dot, &step_time_us})
+    v->reserve(n);
+  for (auto* v : {&com, &tool_position, &base_position, &com_reference, &left_foot, &right_foot,
+                  &left_foot_ref, &right_foot_ref})
+    v->reserve(n);
+  status.reserve(n);
+}
+
+
+
+namespace {
+
+/// RMS of |a - b| over the samples where both are finite; -1 when there are none.
+double rmsDistance(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b,
+                   double& acc, int& count) {
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+    const Eigen::Vector3d e = a[k] - b[k];
+    if (!e.allFinite()) continue;
+    acc += e.squaredNorm();
+    ++count;
+  }
+  return count ? std::sqrt(acc / count) : -1.0;
+}
+
+void summariseWalk(const planning::ScriptInfo& script, const RunSamples& rec, RunSummary& sum) {
+  sum.walk = true;
+  sum.steps_planned = static_cast<int>(script.walk_plan.steps.size());
+  const Eigen::Vector3d* first = nullptr;
+  const Eigen::Vector3d* last = nullptr;
+  for (const Eigen::Vector3d& p : rec.base_position)
+    if (p.allFinite()) {
+      if (!first) first = &p;
+      last = &p;
+    }
+  sum.distance_x = first ? last->x() - first->x() : -1.0;
+  double acc = 0.0;
+  int count = 0;
+  sum.com_rms = rmsDistance(rec.com, rec.com_reference, acc, count);
+  acc = 0.0;
+  count = 0;
+  rmsDistance(rec.left_foot, rec.left_foot_ref, acc, count);
+  sum.feet_rms = rmsDistance(rec.right_foot, rec.right_foot_ref, acc, count);
+  double zero = 0.0;
+  for (std::size_t k = 1; k < rec.size(); ++k)
+    if (std::isfinite(rec.beta[k]) && rec.beta[k] < 1e-3) zero += rec.t[k] - rec.t[k - 1];
+  sum.beta_zero_time = zero;
+}
+
+}  // namespace
+
+RunSummary summarise(const scenario::Scenario& s, const planning::ScriptInfo& script, const RunSamples& rec,
+                     const RunEvents& events) {
+  RunSummary sum;
+  sum.mode = s.mode;
+  sum.cycles = static_cast<int>(rec.size());
+  double removal = s.duration;
+  if (!script.walk) {
+    const scenario::ScenarioBody& target = s.body(script.target_body);
+    if (target.remove_at >= 0.0) removal = target.remove_at;
+  }
+
+  auto rms = [&](double level) {
+    double acc = 0.0;
+    int count = 0;
+    for (const planning::ForcePlateau& p : script.plateaus) {
+      if (std::abs(p.force - level) > 1e-9) continue;
+      const double a = p.t_start + s.monitor.force_settle, b = std::min(p.t_end, removal);
+      for (std::size_t k = 0; k < rec.size(); ++k)
+        if (rec.t[k] >= a && rec.t[k] < b) {
+          const double e = rec.force_measured[k] - rec.force_desired[k];
+          if (!std::isfinite(e)) continue;
+          acc += e * e;
+          ++count;
+        }
+    }
+    return count ? std::sqrt(acc / count) : -1.0;
+  };
+  sum.force_rms_10n = rms(10.0);
+  sum.force_rms_30n = rms(30.0);
+
+  if (events.contact_loss_time >= 0.0) {
+    sum.contact_loss_time = events.contact_loss_time;
+    sum.contact_loss_detect_delay = events.contact_loss_time - removal;
+    sum.contact_loss_reason = events.contact_loss_reason;
+  }
+
+  auto finiteMinMax = [](const std::vector<double>& x, double& lo, double& hi) {
+    bool any = false;
+    for (double v : x) {
+      if (!std::isfinite(v)) continue;
+      lo = any ? std::min(lo, v) : v;
+      hi = any ? std::max(hi, v) : v;
+      any = true;
+    }
+  };
+  finiteMinMax(rec.e_tank, sum.tank_min, sum.tank_max);
+  double height_max = 0.0;
+  finiteMinMax(rec.base_height, sum.min_base_height, height_max);
+
+  sum.fell = events.fell;
+  sum.fall_time = events.fell ? events.fall_time : -1.0;
+  sum.fall_reason = events.fall_reason;
+  for (std::size_t k = 0; k < rec.size(); ++k) {
+    if (rec.base_height[k] < s.monitor.fall_height && (!sum.fell || rec.t[k] < sum.fall_time)) {
+      sum.fell = true;
+      sum.fall_time = rec.t[k];
+      sum.fall_reason = "base height " + std::to_string(rec.base_height[k]) + " m";
+      break;
+    }
+  }
+
+  for (std::size_t k = 0; k < rec.size(); ++k) {
+    if (rec.status[k] == static_cast<int>(wbc::StepStatus::Fallback)) ++sum.fallbacks;
+    if (rec.status[k] == static_cast<int>(wbc::StepStatus::BadState)) ++sum.bad_states;
+    if (rec.status[k] != static_cast<int>(wbc::StepStatus::Ok)) continue;
+    const double excess = rec.h_dot[k] - rec.port_power[k];
+    if (!std::isfinite(excess)) continue;
+    sum.worst_passivity_excess = std::max(sum.worst_passivity_excess, excess);
+    if (excess > s.monitor.tolerance) ++sum.passivity_violations;
+  }
+  if (script.walk) summariseWalk(script, rec, sum);
+  std::vector<double> steps;
+  steps.reserve(rec.step_time_us.size());
+  for (double x : rec.step_time_us)
+    if (std::isfinite(x)) steps.push_back(x);
+  sum.step_time_median_us = quantile(steps, 0.5);
+  sum.step_time_p99_us = quantile(steps, 0.99);
+  return sum;
+}
+
+void writeCsv(const std::string& path, const RunSamples& r) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  f << "t,force_desired,force_measured,force_filtered,e_tank,alpha,beta,gamma,base_height,port_"
+       "power,h,h_dot,"
+       "step_time_us,com_x,com_y,com_z,tool_x,tool_y,tool_z,status";
+  const char* walk_columns[] = {"base", "com_ref", "lf", "rf", "lf_ref", "rf_ref"};
+  for (const char* c : walk_columns) f << ',' << c << "_x," << c << "_y," << c << "_z";
+  f << '\n';
+  auto at = [](const std::vector<Eigen::Vector3d>& v, std::size_t k) {
+    return k < v.size() ? v[k] : Eigen::Vector3d::Constant(std::nan(""));
+  };
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    f << r.t[k] << ',' << r.force_desired[k] << ',' << r.force_measured[k] << ','
+      << r.force_filtered[k] << ',' << r.e_tank[k] << ',' << r.alpha[k] << ',' << r.beta[k] << ','
+      << r.gamma[k] << ',' << r.base_height[k] << ',' << r.port_power[k] << ',' << r.h[k] << ','
+      << r.h_dot[k] << ',' << r.step_time_us[k] << ',' << r.com[k].x() << ',' << r.com[k].y() << ','
+      << r.com[k].z() << ',' << r.tool_position[k].x() << ',' << r.tool_position[k].y() << ','
+      << r.tool_position[k].z() << ',' << r.status[k];
+    for (const auto* v : {&r.base_position, &r.com_reference, &r.left_foot, &r.right_foot,
+                          &r.left_foot_ref, &r.right_foot_ref}) {
+      const Eigen::Vector3d x = at(*v, k);
+      f << ',' << x.x() << ',' << x.y() << ',' << x.z();
+    }
+    f << '\n';
+  }
+}
+
+std::string describe(const RunSummary& s) {
+  std::ostringstream o;
+  o << "mode " << s.mode << ", " << s.cycles << " cycles, wall " << s.wall_time_s << " s\n"
+    << "fell: "
+    << (s.fell ? "yes at " + std::to_string(s.fall_time) + " s (" + s.fall_reason + ")"
+               : std::string("no"))
+    << ", min base height " << s.min_base_height << " m\n";
+  if (s.walk)
+    o << "walk: " << s.steps_planned << " steps planned, base travelled " << s.distance_x
+      << " m; CoM tracking RMS " << s.com_rms << " m, feet " << s.feet_rms << " m; beta at 0 for "
+      << s.beta_zero_time << " s\n";
+  else
+    o << "force RMS: 10 N plateau " << s.force_rms_10n << " N, 30 N plateau " << s.force_rms_30n
+      << " N\n"
+      << "contact loss: " << (s.contact_loss_time >= 0.0 ? "detected at " : "not detected")
+      << (s.contact_loss_time >= 0.0 ? std::to_string(s.contact_loss_time) + " s, delay " +
+                                           std::to_string(s.contact_loss_detect_delay) + " s (" +
+                                           s.contact_loss_reason + ")"
+                                     : std::string())
+      << "\n";
+  o << "tank: [" << s.tank_min << ", " << s.tank_max << "] J; passivity violations "
+    << s.passivity_violations << " (worst excess " << s.worst_passivity_excess << " W)\n"
+    << "fallbacks " << s.fallbacks << ", bad states " << s.bad_states << "; step time median "
+    << s.step_time_median_us << " us, p99 " << s.step_time_p99_us << " us\n";
+  return o.str();
+}
+
+}  // namespace passid::run_analysis

@@ -1,0 +1,72 @@
+// The run recorder: DDS readers of the run's topics, CSV files at full rate, progress, run end.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "passid/dds/participant.hpp"
+#include "passid/cli/run_data.hpp"
+
+namespace passid::msg {
+class Event;
+}
+namespace passid::cli {
+
+class TopicSink;
+
+/// What the progress line shows (atomics written by the listeners).
+struct RecorderProgress {
+  bool any_state = false;
+  double sim_time = 0.0;     ///< t of the last robot_state
+  double wall_time = 0.0;    ///< [s] since the first robot_state
+  double tank_energy = 0.0;  ///< of the last tank_state
+  std::uint64_t states = 0;
+};
+
+/// Records robot_state, joint_command, tank_state, controller_status, passivity_report and
+/// events into <topics_dir>/<topic>.csv. The DDS listeners only copy samples into preallocated
+/// rings (`capacity` samples per topic); one background thread writes the files.
+class Recorder {
+ public:
+  Recorder(const dds::ParticipantOptions& options, const std::string& topics_dir,
+           std::size_t capacity = 8192);
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  /// Publishes Event{source "recorder", kind "ready"} once each 1 kHz reader (robot_state,
+  /// joint_command, tank_state, controller_status) has matched a writer: the sim waits for it
+  /// before its first step, so nothing of the run is missed. Call until it returns true.
+  bool readyOnceMatched();
+  RecorderProgress progress() const;
+  /// The sim published "scenario_end".
+  bool scenarioEnded() const { return scenario_end_.load(); }
+  /// The sim time of the first "fell" event (or STATE_FALLEN flag), < 0 when none.
+  double fellAt() const { return fell_at_.load(); }
+
+  /// Stops the readers, writes what is queued, closes the files; returns the run's data.
+  RecordedRun finish();
+
+ private:
+  void writerLoop();
+  void onEvent(const msg::Event& e);
+  void markFell(double t);
+
+  std::unique_ptr<dds::Participant> participant_;
+  std::vector<std::unique_ptr<TopicSink>> sinks_;   ///< the 1 kHz topics first, in this order:
+  static constexpr std::size_t kHighRateSinks = 4;  ///< robot_state .. controller_status
+  struct EventWriter;
+  std::unique_ptr<EventWriter> events_;
+  bool ready_sent_ = false;
+  RecordedRun run_;
+  std::thread writer_;
+  std::atomic<bool> stop_{false}, finished_{false}, scenario_end_{false};
+  std::atomic<double> fell_at_{-1.0}, first_t_{0.0}, last_t_{0.0}, tank_energy_{0.0};
+  std::atomic<long long> first_wall_ns_{0}, last_wall_ns_{0};
+  std::atomic<std::uint64_t> states_{0};
+};
+
+}  // namespace passid::cli

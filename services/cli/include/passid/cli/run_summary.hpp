@@ -1,0 +1,50 @@
+// The summary of one `passid run`: recorded data -> run_analysis::summarise -> summary.json.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "passid/run_analysis/run_analysis.hpp"
+#include "passid/scenario/scenario.hpp"
+#include "passid/planning/scripted_timeline.hpp"
+#include "passid/cli/run_data.hpp"
+
+namespace passid::cli {
+
+/// The script of the scenario (force plateaus, target body) from its planner section, on the
+/// robot model named by the scenario, from the robot's half-sitting.
+planning::ScriptInfo scenarioScript(const scenario::Scenario& scenario);
+
+/// One entry per controller_status sample, joined by seq with robot_state and tank_state
+/// (NaN where the partner is missing). base_height is the base z minus the scenario's ground.
+run_analysis::RunSamples toRunSamples(const scenario::Scenario& scenario,
+                                        const RecordedRun& run);
+
+/// Every robot_state seq (the last one excepted: its command may still be in flight when the
+/// run stops) against the joint_command seqs: states without a command, and extra commands.
+struct CommandCheck {
+  /// duplicate: commands seen again for a state (the controller re-sends the same command when
+  /// the lockstep sim re-sends a state whose command was lost on the best-effort 1 kHz topics;
+  /// it never computes a state twice). ok means no state went without a command.
+  /// unrecorded: states whose command fell in a gap of the recorded joint_command seqs (the
+  /// recorder lost it, counted in seq_gaps), not missing; a command missing before the first
+  /// or after the last recorded one is missing.
+  std::uint64_t states = 0, missing = 0, duplicate = 0, unrecorded = 0;
+};
+CommandCheck checkCommandsPerState(const RecordedRun& run);
+
+/// summary.json: fell, fall_time (null when standing), force_rms_10n/30n, contact-loss delay,
+/// tank_min/max, passivity_violations (the monitor's, from monitor_json or the last
+/// PassivityReport; -1 when neither came), step times, real_time_factor, mode, samples,
+/// dropped_samples, commands_per_state, duration, topics, end reason.
+nlohmann::json summaryJson(const scenario::Scenario& scenario, const RecordedRun& run,
+                           const std::string& monitor_json, const std::string& end_reason);
+
+/// A few lines for the terminal.
+std::string describeSummary(const nlohmann::json& summary);
+
+/// summary.json of --compare: both summaries and the differences that matter.
+nlohmann::json compareJson(const nlohmann::json& passive, const nlohmann::json& classic);
+std::string describeComparison(const nlohmann::json& comparison);
+
+}  // namespace passid::cli

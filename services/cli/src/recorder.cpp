@@ -1,0 +1,183 @@
+// Recorder: six TopicRecorders on one participant and the writer thread that drains them.
+#include "passid/cli/recorder.hpp"
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+
+#include "passid/dds/topics.hpp"
+#include "passid/dds/writer.hpp"
+#include "passid_msgs/EventsPubSubTypes.h"
+#include "passid_msgs/RobotPubSubTypes.h"
+#include "passid_msgs/TelemetryPubSubTypes.h"
+#include "passid/cli/topic_recorder.hpp"
+
+namespace passid::cli {
+namespace {
+
+namespace topics = dds::topics;
+
+Point3 point(const msg::Vector3& v) {
+  return {v.x(), v.y(), v.z()};
+}
+using Clock = std::chrono::steady_clock;
+
+long long nowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
+      .count();
+}
+
+std::string csvPath(const std::string& dir, const char* topic) {
+  return (std::filesystem::path(dir) / (std::string(topic) + ".csv")).string();
+}
+
+}  // namespace
+
+struct Recorder::EventWriter {
+  explicit EventWriter(dds::Participant& p) : writer(p, topics::kEvents, topics::kEvents) {}
+  dds::Writer<msg::EventPubSubType> writer;
+};
+
+Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& dir,
+                   std::size_t capacity) {
+  std::filesystem::create_directories(dir);
+  dds::ParticipantOptions o = options;
+  if (o.name.empty()) o.name = "recorder";
+  participant_ = std::make_unique<dds::Participant>(o);
+  dds::Participant& p = *participant_;
+  const std::size_t expected = 65536;
+  run_.states.reserve(expected);
+  run_.command_seqs.reserve(expected);
+  run_.tanks.reserve(expected);
+  run_.statuses.reserve(expected);
+
+  sinks_.push_back(std::make_unique<TopicRecorder<msg::RobotStatePubSubType>>(
+      p, topics::kRobotState, topics::kRobotStateRecorderProfile, csvPath(dir, topics::kRobotState),
+      capacity, msg::RobotState{},
+      [this](const msg::RobotState& s) {
+        const long long now = nowNs();
+        if (states_.fetch_add(1) == 0) {
+          first_wall_ns_.store(now);
+          first_t_.store(s.t());
+        }
+        last_wall_ns_.store(now);
+        last_t_.store(s.t());
+        if (s.flags() & msg::STATE_FALLEN) markFell(s.t());
+      },
+      [this](const msg::RobotState& s) {
+        run_.states.push_back(
+            {s.seq(), s.t(), s.base_position().z(), s.flags(), point(s.base_position())});
+      },
+      [](const msg::RobotState& s) { return s.seq(); }));
+  sinks_.push_back(std::make_unique<TopicRecorder<msg::JointCommandPubSubType>>(
+      p, topics::kJointCommand, topics::kJointCommandRecorderProfile,
+      csvPath(dir, topics::kJointCommand), capacity, msg::JointCommand{}, nullptr,
+      [this](const msg::JointCommand& c) { run_.command_seqs.push_back(c.seq()); },
+      [](const msg::JointCommand& c) { return c.seq(); }));
+  sinks_.push_back(std::make_unique<TopicRecorder<msg::TankStatePubSubType>>(
+      p, topics::kTankState, topics::kTelemetryRecorderProfile, csvPath(dir, topics::kTankState),
+      capacity, msg::TankState{},
+      [this](const msg::TankState& s) { tank_energy_.store(s.energy()); },
+      [this](const msg::TankState& s) {
+        run_.tanks.push_back({s.seq(), s.t(), s.energy(), s.alpha(), s.beta(), s.gamma(),
+                              s.port_power(), s.h(), s.h_dot(), s.mode()});
+      },
+      [](const msg::TankState& s) { return s.seq(); }));
+  msg::ControllerStatus status_prototype;
+  status_prototype.active_tasks().reserve(32);
+  status_prototype.active_contacts().reserve(8);
+  sinks_.push_back(std::make_unique<TopicRecorder<msg::ControllerStatusPubSubType>>(
+      p, topics::kControllerStatus, topics::kTelemetryRecorderProfile,
+      csvPath(dir, topics::kControllerStatus), capacity, status_prototype, nullptr,
+      [this](const msg::ControllerStatus& s) {
+        run_.statuses.push_back({s.seq(), s.t(), s.total_us(), s.force_desired(),
+                                 s.force_measured(), s.com().x(), s.com().y(), s.com().z(),
+                                 s.step_status(), s.contact_lost(), point(s.com_reference()),
+                                 point(s.left_sole()), point(s.right_sole()),
+                                 point(s.left_sole_reference()), point(s.right_sole_reference())});
+      },
+      [](const msg::ControllerStatus& s) { return s.seq(); }));
+  sinks_.push_back(std::make_unique<TopicRecorder<msg::PassivityReportPubSubType>>(
+      p, topics::kPassivityReport, topics::kPassivityReport, csvPath(dir, topics::kPassivityReport),
+      4096, msg::PassivityReport{}, nullptr, [this](const msg::PassivityReport& r) {
+        run_.last_report = ReportRow{r.t(),          r.balance(),         r.margin(),
+                                     r.violations(), r.tank_violations(), r.samples()};
+      }));
+  sinks_.push_back(std::make_unique<TopicRecorder<msg::EventPubSubType>>(
+      p, topics::kEvents, topics::kEvents, csvPath(dir, topics::kEvents), 1024, msg::Event{},
+      [this](const msg::Event& e) { onEvent(e); },
+      [this](const msg::Event& e) {
+        run_.events.push_back(
+            {e.t(), e.source().to_string(), e.kind().to_string(), e.text().to_string(), e.value()});
+      }));
+  events_ = std::make_unique<EventWriter>(p);
+  writer_ = std::thread([this] { writerLoop(); });
+}
+
+Recorder::~Recorder() {
+  try {
+    finish();
+  } catch (...) {
+  }
+}
+
+bool Recorder::readyOnceMatched() {
+  if (ready_sent_) return true;
+  for (std::size_t k = 0; k < kHighRateSinks; ++k)
+    if (sinks_[k]->matchedWriters() < 1) return false;
+  msg::Event e;
+  e.t(0.0);
+  e.source("recorder");
+  e.kind("ready");
+  e.text(
+      "recording robot_state joint_command tank_state controller_status passivity_report events");
+  ready_sent_ = events_->writer.write(e);
+  return ready_sent_;
+}
+
+void Recorder::markFell(double t) {
+  double none = -1.0;
+  fell_at_.compare_exchange_strong(none, t);
+}
+
+void Recorder::onEvent(const msg::Event& e) {
+  if (std::strcmp(e.kind().c_str(), "scenario_end") == 0) scenario_end_.store(true);
+  if (std::strcmp(e.kind().c_str(), "fell") == 0) markFell(e.t());
+}
+
+RecorderProgress Recorder::progress() const {
+  RecorderProgress p;
+  p.states = states_.load();
+  p.any_state = p.states > 0;
+  p.sim_time = last_t_.load();
+  if (p.any_state) p.wall_time = static_cast<double>(nowNs() - first_wall_ns_.load()) * 1e-9;
+  p.tank_energy = tank_energy_.load();
+  return p;
+}
+
+void Recorder::writerLoop() {
+  while (!stop_.load()) {
+    std::size_t n = 0;
+    for (auto& sink : sinks_) n += sink->drain();
+    if (n == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+RecordedRun Recorder::finish() {
+  if (finished_.exchange(true)) return run_;
+  for (auto& sink : sinks_) sink->stopReading();
+  stop_.store(true);
+  if (writer_.joinable()) writer_.join();
+  for (auto& sink : sinks_) {
+    sink->drain();
+    sink->close();
+    run_.topics.push_back(sink->stats());
+  }
+  events_.reset();
+  const double wall = static_cast<double>(last_wall_ns_.load() - first_wall_ns_.load()) * 1e-9;
+  run_.wall_time_s = states_.load() > 0 ? wall : 0.0;
+  run_.real_time_factor = wall > 0.0 ? (last_t_.load() - first_t_.load()) / wall : 0.0;
+  return run_;
+}
+
+}  // namespace passid::cli

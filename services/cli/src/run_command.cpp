@@ -1,0 +1,254 @@
+// runCommand: validate, record, spawn the services, watch, stop them, summarise, plot.
+#include "passid/cli/run_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "passid/cli/child_process.hpp"
+#include "passid/cli/exit_status.hpp"
+#include "passid/dds/shutdown_signal.hpp"
+#include "passid/scenario/scenario.hpp"
+#include "passid/cli/plot_runner.hpp"
+#include "passid/cli/recorder.hpp"
+#include "passid/cli/run_folder.hpp"
+#include "passid/cli/run_summary.hpp"
+
+namespace passid::cli {
+namespace fs = std::filesystem;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct Outcome {
+  int code = 0;
+  json summary;
+};
+
+/// Stops every child on the way out, also when an exception unwinds the run.
+struct ChildGroup {
+  std::vector<std::unique_ptr<ChildProcess>> children;
+  ~ChildGroup() { stop(); }
+  std::vector<std::string> stop() {
+    std::vector<ChildProcess*> raw;
+    for (auto& c : children) raw.push_back(c.get());
+    return stopAll(raw);
+  }
+};
+
+scenario::Scenario validate(const std::string& path, const std::vector<std::string>& sets) {
+  if (!fs::exists(path)) throw scenario::ScenarioError(path + ": no such scenario file");
+  try {
+    return scenario::loadScenario(path, sets);
+  } catch (const scenario::ScenarioError& e) {
+    const std::string what = e.what();
+    throw scenario::ScenarioError(what.find(path) == std::string::npos ? path + ": " + what : what);
+  } catch (const std::exception& e) {
+    throw scenario::ScenarioError(path + ": " + e.what());
+  }
+}
+
+std::vector<std::string> serviceArgs(const std::string& exe, const RunOptions& o,
+                                     const std::string& scenario_file,
+                                     const std::vector<std::string>& sets) {
+  std::vector<std::string> a{
+      exe, "--config", scenario_file, "--domain", std::to_string(o.domain), "--namespace", o.ns};
+  for (const auto& s : sets) {
+    a.push_back("--set");
+    a.push_back(s);
+  }
+  return a;
+}
+
+void printProgress(const RecorderProgress& p) {
+  if (!p.any_state) {
+    std::fprintf(stderr, "\rwaiting for the first robot_state ...   ");
+  } else {
+    const double rtf = p.wall_time > 0.0 ? p.sim_time / p.wall_time : 0.0;
+    std::fprintf(stderr, "\rt = %8.3f s   real-time factor %5.2f   E_tank %7.4f J   ", p.sim_time,
+                 rtf, p.tank_energy);
+  }
+  std::fflush(stderr);
+}
+
+Outcome runOnce(const RunOptions& o, const scenario::Scenario& scenario,
+                const std::vector<std::string>& sets, const std::string& dir) {
+  makeRunFolder(dir);
+  const std::string self = selfDirectory();
+  struct Service {
+    std::string name, exe;
+    std::vector<std::string> extra;
+  };
+  std::vector<Service> services{
+      {"monitor", "passid-monitor", {"--summary", (fs::path(dir) / "monitor.json").string()}},
+      {"planner", "passid-planner", {}},
+      {"controller", "passid-controller", {}},
+      {"sim",
+       "passid-sim",
+       {"--mode", o.mode, "--wait-for", "monitor,planner,controller,recorder"}}};
+  for (Service& s : services) {
+    const std::string path = findExecutable(s.exe, self);
+    if (path.empty()) {
+      std::cerr << "passid: error: the service executable " << s.exe << " is neither in " << self
+                << " nor on PATH (build it: ninja -C build " << s.exe << ")\n";
+      return {1, nullptr};
+    }
+    s.exe = path;
+  }
+
+  dds::ParticipantOptions dds_options;
+  dds_options.name = "recorder";
+  dds_options.domain = o.domain;
+  dds_options.ns = o.ns;
+  Recorder recorder(dds_options, (fs::path(dir) / "topics").string());
+
+  ChildGroup group;
+  for (const Service& s : services) {
+    std::vector<std::string> argv = serviceArgs(s.exe, o, scenario.file, sets);
+    argv.insert(argv.end(), s.extra.begin(), s.extra.end());
+    group.children.push_back(std::make_unique<ChildProcess>(
+        s.name, argv, (fs::path(dir) / "logs" / (s.name + ".log")).string()));
+  }
+  if (!o.quiet)
+    std::cerr << "passid: " << scenario.name << " (" << scenario.mode << ", " << o.mode << ") -> "
+              << dir << "\n";
+
+  std::string end_reason;
+  int code = 0;
+  const auto start = Clock::now();
+  auto last_print = start, last_state_wall = start;
+  std::uint64_t last_states = 0;
+  while (end_reason.empty()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(recorder.readyOnceMatched() ? 50 : 5));
+    const RecorderProgress p = recorder.progress();
+    const auto now = Clock::now();
+    if (p.states != last_states) {
+      last_states = p.states;
+      last_state_wall = now;
+    }
+    if (dds::ShutdownSignal::requested()) {
+      end_reason = "interrupted";
+      code = 130;
+    } else if (recorder.scenarioEnded()) {
+      end_reason = "scenario_end";
+    } else if (recorder.fellAt() >= 0.0 && p.sim_time >= recorder.fellAt() + 1.0) {
+      end_reason = "fell";
+    } else if (std::chrono::duration<double>(now - last_state_wall).count() > o.stall_timeout) {
+      end_reason = "stalled";
+      std::cerr << "\npassid: error: no robot_state for " << o.stall_timeout << " s\n";
+      code = 1;
+    } else {
+      for (auto& c : group.children)
+        if (c->poll()) {
+          // the sim exits right after its scenario_end event: give the event a moment
+          std::this_thread::sleep_for(std::chrono::milliseconds(300));
+          if (recorder.scenarioEnded()) {
+            end_reason = "scenario_end";
+            break;
+          }
+          end_reason = c->name() + " exited";
+          code = 1;
+          std::cerr << "\npassid: error: " << c->name() << " stopped on its own ("
+                    << c->describeExit() << "); the end of " << c->logPath() << ":\n"
+                    << fileTail(c->logPath(), 15);
+          break;
+        }
+    }
+    if (!o.quiet && now - last_print >= std::chrono::seconds(1)) {
+      printProgress(p);
+      last_print = now;
+    }
+  }
+  if (!o.quiet) {
+    printProgress(recorder.progress());
+    std::cerr << "\npassid: " << end_reason << "; stopping the services\n";
+  }
+  for (const std::string& name : group.stop())
+    std::cerr << "passid: warning: " << name << " did not stop within 5 s of SIGINT: killed\n";
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const RecordedRun run = recorder.finish();
+
+  Outcome out;
+  out.code = code;
+  out.summary = summaryJson(scenario, run, (fs::path(dir) / "monitor.json").string(), end_reason);
+  out.summary["run_folder"] = fs::absolute(dir).string();
+  writeJsonFile((fs::path(dir) / "summary.json").string(), out.summary);
+  std::cout << describeSummary(out.summary);
+  const std::string warning = makePlots(dir);
+  if (warning.empty())
+    std::cout << "plots: " << fs::absolute(fs::path(dir) / "plots").string() << "\n";
+  else
+    std::cerr << "passid: warning: " << warning << "\n";
+  std::cout << "summary: " << fs::absolute(fs::path(dir) / "summary.json").string() << "\n";
+  if (out.summary.value("dropped_samples", 0) != 0)
+    std::cerr << "passid: warning: " << out.summary["dropped_samples"]
+              << " samples were dropped (see summary.json topics)\n";
+  return out;
+}
+
+}  // namespace
+
+int runCommand(const RunOptions& o) {
+  std::vector<std::string> passive_sets = o.sets, classic_sets = o.sets;
+  passive_sets.push_back("controller.mode=passive");
+  classic_sets.push_back("controller.mode=classic");
+  scenario::Scenario scenario, classic;
+  try {
+    scenario = validate(o.scenario, o.compare ? passive_sets : o.sets);
+    if (o.compare) classic = validate(o.scenario, classic_sets);
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << "passid: error: " << e.what() << "\n";
+    return 2;
+  }
+  dds::ShutdownSignal::install();
+  const std::string dir = o.out.empty() ? defaultRunDirectory(scenario.name) : o.out;
+  try {
+    if (!o.compare) return runOnce(o, scenario, o.sets, dir).code;
+    const Outcome p = runOnce(o, scenario, passive_sets, (fs::path(dir) / "passive").string());
+    if (p.code != 0 && p.summary.is_null()) return p.code;
+    if (dds::ShutdownSignal::requested()) return 130;
+    const Outcome c = runOnce(o, classic, classic_sets, (fs::path(dir) / "classic").string());
+    if (!p.summary.is_null() && !c.summary.is_null()) {
+      const json cmp = compareJson(p.summary, c.summary);
+      writeJsonFile((fs::path(dir) / "summary.json").string(), cmp);
+      std::cout << describeComparison(cmp)
+                << "summary: " << fs::absolute(fs::path(dir) / "summary.json").string() << "\n"
+                << "plots: " << fs::absolute(fs::path(dir) / "passive" / "plots").string() << " "
+                << fs::absolute(fs::path(dir) / "classic" / "plots").string() << "\n";
+    }
+    return p.code != 0 ? p.code : c.code;
+  } catch (const std::exception& e) {
+    std::cerr << "passid: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+void addRunCommand(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand(
+      "run", "Run a scenario over the DDS services and write a run folder (topics, logs, plots)");
+  run->add_option("scenario", o->scenario, "scenario YAML (config/scenarios/*.yaml)")->required();
+  run->add_option("--set", o->sets,
+                  "override key.path=value (repeatable; passed to every service)");
+  run->add_option("--out", o->out, "run folder (default runs/<scenario>-<UTC time>)");
+  run->add_flag("--compare", o->compare,
+                "run passive then classic into DIR/passive and DIR/classic, compare them");
+  run->add_option("--mode", o->mode, "the sim's clock")
+      ->check(CLI::IsMember({"lockstep", "realtime"}))
+      ->capture_default_str();
+  run->add_option("--domain", o->domain, "DDS domain id")->capture_default_str();
+  run->add_option("--namespace", o->ns, "topic namespace")->capture_default_str();
+  run->add_flag("--quiet", o->quiet, "no progress line");
+  run->add_option("--stall-timeout", o->stall_timeout,
+                  "s of wall time without a robot_state before the run is abandoned")
+      ->capture_default_str();
+  run->callback([o] {
+    if (const int code = runCommand(*o); code != 0) throw ExitStatus{code};
+  });
+}
+
+}  // namespace passid::cli

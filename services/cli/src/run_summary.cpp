@@ -1,0 +1,321 @@
+// toRunSamples, the command check and the summary JSON of a recorded run.
+#include "passid/cli/run_summary.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unordered_map>
+
+#include "passid/dynamics/configuration.hpp"
+#include "passid/dynamics/urdf_loader.hpp"
+#include "passid/run_analysis/run_analysis.hpp"
+#include "passid/wbc/reference_timeline.hpp"
+
+namespace passid::cli {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double groundHeight(const scenario::Scenario& s) {
+  try {
+    const YAML::Node h = YAML::LoadFile(s.sim_config)["world"]["ground"]["height"];
+    return h ? h.as<double>() : 0.0;
+  } catch (const YAML::Exception&) {
+    return 0.0;
+  }
+}
+
+/// null for "never" (negative) and non-finite values.
+json timeOrNull(double x) {
+  return (x >= 0.0 && std::isfinite(x)) ? json(x) : json(nullptr);
+}
+json numberOrNull(double x) {
+  return std::isfinite(x) ? json(x) : json(nullptr);
+}
+
+}  // namespace
+
+planning::ScriptInfo scenarioScript(const scenario::Scenario& s) {
+  const YAML::Node robot = YAML::LoadFile(s.robot_yaml);
+  if (!robot["urdf"]) throw scenario::ScenarioError(s.robot_yaml + ": urdf: missing");
+  const fs::path urdf = fs::path(s.robot_yaml).parent_path() / robot["urdf"].as<std::string>();
+  const dynamics::Model model = dynamics::buildModelFromUrdfFile(urdf.string());
+  // q0: the robot's half-sitting (the hand moves are solved from there, as the planner does)
+  Eigen::VectorXd q0 = dynamics::neutralConfiguration(model);
+  if (const YAML::Node hs = robot["half_sitting"]) {
+    for (int i = 0; i < 3 && hs["base_position"]; ++i) q0[i] = hs["base_position"][i].as<double>();
+    for (int i = 0; i < 4 && hs["base_quaternion_xyzw"]; ++i)
+      q0[3 + i] = hs["base_quaternion_xyzw"][i].as<double>();
+    for (const auto& kv : hs["joints"])
+      if (const auto id = model.jointId(kv.first.as<std::string>()))
+        q0[7 + *id] = kv.second.as<double>();
+  }
+  wbc::ReferenceTimeline timeline;
+  return planning::buildScriptedTimeline(s, model, q0, timeline);
+}
+
+run_analysis::RunSamples toRunSamples(const scenario::Scenario& s, const RecordedRun& run) {
+  std::unordered_map<std::uint64_t, std::size_t> state_at, tank_at;
+  for (std::size_t k = 0; k < run.states.size(); ++k) state_at.emplace(run.states[k].seq, k);
+  for (std::size_t k = 0; k < run.tanks.size(); ++k) tank_at.emplace(run.tanks[k].seq, k);
+  const double ground = groundHeight(s);
+  run_analysis::RunSamples r;
+  const std::size_t n = run.statuses.size();  // (RunSamples::reserve lives with the plant)
+  for (auto* v : {&r.t, &r.force_desired, &r.force_measured, &r.e_tank, &r.alpha, &r.beta, &r.gamma,
+                  &r.base_height, &r.port_power, &r.h, &r.h_dot, &r.step_time_us})
+    v->reserve(n);
+  for (const StatusRow& c : run.statuses) {
+    const auto st = state_at.find(c.seq);
+    const auto tk = tank_at.find(c.seq);
+    const TankRow* tank = tk == tank_at.end() ? nullptr : &run.tanks[tk->second];
+    r.t.push_back(c.t);
+    r.force_desired.push_back(c.force_desired);
+    r.force_measured.push_back(c.force_measured);
+    r.e_tank.push_back(tank ? tank->energy : kNaN);
+    r.alpha.push_back(tank ? tank->alpha : kNaN);
+    r.beta.push_back(tank ? tank->beta : kNaN);
+    r.gamma.push_back(tank ? tank->gamma : kNaN);
+    r.base_height.push_back(st == state_at.end() ? kNaN : run.states[st->second].base_z - ground);
+    r.port_power.push_back(tank ? tank->port_power : kNaN);
+    r.h.push_back(tank ? tank->h : kNaN);
+    r.h_dot.push_back(tank ? tank->h_dot : kNaN);
+    r.step_time_us.push_back(c.total_us);
+    r.com.emplace_back(c.com_x, c.com_y, c.com_z);
+    auto v = [](const Point3& p) { return Eigen::Vector3d(p.x, p.y, p.z); };
+    r.com_reference.push_back(v(c.com_reference));
+    r.left_foot.push_back(v(c.left_sole));
+    r.right_foot.push_back(v(c.right_sole));
+    r.left_foot_ref.push_back(v(c.left_sole_reference));
+    r.right_foot_ref.push_back(v(c.right_sole_reference));
+    r.base_position.push_back(st == state_at.end() ? Eigen::Vector3d::Constant(kNaN)
+                                                   : v(run.states[st->second].base));
+    r.tool_position.emplace_back(kNaN, kNaN, kNaN);
+    r.status.push_back(c.step_status);
+  }
+  return r;
+}
+
+CommandCheck checkCommandsPerState(const RecordedRun& run) {
+  std::vector<std::uint64_t> states;
+  states.reserve(run.states.size());
+  for (const StateRow& s : run.states) states.push_back(s.seq);
+  std::sort(states.begin(), states.end());
+  states.erase(std::unique(states.begin(), states.end()), states.end());
+  if (!states.empty()) states.pop_back();
+  std::unordered_map<std::uint64_t, int> commands;
+  for (std::uint64_t seq : run.command_seqs) ++commands[seq];
+  std::vector<std::uint64_t> recorded(run.command_seqs);
+  std::sort(recorded.begin(), recorded.end());
+  CommandCheck check;
+  check.states = states.size();
+  for (std::uint64_t seq : states) {
+    const auto it = commands.find(seq);
+    if (it == commands.end()) {
+      // inside a gap of the recorded commands: the recorder lost it (a counted seq gap)
+      const bool in_gap = !recorded.empty() && seq > recorded.front() && seq < recorded.back();
+      ++(in_gap ? check.unrecorded : check.missing);
+    } else if (it->second > 1)
+      check.duplicate += static_cast<std::uint64_t>(it->second - 1);
+  }
+  return check;
+}
+
+json summaryJson(const scenario::Scenario& s, const RecordedRun& run, const std::string& monitor_json,
+                 const std::string& end_reason) {
+  run_analysis::RunEvents events;
+  for (const EventRow& e : run.events) {
+    if (e.kind == "fell" && !events.fell) {
+      events.fell = true;
+      events.fall_time = e.t;
+      events.fall_reason = e.text;
+    }
+    if (e.kind == "contact_lost" && events.contact_loss_time < 0.0) {
+      events.contact_loss_time = e.t;
+      events.contact_loss_reason = e.text;
+    }
+  }
+  for (const StateRow& st : run.states)
+    if ((st.flags & 1) != 0 && (!events.fell || st.t < events.fall_time)) {
+      events.fell = true;
+      events.fall_time = st.t;
+      events.fall_reason = "STATE_FALLEN";
+      break;
+    }
+  if (events.contact_loss_time < 0.0)
+    for (const StatusRow& c : run.statuses)
+      if (c.contact_lost) {
+        events.contact_loss_time = c.t;
+        events.contact_loss_reason = "controller_status.contact_lost";
+        break;
+      }
+
+  const run_analysis::RunSamples samples = toRunSamples(s, run);
+  run_analysis::RunSummary sum;
+  sum.mode = s.mode;
+  std::string analysis_error;
+  try {
+    sum = run_analysis::summarise(s, scenarioScript(s), samples, events);
+  } catch (const std::exception& e) {  // the recorded data stays; the analysis says why not
+    analysis_error = e.what();
+  }
+
+  long long violations = -1;
+  std::string violations_source = "none";
+  json monitor = nullptr;
+  if (!monitor_json.empty() && fs::exists(monitor_json)) {
+    try {
+      std::ifstream f(monitor_json);
+      monitor = json::parse(f);
+      violations = monitor.at("violations").get<long long>();
+      violations_source = "monitor.json";
+    } catch (const std::exception&) {
+      monitor = nullptr;
+    }
+  }
+  if (violations < 0 && run.last_report) {
+    violations = static_cast<long long>(run.last_report->violations);
+    violations_source = "passivity_report";
+  }
+
+  std::uint64_t dropped = 0, gaps = 0, received = 0;
+  json topics = json::object();
+  for (const TopicStats& t : run.topics) {
+    dropped += t.dropped;
+    gaps += t.seq_gaps;
+    received += t.received;
+    topics[t.topic] = {{"received", t.received},
+                       {"written", t.written},
+                       {"dropped", t.dropped},
+                       {"seq_gaps", t.seq_gaps},
+                       {"file", t.file}};
+  }
+  const CommandCheck cmd = checkCommandsPerState(run);
+  double duration = 0.0;
+  if (!run.states.empty()) duration = run.states.back().t - run.states.front().t;
+
+  json j;
+  j["scenario"] = s.name;
+  j["scenario_file"] = s.file;
+  j["mode"] = s.mode;
+  j["end_reason"] = end_reason;
+  if (!analysis_error.empty()) j["analysis_error"] = analysis_error;
+  j["fell"] = sum.fell;
+  j["fall_time"] = sum.fell ? timeOrNull(sum.fall_time) : json(nullptr);
+  j["fall_reason"] = sum.fall_reason;
+  j["min_base_height"] = sum.cycles > 0 ? numberOrNull(sum.min_base_height) : json(nullptr);
+  j["force_rms_10n"] = sum.force_rms_10n >= 0.0 ? json(sum.force_rms_10n) : json(nullptr);
+  j["force_rms_30n"] = sum.force_rms_30n >= 0.0 ? json(sum.force_rms_30n) : json(nullptr);
+  j["contact_loss_time"] = timeOrNull(sum.contact_loss_time);
+  j["contact_loss_detect_delay"] =
+      sum.contact_loss_time >= 0.0 ? json(sum.contact_loss_detect_delay) : json(nullptr);
+  j["contact_loss_reason"] = sum.contact_loss_reason;
+  const bool analysed = sum.cycles > 0 && analysis_error.empty();
+  j["walk"] = sum.walk;
+  auto walkFigure = [&](double x) {
+    return sum.walk && analysed && x >= 0.0 ? json(x) : json(nullptr);
+  };
+  j["distance_x"] = walkFigure(sum.distance_x);
+  j["com_rms"] = walkFigure(sum.com_rms);
+  j["feet_rms"] = walkFigure(sum.feet_rms);
+  j["beta_zero_time"] = walkFigure(sum.beta_zero_time);
+  j["steps_planned"] = sum.steps_planned;
+  j["tank_min"] = analysed ? json(sum.tank_min) : json(nullptr);
+  j["tank_max"] = analysed ? json(sum.tank_max) : json(nullptr);
+  j["passivity_violations"] = violations;
+  j["passivity_violations_source"] = violations_source;
+  j["controller_passivity_violations"] = sum.passivity_violations;
+  j["worst_passivity_excess"] = sum.worst_passivity_excess;
+  j["monitor"] = monitor;
+  j["fallbacks"] = sum.fallbacks;
+  j["bad_states"] = sum.bad_states;
+  j["step_time_median_us"] = analysed ? json(sum.step_time_median_us) : json(nullptr);
+  j["step_time_p99_us"] = analysed ? json(sum.step_time_p99_us) : json(nullptr);
+  j["real_time_factor"] = run.real_time_factor;
+  j["wall_time_s"] = run.wall_time_s;
+  j["duration"] = duration;
+  j["samples"] = received;
+  j["control_cycles"] = sum.cycles;
+  j["dropped_samples"] = dropped + gaps;
+  j["recorder_queue_drops"] = dropped;
+  j["seq_gaps"] = gaps;
+  j["commands_per_state"] = {{"states", cmd.states},
+                             {"missing", cmd.missing},
+                             {"duplicate", cmd.duplicate},
+                             {"unrecorded", cmd.unrecorded},
+                             {"ok", cmd.missing == 0 && cmd.states > 0}};
+  j["topics"] = topics;
+  return j;
+}
+
+std::string describeSummary(const json& j) {
+  auto num = [](const json& x, int precision = 3) {
+    if (x.is_null()) return std::string("-");
+    std::ostringstream o;
+    o.precision(precision);
+    o << std::fixed << x.get<double>();
+    return o.str();
+  };
+  std::ostringstream o;
+  o << "mode " << j["mode"].get<std::string>() << ": " << j["end_reason"].get<std::string>() << ", "
+    << num(j["duration"], 2) << " s sim in " << num(j["wall_time_s"], 2)
+    << " s wall (real-time factor " << num(j["real_time_factor"], 2) << ")\n"
+    << "  fell: " << (j["fell"].get<bool>() ? "yes at " + num(j["fall_time"]) + " s" : "no")
+    << ", min base height " << num(j["min_base_height"]) << " m\n";
+  if (j.value("walk", false))
+    o << "  walk: " << j["steps_planned"].get<int>() << " steps, base travelled "
+      << num(j["distance_x"]) << " m; CoM tracking RMS " << num(j["com_rms"], 4) << " m, feet "
+      << num(j["feet_rms"], 4) << " m; beta at 0 for " << num(j["beta_zero_time"]) << " s\n";
+  else
+    o << "  force RMS: 10 N plateau " << num(j["force_rms_10n"]) << " N, 30 N plateau "
+      << num(j["force_rms_30n"]) << " N\n"
+      << "  contact loss detected " << num(j["contact_loss_detect_delay"])
+      << " s after the block's removal\n";
+  o << "  tank [" << num(j["tank_min"]) << ", " << num(j["tank_max"])
+    << "] J; passivity violations " << j["passivity_violations"].get<long long>() << " ("
+    << j["passivity_violations_source"].get<std::string>() << ")\n"
+    << "  step time median " << num(j["step_time_median_us"], 1) << " us, p99 "
+    << num(j["step_time_p99_us"], 1) << " us\n"
+    << "  samples " << j["samples"].get<std::uint64_t>() << ", dropped "
+    << j["dropped_samples"].get<std::uint64_t>()
+    << "; commands per state: " << j["commands_per_state"]["missing"].get<std::uint64_t>()
+    << " missing, " << j["commands_per_state"]["unrecorded"].get<std::uint64_t>()
+    << " lost by the recorder, " << j["commands_per_state"]["duplicate"].get<std::uint64_t>()
+    << " duplicate of " << j["commands_per_state"]["states"].get<std::uint64_t>() << "\n";
+  return o.str();
+}
+
+json compareJson(const json& passive, const json& classic) {
+  json c;
+  c["passive"] = passive;
+  c["classic"] = classic;
+  json diff = json::object();
+  for (const char* key :
+       {"fell", "fall_time", "force_rms_10n", "force_rms_30n", "contact_loss_detect_delay",
+        "tank_min", "tank_max", "passivity_violations", "step_time_median_us", "step_time_p99_us",
+        "real_time_factor", "min_base_height", "distance_x", "com_rms", "feet_rms",
+        "beta_zero_time"})
+    diff[key] = {{"passive", passive.value(key, json(nullptr))},
+                 {"classic", classic.value(key, json(nullptr))}};
+  c["comparison"] = diff;
+  const bool pf = passive.value("fell", false), cf = classic.value("fell", false);
+  c["verdict"] = std::string("passive ") + (pf ? "fell" : "stayed up") + ", classic " +
+                 (cf ? "fell" : "stayed up");
+  return c;
+}
+
+std::string describeComparison(const json& c) {
+  std::ostringstream o;
+  o << "comparison (passive | classic): " << c["verdict"].get<std::string>() << "\n";
+  for (const auto& [key, v] : c["comparison"].items())
+    o << "  " << key << ": " << v["passive"].dump() << " | " << v["classic"].dump() << "\n";
+  return o.str();
+}
+
+}  // namespace passid::cli

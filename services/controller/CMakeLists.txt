@@ -1,1 +1,0 @@
-passid_add_service(passid-controller main.cpp LIBS passid_controller_component)

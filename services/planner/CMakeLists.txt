@@ -1,1 +1,0 @@
-passid_add_service(passid-planner main.cpp LIBS passid_planner_component)

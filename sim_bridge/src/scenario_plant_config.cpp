@@ -1,0 +1,23 @@
+// scenarioPlantConfig: sim.config + sim.bodies of a scenario.
+#include "passid/sim_bridge/scenario_plant_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+
+namespace passid::sim_bridge {
+
+PlantConfig scenarioPlantConfig(const scenario::Scenario& s) {
+  PlantConfig config = loadPlantConfig(s.sim_config);
+  if (std::filesystem::weakly_canonical(config.robot_yaml) != s.robot_yaml)
+    throw scenario::ScenarioError(s.file + ": robot: '" + s.robot_yaml +
+                                  "' is not the robot of " + s.sim_config + " ('" +
+                                  config.robot_yaml + "')");
+  for (std::size_t i = 0; i < s.sim_bodies.size(); ++i)
+    config.boxes.push_back(parseBox(YAML::Dump(s.sim_bodies[i]),
+                                    s.file + ": sim.bodies[" + std::to_string(i) + "]"));
+  validate(config);
+  return config;
+}
+
+}  // namespace passid::sim_bridge
