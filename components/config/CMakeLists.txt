@@ -1,8 +1,10 @@
 # passid_config: the configuration files' reader (the one place yaml-cpp is used), its error type,
 # the --set overrides and where the installed data lives.
 add_library(passid_config
+  src/node.cpp
   src/paths.cpp)
 add_library(passid::config ALIAS passid_config)
 target_include_directories(passid_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(passid_config PRIVATE yaml-cpp)
 target_compile_definitions(passid_config PRIVATE PASSID_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PASSID_DATA_INSTALL_DIR="${PASSID_DATA_INSTALL_DIR}")

@@ -2,9 +2,9 @@
 # gain ramps, bad states, the controller step) behind a plant port.
 add_library(passid_control
   src/force_contact_supervisor.cpp
-  src/scenario_controller.cpp
-  src/gain_ramps.cpp)
+  src/sole_tracker.cpp
+  src/gain_ramps.cpp
+  src/control_cycle.cpp)
 add_library(passid::control ALIAS passid_control)
 target_include_directories(passid_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(passid_control PUBLIC passid::wbc passid::scenario passid::planning
-  passid::dynamics)
+target_link_libraries(passid_control PUBLIC passid::wbc passid::scenario passid::dynamics)

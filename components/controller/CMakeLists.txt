@@ -6,4 +6,4 @@ add_library(passid_controller_component
 add_library(passid::controller ALIAS passid_controller_component)
 target_include_directories(passid_controller_component PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(passid_controller_component PUBLIC passid::control passid::dds
-  passid::wbc_messages PRIVATE passid::sim_bridge_core)
+  passid::wbc_messages)

@@ -6,7 +6,8 @@ add_library(passid_planning
   src/walk_plan.cpp
   src/walk_timeline.cpp
   src/tank_design.cpp
-  src/terrain_map.cpp)
+  src/terrain_map.cpp
+  src/scenario_plan.cpp)
 add_library(passid::planning ALIAS passid_planning)
 target_include_directories(passid_planning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(passid_planning SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

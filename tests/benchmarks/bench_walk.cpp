@@ -10,7 +10,6 @@
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/run_analysis/run_analysis.hpp"
 #include "passid/inprocess/run_inprocess.hpp"
-#include "passid/control/scenario_controller.hpp"
 #include "passid/planning/walk_timeline.hpp"
 #include "passid/sim_bridge/plant.hpp"
 
@@ -37,7 +36,7 @@ void BM_WalkPlan(benchmark::State& st) {
 }
 BENCHMARK(BM_WalkPlan)->Unit(benchmark::kMillisecond);
 
-/// BM_WalkControllerStep: the timeline applied and one controller step (state in -> torque out)
+/// BM_WalkControllerStep: one control cycle (plan applied, controller step: state in -> torque out)
 /// while walk_20cm walks on the Bullet plant (the plant's step is not counted); 2.5 s of walking
 /// from the first lift-off (single and double supports, swings, contacts added and released).
 void BM_WalkControllerStep(benchmark::State& st) {
@@ -47,19 +46,16 @@ void BM_WalkControllerStep(benchmark::State& st) {
   for (auto _ : st) {
     st.PauseTiming();
     sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
-    const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
-    const Eigen::VectorXd q0 = plant.q();
-    control::ScenarioController built = control::buildScenarioController(s, model, q0, "wrist_left_ft_link");
-    wbc::Controller& controller = *built.controller;
-    control::ForceContactSupervisor& supervisor = *built.supervisor;
-    Eigen::VectorXd q(model.nq), v(model.nv);
-    const dynamics::Vector6 no_wrench = dynamics::Vector6::Zero();
+    inprocess::Prepared built = inprocess::prepare(s, plant);
+    control::ControlCycle& cycle = *built.cycle;
+    control::PlantState& state = cycle.state();
     for (int k = 0; k < 4500; ++k) {
       const double t = plant.time();
-      inprocess::readControllerState(plant, q, v);
+      state.t = t;
+      inprocess::readControllerState(plant, state.q, state.v);
+      state.wrist_wrench.setZero();
       const auto a = std::chrono::steady_clock::now();
-      supervisor.update(t, q, v, no_wrench);
-      const wbc::ControllerOutput& out = controller.step(t, q, v);
+      const wbc::ControllerOutput& out = cycle.update(state);
       const auto b = std::chrono::steady_clock::now();
       if (t >= 2.0) samples.push_back(std::chrono::duration<double, std::micro>(b - a).count());
       if (out.status != wbc::StepStatus::Ok) {

@@ -61,6 +61,10 @@ FORBIDDEN = [
      "the controller process contains no planning code and no Bullet"),
 ]
 
+# Readers still on yaml-cpp directly, to move onto passid::config (components/config/README.md,
+# "Still to move"); none may be added.
+YAML_PENDING = {"wbc", "scenario", "planning", "passivity_monitor", "sim_bridge", "services"}
+
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')
 
 
@@ -109,6 +113,8 @@ def main():
     for (src, dst), where in sorted(edges.items()):
         if src not in ALLOWED:
             errors.append(f"{where}: folder '{src}' has no entry in the layering table")
+        elif dst == "yaml-cpp" and src in YAML_PENDING:
+            pass
         elif dst not in ALLOWED[src]:
             errors.append(f"{where}: {src} may not include {dst}")
         for froms, tos, rule in FORBIDDEN:

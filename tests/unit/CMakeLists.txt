@@ -10,6 +10,6 @@ function(passid_add_test name)
 endfunction()
 
 foreach(dir dynamics qp wbc robot_model dynamics_oracle sim_bridge wbc_messages
-    force_scenario walk terrain passivity_monitor dds cli cli_run)
+    force_scenario walk terrain control passivity_monitor dds cli cli_run)
   add_subdirectory(${dir})
 endforeach()

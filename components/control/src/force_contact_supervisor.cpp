@@ -1,4 +1,4 @@
-// Force-contact scenario cycle: measurement transform, timeline, loss detection and response.
+// Plan supervision: measurement transform, timeline, loss detection and response.
 #include "passid/control/force_contact_supervisor.hpp"
 
 #include "passid/dynamics/kinematics.hpp"
@@ -16,64 +16,69 @@ dynamics::Vector6 wrenchAtFrame(const dynamics::SE3& oMsensor, const dynamics::S
   return out;
 }
 
-namespace {
-
-std::pair<planning::ScriptInfo, wbc::ReferenceTimeline> script(const scenario::Scenario& s, const dynamics::Model& m,
-                                                     const Eigen::VectorXd& q0) {
-  std::pair<planning::ScriptInfo, wbc::ReferenceTimeline> out;
-  out.first = planning::buildScriptedTimeline(s, m, q0, out.second);
+SupervisorSettings SupervisorSettings::fromScenario(const scenario::Scenario& s,
+                                                    const std::string& wrist_frame) {
+  SupervisorSettings out;
+  out.source = s.file;
+  if (!s.walk) {
+    out.tool_frame = s.script.tool_frame;
+    out.hand_task = s.script.hand_task;
+    out.contact = s.script.contact;
+    out.force_task = s.script.force_task;
+  }
+  out.wrist_frame = wrist_frame;
+  out.contact_loss = s.contact_loss;
+  out.response = s.response;
+  out.filter_time_constant = s.force_sensor.filter_time_constant;
   return out;
 }
 
-}  // namespace
-
-ForceContactSupervisor::ForceContactSupervisor(const scenario::Scenario& scenario,
-                                               wbc::Controller& controller,
-                                               const Eigen::VectorXd& q0,
-                                               const std::string& wrist_frame)
-    : ForceContactSupervisor(scenario, controller, script(scenario, controller.model(), q0),
-                             wrist_frame) {}
-
-ForceContactSupervisor::ForceContactSupervisor(const scenario::Scenario& scenario,
-                                               wbc::Controller& controller,
-                                               std::pair<planning::ScriptInfo, wbc::ReferenceTimeline> built,
-                                               const std::string& wrist_frame)
-    : ForceContactSupervisor(scenario, controller, std::move(built.first), std::move(built.second),
-                             wrist_frame) {}
-
-ForceContactSupervisor::ForceContactSupervisor(const scenario::Scenario& scenario,
-                                               wbc::Controller& controller, planning::ScriptInfo info,
-                                               wbc::ReferenceTimeline timeline,
-                                               const std::string& wrist_frame)
-    : scenario_(scenario),
+ForceContactSupervisor::ForceContactSupervisor(const SupervisorSettings& settings,
+                                               wbc::Controller& controller)
+    : settings_(settings),
       controller_(controller),
-      timeline_(std::move(timeline)),
-      detector_(scenario.contact_loss),
-      info_(std::move(info)),
+      detector_(settings.contact_loss),
       data_(controller.model()) {
   const dynamics::Model& model = controller.model();
-  wrist_frame_ = model.requireFrame(wrist_frame);
-  const double dt = controller.settings().dt, tau = scenario.force_sensor.filter_time_constant;
+  wrist_frame_ = model.requireFrame(settings_.wrist_frame);
+  const double dt = controller.settings().dt, tau = settings_.filter_time_constant;
   filter_gain_ = dt / (tau + dt);
-  try {
-    applier_.configure(controller, timeline_);
-  } catch (const std::invalid_argument& e) {
-    throw scenario::ScenarioError(scenario.file + (info_.walk ? ": planner.walk: " : ": planner.timeline: ") +
-                        e.what());
-  }
-  if (info_.force_task.empty()) return;  // a walk: no tool, no force task, the timeline only
-  tool_frame_ = model.requireFrame(info_.tool_frame);
-  force_task_ = controller.forceTask(info_.force_task);
+  if (settings_.force_task.empty()) return;  // a walk: no tool, no force task, the plan only
+  const std::string& file = settings_.source;
+  if (!model.frameId(settings_.tool_frame))
+    throw scenario::ScenarioError(file + ": planner.tool_frame: no frame named '" +
+                                  settings_.tool_frame + "'");
+  tool_frame_ = model.requireFrame(settings_.tool_frame);
+  force_task_ = controller.forceTask(settings_.force_task);
   if (!force_task_)
-    throw scenario::ScenarioError(scenario.file + ": planner.force_task: the controller has no force task '" +
-                        info_.force_task + "'");
-  contact_ = controller.contact(info_.contact);
+    throw scenario::ScenarioError(file +
+                                  ": planner.force_task: the controller has no force task '" +
+                                  settings_.force_task + "'");
+  contact_ = controller.contact(settings_.contact);
   if (!contact_)
-    throw scenario::ScenarioError(scenario.file + ": planner.contact: the controller has no contact '" +
-                        info_.contact + "'");
-  if (!controller.task(info_.hand_task))
-    throw scenario::ScenarioError(scenario.file + ": planner.hand_task: the controller has no task '" +
-                        info_.hand_task + "'");
+    throw scenario::ScenarioError(file + ": planner.contact: the controller has no contact '" +
+                                  settings_.contact + "'");
+  if (!controller.task(settings_.hand_task))
+    throw scenario::ScenarioError(file + ": planner.hand_task: the controller has no task '" +
+                                  settings_.hand_task + "'");
+}
+
+std::string ForceContactSupervisor::adopt(const wbc::ReferenceTimeline& plan) {
+  try {
+    wbc::ReferenceApplier probe;  // the plan's names and sizes against this controller
+    probe.configure(controller_, plan);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  if (plan.segments().size() > timeline_.segmentCapacity() ||
+      plan.events().size() > timeline_.eventCapacity())
+    return "the plan has " + std::to_string(plan.segments().size()) + " segments and " +
+           std::to_string(plan.events().size()) + " events, more than the controller's timeline";
+  timeline_.clear();
+  for (const auto& s : plan.segments()) timeline_.add(s);
+  for (const auto& e : plan.events()) timeline_.add(e);
+  applier_.configure(controller_, timeline_);
+  return "";
 }
 
 void ForceContactSupervisor::update(double t, const Eigen::VectorXd& q, const Eigen::VectorXd&,
@@ -95,35 +100,35 @@ void ForceContactSupervisor::update(double t, const Eigen::VectorXd& q, const Ei
   }
   force_task_->setMeasurement(contact_wrench_);
 
-  bool force_active = false;
-  const wbc::TaskSegment* seg = timeline_.find(info_.force_task, t);
+  const wbc::TaskSegment* seg = timeline_.find(settings_.force_task, t);
   wbc::SegmentSample sample;
   desired_normal_ = 0.0;
   if (seg) {
     wbc::evaluate(*seg, t, sample);
     desired_normal_ = sample.x[2];
   }
-  force_active = !responded_ && contact_->state() == wbc::Contact::State::Active &&
-                 controller_.forceTaskActive(info_.force_task);
+  const bool force_active = !responded_ && contact_->state() == wbc::Contact::State::Active &&
+                            controller_.forceTaskActive(settings_.force_task);
   const bool lost = detector_.update(t, force_active, desired_normal_, contact_wrench_[2], tool_.p,
                                      tool_.R.col(2));
   if (lost && !responded_) {
     responded_ = true;
     timeline_.add(
-        wbc::TimelineEvent{t, wbc::TimelineEvent::DeactivateForceTask, info_.force_task, 0.0});
-    timeline_.add(wbc::TimelineEvent{t, wbc::TimelineEvent::RemoveContact, info_.contact,
-                                     scenario_.response.release_duration});
-    if (scenario_.response.hold_hand) {
+        wbc::TimelineEvent{t, wbc::TimelineEvent::DeactivateForceTask, settings_.force_task, 0.0});
+    timeline_.add(wbc::TimelineEvent{t, wbc::TimelineEvent::RemoveContact, settings_.contact,
+                                     settings_.response.release_duration});
+    if (settings_.response.hold_hand) {
       Eigen::Matrix<double, 6, 1> hold;
       hold << tool_.p, Eigen::Vector3d::Zero();
-      wbc::TaskSegment s = wbc::constant(info_.hand_task, t, hold);
+      wbc::TaskSegment s = wbc::constant(settings_.hand_task, t, hold);
       s.base_rotation = Eigen::Quaterniond(tool_.R);
       timeline_.add(s);
-      timeline_.add(wbc::TimelineEvent{t, wbc::TimelineEvent::ActivateTask, info_.hand_task, 0.0});
+      timeline_.add(
+          wbc::TimelineEvent{t, wbc::TimelineEvent::ActivateTask, settings_.hand_task, 0.0});
     }
   }
   applier_.apply(controller_, timeline_, t, q);
-  if (!controller_.forceTaskActive(info_.force_task)) desired_normal_ = 0.0;
+  if (!controller_.forceTaskActive(settings_.force_task)) desired_normal_ = 0.0;
 }
 
 }  // namespace passid::control

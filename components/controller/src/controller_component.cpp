@@ -1,11 +1,8 @@
-// ControllerComponent: the control cycle on the state's DDS thread, plans adopted between cycles.
-#include "passid/sim_bridge/scenario_plant_config.hpp"
+// ControllerComponent: DDS in and out around control::ControlCycle, on the state's DDS thread.
 #include "passid/controller/controller_component.hpp"
 
-#include <array>
 #include <chrono>
 #include <iostream>
-#include <limits>
 #include <thread>
 
 #include "passid/controller/controller_parameters.hpp"
@@ -16,9 +13,6 @@
 #include "passid/dds/shutdown_signal.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
-#include "passid/dynamics/urdf_loader.hpp"
-#include "passid/control/scenario_controller.hpp"
-#include "passid/wbc/controller_config.hpp"
 #include "passid/wbc_messages/reference_messages.hpp"
 #include "passid/wbc_messages/state_messages.hpp"
 #include "passid_msgs/EventsPubSubTypes.h"
@@ -48,6 +42,33 @@ struct ControllerComponent::Dds {
   std::mutex description_mutex;
 };
 
+/// The plant as the control cycle sees it over DDS: the RobotState being handled in, the
+/// JointCommand for its seq out.
+class ControllerComponent::Port : public control::PlantPort {
+ public:
+  Port(Dds& dds, int nj, int wrist) : dds_(dds), nj_(nj), wrist_(wrist) {}
+  const msg::RobotState* state = nullptr;
+
+  void read(control::PlantState& s) override {
+    s.t = state->t();
+    s.valid = wbc_messages::stateToVectors(*state, nj_, s.q, s.v).empty();
+    s.wrist_wrench = wbc_messages::wrench(*state, wrist_);
+  }
+  void write(const wbc::ControllerOutput& out) override {
+    auto& c = dds_.command_msg;
+    c.seq(state->seq());
+    c.t(state->t());
+    c.nj(static_cast<uint16_t>(nj_));
+    for (int i = 0; i < nj_; ++i) c.tau()[static_cast<size_t>(i)] = out.tau[i];
+    c.status(static_cast<uint8_t>(out.status));
+    dds_.command->write(c);
+  }
+
+ private:
+  Dds& dds_;
+  int nj_, wrist_;
+};
+
 void addControllerOptions(CLI::App& app, ControllerOptions& o) {
   dds::addComponentOptions(app, o.common);
   app.add_option("--set", o.overrides, "scenario override key=value (repeatable)");
@@ -62,9 +83,7 @@ void addControllerOptions(CLI::App& app, ControllerOptions& o) {
 }
 
 ControllerComponent::ControllerComponent(ControllerOptions options)
-    : Component("controller"), options_(std::move(options)) {
-  ramps_.settings.time_s = options_.gain_ramp_s;
-}
+    : Component("controller"), options_(std::move(options)) {}
 
 ControllerComponent::~ControllerComponent() {
   // endpoints that live on the participant go first
@@ -74,21 +93,9 @@ ControllerComponent::~ControllerComponent() {
 }
 
 void ControllerComponent::configure() {
+  // the controller's configuration; the robot comes from robot_description, the plan from the
+  // planner (this process plans nothing)
   scenario_ = scenario::loadScenario(options_.common.config, options_.overrides);
-  const auto plant_config = sim_bridge::scenarioPlantConfig(scenario_);
-  model_ = std::make_unique<dynamics::Model>(dynamics::buildModelFromUrdfFile(plant_config.urdf));
-  for (const auto& ft : plant_config.force_torque)
-    if (ft.name == options_.wrist_sensor) wrist_frame_ = ft.frame;
-  if (wrist_frame_.empty())
-    throw std::runtime_error(scenario_.file + ": the plant has no F/T sensor '" +
-                             options_.wrist_sensor + "'");
-  q_ = Eigen::VectorXd::Zero(model_->nq);
-  v_ = Eigen::VectorXd::Zero(model_->nv);
-  // names for the status message, from the merged controller configuration
-  for (const auto& t : scenario_.controller["tasks"])
-    task_names_.push_back(t["name"].as<std::string>());
-  for (const auto& c : scenario_.controller["contacts"])
-    contact_names_.push_back(c["name"].as<std::string>());
 
   dds_ = std::make_unique<Dds>();
   auto o = options_.common.dds;
@@ -138,90 +145,62 @@ void ControllerComponent::configure() {
                                std::to_string(options_.start_timeout_s) + " s");
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+  control::RobotDescription robot;
   {
     std::lock_guard<std::mutex> lock(dds_->description_mutex);
     const auto& d = dds_->description_msg;
-    if (static_cast<int>(d.joint_names().size()) != model_->nj)
-      throw std::runtime_error("robot_description has " + std::to_string(d.joint_names().size()) +
-                               " joints, the model " + std::to_string(model_->nj));
-    for (int i = 0; i < model_->nj; ++i)
-      if (d.joint_names()[static_cast<size_t>(i)].to_string() !=
-          model_->joint_names[static_cast<size_t>(i)])
-        throw std::runtime_error("robot_description joint " + std::to_string(i) + " is '" +
-                                 d.joint_names()[static_cast<size_t>(i)].to_string() +
-                                 "', the model's '" + model_->joint_names[static_cast<size_t>(i)] +
-                                 "'");
+    robot.urdf = d.urdf();
+    for (const auto& n : d.joint_names()) robot.joint_names.push_back(n.to_string());
     for (size_t k = 0; k < d.wrench_names().size(); ++k)
-      if (d.wrench_names()[k].to_string() == options_.wrist_sensor)
-        wrist_index_ = static_cast<int>(k);
-    if (wrist_index_ < 0)
-      throw std::runtime_error("robot_description has no F/T sensor '" + options_.wrist_sensor +
-                               "'");
-    if (static_cast<int>(d.initial_q().size()) != model_->nq)
-      throw std::runtime_error("robot_description has no initial configuration of size nq");
-    Eigen::VectorXd q0(model_->nq);
-    for (int i = 0; i < model_->nq; ++i) q0[i] = d.initial_q()[static_cast<size_t>(i)];
-    q_initial_ = q0;
-    const auto t_build = Clock::now();
-    build(q0);
-    std::cout << "passid-controller: robot_description in " << description_ms << " ms, plan "
-              << plan_id_ << " in " << plan_ms << " ms (planner matched in " << matched_ms
-              << " ms), built in "
-              << std::chrono::duration<double, std::milli>(Clock::now() - t_build).count() << " ms"
-              << std::endl;
+      robot.force_torque.push_back({d.wrench_names()[k].to_string(),
+                                    k < d.wrench_frames().size() ? d.wrench_frames()[k].to_string()
+                                                                 : std::string()});
+    robot.initial_q = Eigen::Map<const Eigen::VectorXd>(
+        d.initial_q().data(), static_cast<Eigen::Index>(d.initial_q().size()));
   }
+  const auto t_build = Clock::now();
+  control::ControlCycle::Settings settings;
+  settings.wrist_sensor = options_.wrist_sensor;
+  settings.ramps.time_s = options_.gain_ramp_s;
+  auto cycle = std::make_unique<control::ControlCycle>(scenario_, robot, settings);
+  {
+    std::lock_guard<std::mutex> lock(plan_mutex_);
+    if (first_plan_) cycle->receive(std::move(*first_plan_));
+    first_plan_.reset();
+    cycle->build(robot.initial_q);
+    cycle_ = std::move(cycle);
+  }
+  port_ = std::make_unique<Port>(*dds_, cycle_->model().nj, cycle_->wristSensorIndex());
+  std::cout << "passid-controller: robot_description in " << description_ms << " ms, plan "
+            << plan_id_.load() << " in " << plan_ms << " ms (planner matched in " << matched_ms
+            << " ms), built in "
+            << std::chrono::duration<double, std::milli>(Clock::now() - t_build).count() << " ms"
+            << (cycle_->tankBudget() ? " (tank from the plan)" : "") << std::endl;
   parameters_ = std::make_unique<dds::ParameterServer>(p, "controller");
   declareControllerParameters(*this, *parameters_);
   parameters_->start();
 }
 
-void ControllerComponent::build(const Eigen::VectorXd& q0) {
-  // Both built before either replaces the current pair: a failure (e.g. the scenario's hand
-  // goal out of reach from a fallen robot) leaves the running controller as it was.
-  control::ScenarioController built =
-      control::buildScenarioController(scenario_, *model_, q0, wrist_frame_);
-  supervisor_.reset();
-  controller_ = std::move(built.controller);
-  supervisor_ = std::move(built.supervisor);
-  // resolved once per build: the status message is filled every cycle
-  com_task_ = dynamic_cast<const wbc::ComTask*>(controller_->task("com"));
-  contacts_.clear();
-  for (const auto& n : contact_names_)
-    if (const wbc::Contact* c = controller_->contact(n); c != nullptr) contacts_.push_back(c);
-  soles_.emplace(*controller_, supervisor_->info());
-  ramps_.configure(*controller_, task_names_);  // a rebuilt controller drops running ramps
-  adopted_ = false;
-  adoptPlan();  // the planner's plan replaces the scenario's own script
-}
-
 void ControllerComponent::onReferences(const msg::References& part) {
   if (!dds_->assembler.add(part)) return;
   if (have_plan_ && dds_->assembler.planId() == plan_id_) return;  // the same plan sent again
-  auto timeline = std::make_unique<wbc::ReferenceTimeline>();
+  wbc::Plan plan;
+  plan.id = dds_->assembler.planId();
   for (const auto& m : dds_->assembler.plan()) {
-    const std::string error = wbc_messages::appendMessage(m, *timeline);
+    const std::string error = wbc_messages::appendMessage(m, plan.timeline);
     if (!error.empty()) {
       dds_->events->publish(last_t_, "plan_rejected", error);
       return;
     }
   }
+  plan.tank = wbc_messages::tankBudget(dds_->assembler.plan());
   std::lock_guard<std::mutex> lock(plan_mutex_);
-  pending_plan_ = std::move(timeline);
+  if (cycle_)
+    cycle_->receive(std::move(plan));  // adopted between two cycles
+  else
+    first_plan_ = std::make_unique<wbc::Plan>(std::move(plan));
   plan_id_ = dds_->assembler.planId();
   have_plan_ = true;
-}
-
-void ControllerComponent::adoptPlan() {
-  std::unique_lock<std::mutex> lock(plan_mutex_, std::try_to_lock);
-  if (!lock.owns_lock() || !supervisor_) return;
-  if (!pending_plan_ && (adopted_ || !current_plan_)) return;
-  if (!pending_plan_) pending_plan_ = std::make_unique<wbc::ReferenceTimeline>(*current_plan_);
-  adopted_ = true;
-  auto& timeline = supervisor_->timeline();
-  timeline.clear();
-  for (const auto& s : pending_plan_->segments()) timeline.add(s);
-  for (const auto& e : pending_plan_->events()) timeline.add(e);
-  current_plan_ = std::move(pending_plan_);
 }
 
 void ControllerComponent::activate() {
@@ -272,60 +251,27 @@ void ControllerComponent::onState(const msg::RobotState& state) {
     return;
   }
   last_seq_ = seq;
-  const double t = state.t();
-  parameters_->applyPending(t);
-  adoptPlan();
-  const std::string bad = wbc_messages::stateToVectors(state, model_->nj, q_, v_);
-  if (bad.empty() && cycles_.load() == 0 && (q_ - q_initial_).norm() > 1e-3) {
-    // started (or restarted) in mid-run: the contacts and references start from this state
-    try {
-      const auto t_build = Clock::now();
-      build(q_);
-      const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t_build).count();
-      dds_->events->publish(t, "rebuilt",
-                            "the first state is not the plant's initial configuration (built in " +
-                                std::to_string(static_cast<int>(ms)) + " ms)");
-    } catch (const std::exception& e) {
-      // no exception may leave the DDS thread: keep the controller built at the initial state
-      dds_->events->publish(t, "rebuild_failed", e.what());
-    }
-  }
-  if (!bad.empty() || t < last_t_) {
-    // hold the last good torque (the controller's BadState path) and say so
-    q_.setConstant(std::numeric_limits<double>::quiet_NaN());
-  } else {
-    last_t_ = t;
-    ramps_.advance(t);  // gain ramps: this cycle's gains, before the step
-    supervisor_->update(t, q_, v_, wbc_messages::wrench(state, wrist_index_));
-  }
-  const wbc::ControllerOutput& out = controller_->step(t, q_, v_);
-  auto& c = dds_->command_msg;
-  c.seq(state.seq());
-  c.t(t);
-  c.nj(static_cast<uint16_t>(model_->nj));
-  for (int i = 0; i < model_->nj; ++i) c.tau()[static_cast<size_t>(i)] = out.tau[i];
-  c.status(static_cast<uint8_t>(out.status));
-  dds_->command->write(c);
+  parameters_->applyPending(state.t());  // runtime parameters, between two cycles
+  port_->state = &state;
+  const wbc::ControllerOutput& out = cycle_->cycle(*port_);  // the one control cycle
+  if (cycle_->state().valid) last_t_ = state.t();
   cycles_.fetch_add(1);
   const double total_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
   publish(state, out);
   dds_->status_msg.total_us(total_us);
   dds_->status->write(dds_->status_msg);
-  if (ramps_.anyFinished())
-    for (const auto& line : ramps_.takeFinished()) dds_->events->publish(t, "gain_ramp_done", line);
-  if (supervisor_->detector().lost() && !loss_reported_) {
-    loss_reported_ = true;
-    dds_->events->publish(t, "contact_lost", supervisor_->detector().reason());
-  }
+  if (cycle_->hasEvents())
+    for (const auto& e : cycle_->takeEvents()) dds_->events->publish(e.t, e.kind, e.detail);
 }
 
 void ControllerComponent::publish(const msg::RobotState& state, const wbc::ControllerOutput& out) {
+  const wbc::Controller& controller = cycle_->controller();
   auto& k = dds_->tank_msg;
   const auto& tk = out.tank;
-  const auto& tp = controller_->settings().tank;
+  const auto& tp = controller.settings().tank;
   k.seq(state.seq());
   k.t(out.t);
-  k.mode(controller_->settings().mode == wbc::ControllerMode::Passive ? 0 : 1);
+  k.mode(controller.settings().mode == wbc::ControllerMode::Passive ? 0 : 1);
   k.energy(tk.energy), k.energy_rate(tk.energy_rate), k.alpha(tk.alpha), k.beta(tk.beta);
   k.gamma(tk.gamma), k.b_sigma(tk.b_sigma), k.b_phi(tk.b_phi), k.s(tk.s), k.s_dot(tk.s_dot);
   k.h(tk.h), k.h_dot(tk.h_dot), k.port_power(tk.port_power), k.h_ext(tk.h_ext);
@@ -334,6 +280,8 @@ void ControllerComponent::publish(const msg::RobotState& state, const wbc::Contr
   k.p_low(tp.p_low);
   dds_->tank->write(k);
 
+  control::CycleTelemetry& tm = telemetry_;
+  cycle_->telemetry(tm);
   auto& s = dds_->status_msg;
   s.seq(state.seq());
   s.t(out.t);
@@ -343,31 +291,28 @@ void ControllerComponent::publish(const msg::RobotState& state, const wbc::Contr
   s.dynamics_us(out.timings.dynamics_us), s.tank_us(out.timings.tank_us);
   s.build_us(out.timings.build_us), s.solve_us(out.timings.solve_us);
   s.fallback_used(out.status != wbc::StepStatus::Ok);
-  s.contact_lost(supervisor_->detector().lost());
-  s.force_task_active(controller_->forceTaskActive(supervisor_->info().force_task));
-  s.force_desired(supervisor_->desiredNormalForce());
-  s.force_measured(supervisor_->contactWrench()[2]);
-  const auto& com = controller_->data().com;
-  s.com().x(com.x()), s.com().y(com.y()), s.com().z(com.z());
-  if (com_task_ != nullptr) {
-    const auto& r = com_task_->referencePosition();
+  s.contact_lost(tm.contact_lost);
+  s.force_task_active(tm.force_task_active);
+  s.force_desired(tm.force_desired);
+  s.force_measured(tm.force_measured);
+  s.com().x(tm.com.x()), s.com().y(tm.com.y()), s.com().z(tm.com.z());
+  if (tm.com_reference.allFinite()) {
+    const auto& r = tm.com_reference;
     s.com_reference().x(r.x()), s.com_reference().y(r.y()), s.com_reference().z(r.z());
   }
   // the soles and their references (walk: the plan's sole trajectories; else the contacts' hold)
-  std::array<Eigen::Vector3d, 2> position, reference;
-  soles_->read(*controller_, position, reference);
   msg::Vector3* out_position[2] = {&s.left_sole(), &s.right_sole()};
   msg::Vector3* out_reference[2] = {&s.left_sole_reference(), &s.right_sole_reference()};
-  for (int k = 0; k < 2; ++k) {
-    const Eigen::Vector3d &p = position[k], &r = reference[k];
-    out_position[k]->x(p.x()), out_position[k]->y(p.y()), out_position[k]->z(p.z());
-    out_reference[k]->x(r.x()), out_reference[k]->y(r.y()), out_reference[k]->z(r.z());
+  for (int j = 0; j < 2; ++j) {
+    const Eigen::Vector3d &p = tm.sole[j], &r = tm.sole_reference[j];
+    out_position[j]->x(p.x()), out_position[j]->y(p.y()), out_position[j]->z(p.z());
+    out_reference[j]->x(r.x()), out_reference[j]->y(r.y()), out_reference[j]->z(r.z());
   }
   s.active_tasks().clear();
-  for (const auto& n : task_names_)
-    if (controller_->taskActive(n)) s.active_tasks().push_back(n);
+  for (const auto& n : cycle_->taskNames())
+    if (controller.taskActive(n)) s.active_tasks().push_back(n);
   s.active_contacts().clear();
-  for (const wbc::Contact* c : contacts_)
+  for (const wbc::Contact* c : cycle_->contacts())
     if (c->inQp()) s.active_contacts().push_back(c->name());
 }
 

@@ -21,9 +21,9 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
   // Every gain change goes through the ramps: in passive mode priced against the tank and
   // ramped over gains.ramp_time, in classic mode applied at once. The values reported are the
   // targets (in force once the ramp has ended; Event gain_ramp_done says when).
-  for (const auto& name : c.task_names_) {
-    if (c.controller_->task(name) == nullptr) continue;
-    const int n = c.controller_->task(name)->fullDim();
+  for (const auto& name : c.cycle_->taskNames()) {
+    if (c.cycle_->controller().task(name) == nullptr) continue;
+    const int n = c.cycle_->controller().task(name)->fullDim();
     dds::ParameterSpec kp;
     kp.name = "tasks." + name + ".kp";
     kp.size = n;
@@ -36,9 +36,9 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
         kp,
         [&c, name, vec](const std::vector<double>& v, const std::string&, std::string& detail) {
           const Eigen::VectorXd x = vec(v);
-          return c.ramps_.request(name, &x, nullptr, nullptr, detail);
+          return c.cycle_->ramps().request(name, &x, nullptr, nullptr, detail);
         },
-        [&c, name] { return toStd(c.ramps_.targetKp(name)); });
+        [&c, name] { return toStd(c.cycle_->ramps().targetKp(name)); });
     dds::ParameterSpec kd = kp;
     kd.name = "tasks." + name + ".kd";
     kd.unit = "1/s";
@@ -47,9 +47,9 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
         kd,
         [&c, name, vec](const std::vector<double>& v, const std::string&, std::string& detail) {
           const Eigen::VectorXd x = vec(v);
-          return c.ramps_.request(name, nullptr, &x, nullptr, detail);
+          return c.cycle_->ramps().request(name, nullptr, &x, nullptr, detail);
         },
-        [&c, name] { return toStd(c.ramps_.targetKd(name)); });
+        [&c, name] { return toStd(c.cycle_->ramps().targetKd(name)); });
     dds::ParameterSpec w;
     w.name = "tasks." + name + ".weight";
     w.size = 1;
@@ -60,9 +60,9 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
         w,
         [&c, name](const std::vector<double>& v, const std::string&, std::string& detail) {
           const double x = v[0];
-          return c.ramps_.request(name, nullptr, nullptr, &x, detail);
+          return c.cycle_->ramps().request(name, nullptr, nullptr, &x, detail);
         },
-        [&c, name] { return std::vector<double>{c.ramps_.targetWeight(name)}; });
+        [&c, name] { return std::vector<double>{c.cycle_->ramps().targetWeight(name)}; });
   }
   dds::ParameterSpec ramp_time;
   ramp_time.name = "gains.ramp_time";
@@ -74,11 +74,11 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
   server.declare(
       ramp_time,
       [&c](const std::vector<double>& v, const std::string&, std::string& detail) {
-        c.ramps_.settings.time_s = v[0];
+        c.cycle_->ramps().settings.time_s = v[0];
         detail = "for the next gain change";
         return std::string();
       },
-      [&c] { return std::vector<double>{c.ramps_.settings.time_s}; });
+      [&c] { return std::vector<double>{c.cycle_->ramps().settings.time_s}; });
   dds::ParameterSpec ramp_margin = ramp_time;
   ramp_margin.name = "gains.ramp_margin";
   ramp_margin.max_value = 1e4;
@@ -87,11 +87,11 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
   server.declare(
       ramp_margin,
       [&c](const std::vector<double>& v, const std::string&, std::string& detail) {
-        c.ramps_.settings.margin_j = v[0];
+        c.cycle_->ramps().settings.margin_j = v[0];
         detail = "from the next cycle";
         return std::string();
       },
-      [&c] { return std::vector<double>{c.ramps_.settings.margin_j}; });
+      [&c] { return std::vector<double>{c.cycle_->ramps().settings.margin_j}; });
   dds::ParameterSpec shape;
   shape.name = "gains.ramp_shape";
   shape.text = true;
@@ -101,11 +101,11 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
   server.declare(
       shape,
       [&c](const std::vector<double>&, const std::string& text, std::string& detail) {
-        c.ramps_.settings.smoothstep = text == "smoothstep";
+        c.cycle_->ramps().settings.smoothstep = text == "smoothstep";
         detail = "from the next cycle";
         return std::string();
       },
-      {}, [&c] { return std::string(c.ramps_.settings.smoothstep ? "smoothstep" : "linear"); });
+      {}, [&c] { return std::string(c.cycle_->ramps().settings.smoothstep ? "smoothstep" : "linear"); });
   auto tank_param = [&](const std::string& key, double lo, double hi, const char* unit,
                         double wbc::TankParameters::*field) {
     dds::ParameterSpec s;
@@ -118,7 +118,7 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
     server.declare(
         s,
         [&c, field](const std::vector<double>& v, const std::string&, std::string& detail) {
-          wbc::Controller& ctl = *c.controller_;
+          wbc::Controller& ctl = c.cycle_->controller();
           wbc::TankParameters p = ctl.tank().parameters();
           p.*field = v[0];
           if (const std::string e = p.validate(); !e.empty()) return e;
@@ -129,7 +129,7 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
           detail = "applied at once";
           return std::string();
         },
-        [&c, field] { return std::vector<double>{c.controller_->tank().parameters().*field}; });
+        [&c, field] { return std::vector<double>{c.cycle_->controller().tank().parameters().*field}; });
   };
   tank_param("e_max", 0.0, 1e4, "J", &wbc::TankParameters::e_max);
   tank_param("e_min", 0.0, 1e4, "J", &wbc::TankParameters::e_min);
@@ -144,12 +144,12 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
   server.declare(
       mode,
       [&c](const std::vector<double>&, const std::string& text, std::string& detail) {
-        c.controller_->setMode(text == "classic" ? wbc::ControllerMode::Classic
+        c.cycle_->controller().setMode(text == "classic" ? wbc::ControllerMode::Classic
                                                  : wbc::ControllerMode::Passive);
         detail = "from the next cycle";
         return std::string();
       },
-      {}, [&c] { return std::string(wbc::to_string(c.controller_->settings().mode)); });
+      {}, [&c] { return std::string(wbc::to_string(c.cycle_->controller().settings().mode)); });
 }
 
 }  // namespace passid::controller

@@ -1,23 +1,38 @@
-// The in-process force-contact run: plant -> sensors -> supervisor -> controller -> plant.
-#include "passid/sim_bridge/scenario_plant_config.hpp"
+// The in-process run: the plant, the planner's plan, the control cycle through a plant port.
 #include "passid/inprocess/run_inprocess.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "passid/dynamics/kinematics.hpp"
-#include "passid/dynamics/urdf_loader.hpp"
-#include "passid/control/force_contact_supervisor.hpp"
-#include "passid/run_analysis/run_analysis.hpp"
-#include "passid/control/scenario_controller.hpp"
+#include "passid/control/control_cycle.hpp"
+#include "passid/planning/scenario_plan.hpp"
 #include "passid/sim_bridge/plant.hpp"
-#include "passid/wbc/controller_config.hpp"
+#include "passid/sim_bridge/scenario_plant_config.hpp"
 
 namespace passid::inprocess {
+namespace {
+
+/// The Bullet plant as the control cycle's port: sensors in, torque out (one plant step).
+class InProcessPort : public control::PlantPort {
+ public:
+  InProcessPort(sim_bridge::Plant& plant, int wrist) : plant_(plant), wrist_(wrist) {}
+  void read(control::PlantState& s) override {
+    s.t = plant_.time();
+    readControllerState(plant_, s.q, s.v);
+    s.wrist_wrench = plant_.sensors().force_torque[static_cast<std::size_t>(wrist_)];
+    s.valid = true;
+  }
+  void write(const wbc::ControllerOutput& out) override { plant_.step(out.tau); }
+
+ private:
+  sim_bridge::Plant& plant_;
+  int wrist_;
+};
+
+}  // namespace
+
 void readControllerState(const sim_bridge::Plant& plant, Eigen::VectorXd& q, Eigen::VectorXd& v) {
   const sim_bridge::SensorReadings& sens = plant.sensors();
   const auto nj = sens.joint_position.size();
@@ -27,20 +42,39 @@ void readControllerState(const sim_bridge::Plant& plant, Eigen::VectorXd& q, Eig
   v.tail(nj) = sens.joint_velocity;
 }
 
+control::RobotDescription describeRobot(const sim_bridge::Plant& plant) {
+  control::RobotDescription d;
+  std::ifstream urdf(plant.config().urdf);
+  std::stringstream text;
+  text << urdf.rdbuf();
+  d.urdf = text.str();
+  d.joint_names = plant.model().joint_names;
+  d.initial_q = plant.q();
+  for (const auto& ft : plant.config().force_torque) d.force_torque.push_back({ft.name, ft.frame});
+  return d;
+}
+
+Prepared prepare(const scenario::Scenario& s, sim_bridge::Plant& plant) {
+  Prepared p;
+  auto cycle = std::make_unique<control::ControlCycle>(s, describeRobot(plant),
+                                                       control::ControlCycle::Settings{});
+  planning::ScenarioPlan planned = planning::planScenario(s, cycle->model(), plant.q());
+  p.script = std::move(planned.info);
+  p.tank_design = planned.tank_design;
+  cycle->receive(std::move(planned.plan));
+  cycle->build(plant.q());
+  p.cycle = std::move(cycle);
+  return p;
+}
+
 run_analysis::RunResult runInProcess(const scenario::Scenario& s) {
   const auto wall0 = std::chrono::steady_clock::now();
   sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
-  const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
-  const Eigen::VectorXd q0 = plant.q();
-  const int wrist = plant.forceTorqueIndex("left_wrist");
-  std::string wrist_frame;
-  for (const auto& ft : plant.config().force_torque)
-    if (ft.name == "left_wrist") wrist_frame = ft.frame;
-  control::ScenarioController built = control::buildScenarioController(s, model, q0, wrist_frame);
-  wbc::Controller* controller = built.controller.get();
-  control::ForceContactSupervisor& supervisor = *built.supervisor;
-  const control::SoleTracker soles(*controller, supervisor.info());
-  const auto* com_task = dynamic_cast<const wbc::ComTask*>(controller->task("com"));
+  Prepared prepared = prepare(s, plant);
+  control::ControlCycle& cycle = *prepared.cycle;
+  InProcessPort port(plant, plant.forceTorqueIndex(
+                                plant.config().force_torque[static_cast<std::size_t>(
+                                    cycle.wristSensorIndex())].name));
 
   run_analysis::RunResult result;
   run_analysis::RunSummary& sum = result.summary;
@@ -50,41 +84,36 @@ run_analysis::RunResult runInProcess(const scenario::Scenario& s) {
   const auto n = static_cast<std::size_t>(std::ceil(s.duration / dt)) + 2;
   rec.reserve(n);
 
-  Eigen::VectorXd q(model.nq), v(model.nv);
-  std::array<Eigen::Vector3d, 2> sole, sole_ref;
-  const Eigen::Vector3d nan3 = Eigen::Vector3d::Constant(std::nan(""));
+  control::CycleTelemetry tm;
   double stop_at = s.duration;
   while (plant.time() < stop_at - 0.5 * dt) {
-    const double t = plant.time();
-    readControllerState(plant, q, v);
-    supervisor.update(t, q, v, plant.sensors().force_torque[wrist]);
-    const wbc::ControllerOutput& out = controller->step(t, q, v);
-
-    rec.t.push_back(t);
-    rec.force_desired.push_back(supervisor.desiredNormalForce());
-    rec.force_measured.push_back(supervisor.rawContactWrench()[2]);
-    rec.force_filtered.push_back(supervisor.contactWrench()[2]);
+    const wbc::ControllerOutput& out = cycle.cycle(port);  // read, update, write (plant step)
+    const control::PlantState& st = cycle.state();
+    cycle.telemetry(tm);
+    rec.t.push_back(st.t);
+    rec.force_desired.push_back(tm.force_desired);
+    rec.force_measured.push_back(tm.force_raw);
+    rec.force_filtered.push_back(tm.force_measured);
     rec.e_tank.push_back(out.tank.energy);
     rec.alpha.push_back(out.tank.alpha);
     rec.beta.push_back(out.tank.beta);
     rec.gamma.push_back(out.tank.gamma);
-    rec.base_height.push_back(q[2] - plant.config().ground.height);
+    rec.base_height.push_back(st.q[2] - plant.config().ground.height);
     rec.port_power.push_back(out.tank.port_power);
     rec.h.push_back(out.tank.h);
     rec.h_dot.push_back(out.tank.h_dot);
     rec.step_time_us.push_back(out.timings.total_us);
-    rec.com.push_back(controller->data().com);
-    rec.tool_position.push_back(supervisor.toolPlacement().p);
+    rec.com.push_back(tm.com);
+    rec.tool_position.push_back(tm.tool_position);
     rec.status.push_back(static_cast<int>(out.status));
-    rec.base_position.push_back(q.head<3>());
-    rec.com_reference.push_back(com_task ? com_task->referencePosition() : nan3);
-    soles.read(*controller, sole, sole_ref);
-    rec.left_foot.push_back(sole[0]);
-    rec.right_foot.push_back(sole[1]);
-    rec.left_foot_ref.push_back(sole_ref[0]);
-    rec.right_foot_ref.push_back(sole_ref[1]);
+    rec.base_position.push_back(st.q.head<3>());
+    rec.com_reference.push_back(tm.com_reference);
+    rec.left_foot.push_back(tm.sole[0]);
+    rec.right_foot.push_back(tm.sole[1]);
+    rec.left_foot_ref.push_back(tm.sole_reference[0]);
+    rec.right_foot_ref.push_back(tm.sole_reference[1]);
+    if (cycle.hasEvents()) cycle.takeEvents();  // (the DDS component publishes them)
 
-    plant.step(out.tau);
     const double height = plant.q()[2] - plant.config().ground.height;
     if (!sum.fell && (plant.fallen() || height < s.monitor.fall_height)) {
       sum.fell = true;
@@ -99,12 +128,12 @@ run_analysis::RunResult runInProcess(const scenario::Scenario& s) {
   events.fell = sum.fell;
   events.fall_time = sum.fall_time;
   events.fall_reason = sum.fall_reason;
-  const wbc::ContactLossDetector& det = supervisor.detector();
+  const wbc::ContactLossDetector& det = cycle.supervisor().detector();
   if (det.lost()) {
     events.contact_loss_time = det.lostTime();
     events.contact_loss_reason = det.reason();
   }
-  result.summary = run_analysis::summarise(s, supervisor.info(), rec, events);
+  result.summary = run_analysis::summarise(s, prepared.script, rec, events);
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return result;
 }

@@ -22,7 +22,7 @@
 #include "passid/dynamics/data.hpp"
 #include "passid/dynamics/kinematics.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
-#include "passid/planning/scripted_timeline.hpp"
+#include "passid/planning/scenario_plan.hpp"
 #include "passid/planner_bridge/walk_plan_messages.hpp"
 #include "passid/planning/walk_timeline.hpp"
 #include "passid/wbc_messages/reference_messages.hpp"
@@ -56,6 +56,7 @@ struct PlannerComponent::Walk {
   /// When the plan in force first releases a foot contact (+inf: never): from then on the feet
   /// may have left left0/right0, which an external walk's first steps start from.
   double feet_leave_at = std::numeric_limits<double>::infinity();
+  std::unique_ptr<dynamics::Model> model;  ///< for the tank design of an external walk
 };
 
 namespace {
@@ -129,10 +130,11 @@ void PlannerComponent::configure() {
   if (q0.size() != model.nq)
     throw std::runtime_error("robot_description: initial_q has " + std::to_string(q0.size()) +
                              " values, the model needs " + std::to_string(model.nq));
-  wbc::ReferenceTimeline timeline;
-  planning::buildScriptedTimeline(scenario_, model, q0, timeline);
+  // the one plan of the scenario, with the tank it needs (a designed walk's)
+  const planning::ScenarioPlan planned = planning::planScenario(scenario_, model, q0, next_plan_id_++);
+  const wbc::ReferenceTimeline& timeline = planned.plan.timeline;
   known_tasks_ = timeline.taskNames();
-  if (scenario_.planner["walk"]) {
+  if (scenario_.walk) {
     // external walks start from the soles at q0, as the scenario's own walk does
     walk_ = std::make_unique<Walk>();
     walk_->settings = planning::parseWalkSettings(scenario_);
@@ -142,10 +144,15 @@ void PlannerComponent::configure() {
     walk_->left0 = dynamics::framePlacement(model, data, frames.left);
     walk_->right0 = dynamics::framePlacement(model, data, frames.right);
     walk_->feet_leave_at = firstFootRelease(walk_->settings, timeline);
+    walk_->model = std::make_unique<dynamics::Model>(model);
   }
-  publishPlan(wbc_messages::toMessages(timeline, next_plan_id_++));
+  publishPlan(wbc_messages::toMessages(timeline, planned.plan.id, true, planned.plan.tank));
   std::cerr << "passid-planner: plan of " << timeline.segments().size() << " segments and "
-            << timeline.events().size() << " events published\n";
+            << timeline.events().size() << " events published"
+            << (planned.plan.tank ? ", with its tank (E_max " + std::to_string(planned.plan.tank->e_max) +
+                                        " J, P_low " + std::to_string(planned.plan.tank->p_low) + " W)"
+                                  : std::string())
+            << "\n";
 }
 
 void PlannerComponent::publishPlan(const std::vector<msg::References>& parts) {
@@ -243,7 +250,9 @@ void PlannerComponent::onExternalPlan(const msg::References& part) {
       return;
     }
   }
-  publishPlan(wbc_messages::toMessages(check, next_plan_id_++));
+  // an external plan's tank budget, if it has one, travels on with it
+  publishPlan(wbc_messages::toMessages(check, next_plan_id_++, true,
+                                       wbc_messages::tankBudget(dds_->external_assembler.plan())));
   if (walk_) walk_->feet_leave_at = firstFootRelease(walk_->settings, check);
   dds_->events->publish(0.0, "plan_accepted", "external plan " + std::to_string(part.plan_id()));
 }
@@ -293,7 +302,10 @@ void PlannerComponent::handleWalkPlan(const msg::WalkPlanRequest& request, doubl
     return reject(std::string("too long for the controller's timeline (") + e.what() + ")");
   }
   const unsigned id = next_plan_id_++;
-  publishPlan(wbc_messages::toMessages(timeline, id));
+  // its own tank design when the scenario designs the walk's tank, else none: the controller
+  // keeps the tank it runs (the stated default)
+  const auto tank = planning::walkTankBudget(scenario_, plan, *walk_->model);
+  publishPlan(wbc_messages::toMessages(timeline, id, true, tank));
   walk_->feet_leave_at = release;
   m << who << plan.steps.size() << " steps, CoM until " << plan.t_end << " s, sent as plan " << id;
   dds_->events->publish(now, "plan_accepted", m.str(), static_cast<double>(id));

@@ -54,11 +54,6 @@ class Phase {
   std::string field_;
 };
 
-std::string plannerText(const scenario::Scenario& s, const std::string& key) {
-  const YAML::Node n = s.planner[key];
-  if (!n || !n.IsScalar()) throw scenario::ScenarioError(s.file + ": planner." + key + ": missing");
-  return n.as<std::string>();
-}
 
 }  // namespace
 
@@ -105,19 +100,19 @@ ScriptInfo buildScriptedTimeline(const scenario::Scenario& s, const dynamics::Mo
   ScriptInfo info;
   if (s.planner["walk"]) {
     info.walk = true;
-    if (const YAML::Node p = s.planner["posture_task"]) info.posture_task = p.as<std::string>();
-    info.walk_settings = parseWalkSettings(s);
+    info.posture_task = s.script.posture_task;
+    info.walk_settings = *s.walk;
     info.walk_plan =
         planScenarioWalk(s, info.walk_settings, model, q0, scenarioSupport(s, info.walk_settings));
     appendWalkTimeline(info.walk_settings, info.walk_plan, timeline);
     return info;
   }
-  info.tool_frame = plannerText(s, "tool_frame");
-  info.hand_task = plannerText(s, "hand_task");
-  info.contact = plannerText(s, "contact");
-  info.force_task = plannerText(s, "force_task");
-  info.target_body = plannerText(s, "target_body");
-  info.posture_task = plannerText(s, "posture_task");
+  info.tool_frame = s.script.tool_frame;
+  info.hand_task = s.script.hand_task;
+  info.contact = s.script.contact;
+  info.force_task = s.script.force_task;
+  info.target_body = s.script.target_body;
+  info.posture_task = s.script.posture_task;
   const auto frame = model.frameId(info.tool_frame);
   if (!frame)
     throw scenario::ScenarioError(s.file + ": planner.tool_frame: no frame named '" + info.tool_frame + "'");

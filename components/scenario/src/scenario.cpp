@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 namespace passid::scenario {
 namespace fs = std::filesystem;
@@ -66,6 +67,131 @@ class Reader {
  private:
   std::string file_;
 };
+
+class WalkNode {
+ public:
+  WalkNode(const Scenario& s, YAML::Node node, std::string prefix = "planner.walk.")
+      : file_(s.file), node_(std::move(node)), prefix_(std::move(prefix)) {}
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw ScenarioError(file_ + ": " + prefix_ + key + ": " + what);
+  }
+  void number(const std::string& key, double& x, bool positive = true) {
+    used_.insert(key);
+    const YAML::Node n = node_[key];
+    if (!n) return;
+    if (const std::string e = readFiniteNumber(n, &x); !e.empty()) fail(key, e);
+    if (positive && !(x > 0.0)) fail(key, "value " + YAML::Dump(n) + " must be > 0");
+    if (!positive && x < 0.0) fail(key, "value " + YAML::Dump(n) + " must be >= 0");
+  }
+  void flag(const std::string& key, bool& x) {
+    used_.insert(key);
+    const YAML::Node n = node_[key];
+    if (!n) return;
+    try {
+      x = n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(key, "'" + YAML::Dump(n) + "' is not true or false");
+    }
+  }
+  void text(const std::string& key, std::string& x) {
+    used_.insert(key);
+    const YAML::Node n = node_[key];
+    if (!n) return;
+    if (!n.IsScalar()) fail(key, "not a word");
+    x = n.as<std::string>();
+  }
+  YAML::Node child(const std::string& key) {
+    used_.insert(key);
+    return node_[key];
+  }
+  void rejectUnknown() const {
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!used_.count(k)) fail(k, "unknown key");
+    }
+  }
+
+ private:
+  const std::string& file_;
+  YAML::Node node_;
+  std::string prefix_;
+  std::set<std::string> used_;
+};
+
+WalkSettings readWalkSettings(const Scenario& s) {
+  WalkSettings w;
+  const YAML::Node node = s.planner["walk"];
+  if (!node || !node.IsMap()) throw ScenarioError(s.file + ": planner.walk: missing or not a map");
+  WalkNode n(s, node);
+  n.number("distance", w.distance);
+  n.number("step_length", w.step_length);
+  n.number("first_step", w.first_step);
+  n.number("last_step", w.last_step);
+  std::string first = "right";
+  n.text("first_foot", first);
+  if (first != "right" && first != "left")
+    n.fail("first_foot", "'" + first + "' is not right or left");
+  w.right_first = first == "right";
+  n.number("start_time", w.start_time, false);
+  n.number("first_shift", w.first_shift);
+  n.number("single_support", w.single_support);
+  n.number("double_support", w.double_support);
+  n.number("final_shift", w.final_shift);
+  n.number("release_duration", w.release_duration);
+  n.number("step_height", w.step_height, false);
+  n.number("touchdown_depth", w.touchdown_depth, false);
+  n.number("com_segment", w.com_segment);
+  n.number("edge_clearance", w.edge_clearance, false);
+  n.number("max_adjust", w.max_adjust, false);
+  if (const YAML::Node z = n.child("zmp_offset")) {
+    if (!z.IsSequence() || z.size() != 2) n.fail("zmp_offset", "needs [x, y] in the sole frame");
+    for (int i = 0; i < 2; ++i)
+      if (const std::string e = readFiniteNumber(z[i], &w.zmp_offset[i]); !e.empty())
+        n.fail("zmp_offset[" + std::to_string(i) + "]", e);
+  }
+  if (const YAML::Node p = n.child("preview")) {
+    WalkNode pn(s, p, "planner.walk.preview.");
+    pn.number("dt", w.preview.dt);
+    pn.number("horizon", w.preview.horizon);
+    pn.number("q_zmp", w.preview.q_zmp);
+    pn.number("r_jerk", w.preview.r_jerk);
+    pn.rejectUnknown();
+  }
+  if (const YAML::Node c = n.child("contacts")) {
+    WalkNode cn(s, c, "planner.walk.contacts.");
+    cn.text("left", w.left_contact);
+    cn.text("right", w.right_contact);
+    cn.rejectUnknown();
+  }
+  if (const YAML::Node c = n.child("foot_tasks")) {
+    WalkNode cn(s, c, "planner.walk.foot_tasks.");
+    cn.text("left", w.left_task);
+    cn.text("right", w.right_task);
+    cn.rejectUnknown();
+  }
+  n.text("com_task", w.com_task);
+  if (const YAML::Node t = n.child("tank_design")) {
+    WalkNode tn(s, t, "planner.walk.tank_design.");
+    tn.flag("enabled", w.tank_design.enabled);
+    tn.number("energy_margin", w.tank_design.energy_margin);
+    tn.number("power_margin", w.tank_design.power_margin);
+    tn.rejectUnknown();
+  }
+  if (const YAML::Node l = n.child("limits")) {
+    WalkNode ln(s, l, "planner.walk.limits.");
+    ln.number("max_step_length", w.max_step_length);
+    ln.number("max_step_height", w.max_step_height);
+    ln.number("min_step_width", w.min_step_width);
+    ln.number("max_com_offset", w.max_com_offset);
+    ln.rejectUnknown();
+  }
+  n.rejectUnknown();
+  const double ratio = w.com_segment / w.preview.dt;
+  if (std::abs(ratio - std::round(ratio)) > 1e-6)
+    n.fail("com_segment", std::to_string(w.com_segment) + " is not a multiple of preview.dt " +
+                              std::to_string(w.preview.dt));
+  return w;
+}
 
 bool isIndex(const std::string& s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
@@ -291,6 +417,19 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   }
 
   s.planner = r.require(root, "planner", "scenario");
+  if (s.planner["posture_task"])
+    s.script.posture_task = r.text(s.planner, "posture_task", "planner");
+  if (walk) {
+    s.walk = readWalkSettings(s);
+  } else {
+    ScriptNames& n = s.script;
+    n.tool_frame = r.text(s.planner, "tool_frame", "planner");
+    n.hand_task = r.text(s.planner, "hand_task", "planner");
+    n.contact = r.text(s.planner, "contact", "planner");
+    n.force_task = r.text(s.planner, "force_task", "planner");
+    n.target_body = r.text(s.planner, "target_body", "planner");
+    n.posture_task = r.text(s.planner, "posture_task", "planner");
+  }
   const YAML::Node mon = r.require(root, "monitor", "scenario");
   s.monitor.tolerance = r.number(mon, "tolerance", "monitor");
   s.monitor.fall_height = r.number(mon, "fall_height", "monitor");

@@ -23,7 +23,7 @@ msg::TaskSegment toMessage(const wbc::TaskSegment& s) {
 }  // namespace
 
 std::vector<msg::References> toMessages(const wbc::ReferenceTimeline& timeline, unsigned plan_id,
-                                        bool replace) {
+                                        bool replace, const std::optional<wbc::TankBudget>& tank) {
   const auto& segs = timeline.segments();
   const auto& events = timeline.events();
   const size_t parts =
@@ -34,6 +34,12 @@ std::vector<msg::References> toMessages(const wbc::ReferenceTimeline& timeline, 
     out[p].part(static_cast<uint32_t>(p));
     out[p].part_count(static_cast<uint32_t>(parts));
     out[p].replace(replace);
+    out[p].has_tank(tank.has_value());
+    if (tank) {
+      out[p].tank_e_max(tank->e_max);
+      out[p].tank_e_init(tank->e_init);
+      out[p].tank_p_low(tank->p_low);
+    }
   }
   for (size_t i = 0; i < segs.size(); ++i) out[i / 64].segments().push_back(toMessage(segs[i]));
   for (size_t i = 0; i < events.size(); ++i) {
@@ -45,6 +51,12 @@ std::vector<msg::References> toMessages(const wbc::ReferenceTimeline& timeline, 
     out[i / 32].events().push_back(e);
   }
   return out;
+}
+
+std::optional<wbc::TankBudget> tankBudget(const std::vector<msg::References>& parts) {
+  if (parts.empty() || !parts.front().has_tank()) return std::nullopt;
+  const msg::References& p = parts.front();
+  return wbc::TankBudget{p.tank_e_max(), p.tank_e_init(), p.tank_p_low()};
 }
 
 std::string appendMessage(const msg::References& part, wbc::ReferenceTimeline& timeline) {

@@ -6,6 +6,7 @@
 #include "passid/dynamics/kinematics.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/control/force_contact_supervisor.hpp"
+#include "passid/planning/scenario_plan.hpp"
 #include "passid/scenario/scenario.hpp"
 #include "passid/wbc/contact_loss_detector.hpp"
 #include "passid/wbc/controller_config.hpp"
@@ -246,8 +247,12 @@ TEST(Scenario, WrenchAtTheToolTipAndTheScriptedTimeline) {
   const dynamics::Model& m = talos();
   const Eigen::VectorXd q = standing(m);
   auto c = wbc::buildControllerFromYamlNode(m, s.controller, q, s.controller_source);
-  control::ForceContactSupervisor sup(s, *c, q, "wrist_left_ft_link");
-  const auto& info = sup.info();
+  // the planner plans, the supervisor executes what it adopts
+  const planning::ScenarioPlan planned = planning::planScenario(s, m, q);
+  control::ForceContactSupervisor sup(
+      control::SupervisorSettings::fromScenario(s, "wrist_left_ft_link"), *c);
+  ASSERT_EQ(sup.adopt(planned.plan.timeline), "");
+  const auto& info = planned.info;
   ASSERT_EQ(info.plateaus.size(), 2u);
   EXPECT_EQ(info.plateaus[0].force, 10.0);
   EXPECT_EQ(info.plateaus[1].force, 30.0);

@@ -7,7 +7,6 @@
 #include "passid/dynamics/data.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/inprocess/run_inprocess.hpp"
-#include "passid/control/scenario_controller.hpp"
 #include "passid/sim_bridge/plant.hpp"
 
 namespace passid::inprocess {
@@ -16,24 +15,25 @@ namespace {
 TEST(WalkAllocation, WalkingCyclesAllocateNothing) {
   const scenario::Scenario s = scenario::loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_20cm.yaml");
   sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
-  const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
-  const Eigen::VectorXd q0 = plant.q();
-  control::ScenarioController built = control::buildScenarioController(s, model, q0, "wrist_left_ft_link");
-  wbc::Controller* controller = built.controller.get();
-  control::ForceContactSupervisor& supervisor = *built.supervisor;
-  Eigen::VectorXd q(model.nq), v(model.nv);
-  const dynamics::Vector6 no_wrench = dynamics::Vector6::Zero();
+  // the control cycle of the controller component, on the plan the planner makes
+  Prepared built = prepare(s, plant);
+  control::ControlCycle& cycle = *built.cycle;
+  wbc::Controller* controller = &cycle.controller();
+  const dynamics::Model& model = cycle.model();
+  control::PlantState& state = cycle.state();
   long allocations = 0;
   int cycles = 0;
   // 5 s: the first shift, the first right step (release at 1.8 s, lift 2.0 s, touch-down
   // 3.2 s), the first left step (3.4-4.6 s) and the second right lift-off (4.8 s)
   while (plant.time() < 5.0) {
     const double t = plant.time();
-    readControllerState(plant, q, v);
+    state.t = t;
+    readControllerState(plant, state.q, state.v);
+    state.wrist_wrench.setZero();
+    state.valid = true;
     {
       testing::AllocationWindow window;
-      supervisor.update(t, q, v, no_wrench);
-      const wbc::ControllerOutput& out = controller->step(t, q, v);
+      const wbc::ControllerOutput& out = cycle.update(state);  // adoption, supervisor, step
       allocations += window.count();  // from the first cycle on (Controller::prepare)
       ASSERT_EQ(out.status, wbc::StepStatus::Ok) << "t = " << t;
       plant.step(out.tau);  // (outside the window)

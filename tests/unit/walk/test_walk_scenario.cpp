@@ -9,7 +9,6 @@
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/inprocess/run_inprocess.hpp"
 #include "passid/scenario/scenario.hpp"
-#include "passid/control/scenario_controller.hpp"
 #include "passid/sim_bridge/plant.hpp"
 
 namespace passid::inprocess {
@@ -83,12 +82,12 @@ TEST(WalkScenario, ThePapersTankEmptiesAtTheFirstLiftOff) {
 TEST(WalkScenario, DesignedTankCoversTheReferences) {
   const scenario::Scenario s = scenario::loadScenario(kWalk);
   sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
-  const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
-  const control::ScenarioController built =
-      control::buildScenarioController(s, model, plant.q(), "wrist_left_ft_link");
-  ASSERT_TRUE(built.tank_designed);
-  const planning::TankDesign& d = built.tank;
-  const wbc::TankParameters& c = built.controller->settings().tank;
+  // the planner designs the tank with the plan; the controller is built with the plan's budget
+  const Prepared built = prepare(s, plant);
+  ASSERT_TRUE(built.tank_design.has_value());
+  ASSERT_TRUE(built.cycle->tankBudget().has_value());
+  const planning::TankDesign& d = *built.tank_design;
+  const wbc::TankParameters& c = built.cycle->controller().settings().tank;
   std::cout << "leg " << d.leg_mass << " kg, swing " << d.swing_energy << " J, CoM " << d.com_energy
             << " J, peak " << d.peak_power << " W -> E_max " << d.e_max << " J, P_low " << d.p_low
             << " W\n";

@@ -1,23 +1,19 @@
-// The controller component: RobotState + References in, JointCommand + TankState + ControllerStatus
-// out, one wbc::Controller step per state, on the DDS thread that delivers the state.
+// The controller component: a thin DDS adapter around control::ControlCycle (RobotState +
+// References in, JointCommand + TankState + ControllerStatus out), on the state's DDS thread.
 #pragma once
 
 #include <atomic>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "passid/control/gain_ramps.hpp"
+#include "passid/control/control_cycle.hpp"
 #include "passid/dds/command_line.hpp"
 #include "passid/dds/component.hpp"
 #include "passid/dds/parameter_server.hpp"
 #include "passid/dds/ready_announcer.hpp"
-#include "passid/control/force_contact_supervisor.hpp"
 #include "passid/scenario/scenario.hpp"
-#include "passid/control/scenario_controller.hpp"
-#include "passid/wbc/controller.hpp"
 
 namespace passid::msg {
 class RobotState;
@@ -53,42 +49,28 @@ class ControllerComponent : public dds::Component {
 
  private:
   struct Dds;
+  class Port;
   friend void declareControllerParameters(ControllerComponent&, dds::ParameterServer&);
   void onState(const msg::RobotState& state);
   void onReferences(const msg::References& part);
-  void build(const Eigen::VectorXd& q0);
-  void adoptPlan();
   void publish(const msg::RobotState& state, const wbc::ControllerOutput& out);
 
   ControllerOptions options_;
   scenario::Scenario scenario_;
-  std::unique_ptr<dynamics::Model> model_;
-  std::unique_ptr<wbc::Controller> controller_;
-  std::unique_ptr<control::ForceContactSupervisor> supervisor_;
+  std::unique_ptr<control::ControlCycle> cycle_;
   std::unique_ptr<Dds> dds_;
+  std::unique_ptr<Port> port_;
   std::unique_ptr<dds::ParameterServer> parameters_;
   std::unique_ptr<dds::ReadyAnnouncer> ready_;
-  std::string wrist_frame_;
-  int wrist_index_ = -1;
-  std::vector<std::string> task_names_, contact_names_;
-  const wbc::ComTask* com_task_ = nullptr;  // the "com" task of the current build, if any
-  std::vector<const wbc::Contact*> contacts_;
-  std::optional<control::SoleTracker> soles_;  // of the current build
-  control::GainRamps ramps_;  ///< runtime gain changes (README.md, "Runtime gain changes")
 
-  Eigen::VectorXd q_, v_;
   long last_seq_ = -1;
-  double last_t_ = -1e300;
+  double last_t_ = 0.0;
   std::atomic<long> cycles_{0};
   std::atomic<bool> active_{false}, have_description_{false}, have_plan_{false};
-  bool loss_reported_ = false;
-
-  // plans from the planner (DDS thread) -> the control thread, adopted between cycles
-  std::mutex plan_mutex_;
-  std::unique_ptr<wbc::ReferenceTimeline> pending_plan_, current_plan_;
-  bool adopted_ = false;  // the supervisor of the current build holds the current plan
-  Eigen::VectorXd q_initial_;
-  unsigned plan_id_ = 0;
+  std::atomic<unsigned> plan_id_{0};
+  control::CycleTelemetry telemetry_;
+  std::mutex plan_mutex_;                 // onReferences (DDS thread) vs configure
+  std::unique_ptr<wbc::Plan> first_plan_;  // received before the cycle exists
 };
 
 }  // namespace passid::controller

@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "passid/scenario/walk_settings.hpp"
+
 namespace passid::planning {
 
 /// Kajita et al. 2003, "Biped walking pattern generation by using preview control of ZMP": per
@@ -11,14 +13,7 @@ namespace passid::planning {
 ///   x(k+1) = A x(k) + B u(k),  p(k) = C x(k) = c - (z_c / g) cddot,
 /// and u(k) = -K x(k) + sum_{j=1..N} f_j p_ref(k+j) minimising sum Q (p - p_ref)^2 + R u^2
 /// (the Riccati gains of the LQ tracking problem with preview, N = horizon / dt).
-struct PreviewSettings {
-  double dt = 0.005;         ///< [s] sampling of the model
-  double horizon = 1.6;      ///< [s] preview
-  double com_height = 0.87;  ///< [m] z_c above the ZMP plane
-  double gravity = 9.81;     ///< [m/s^2]
-  double q_zmp = 1.0;        ///< Q, weight of the ZMP error
-  double r_jerk = 1e-6;      ///< R, weight of the jerk
-};
+using scenario::PreviewSettings;  // planner.walk.preview (scenario/walk_settings.hpp)
 
 /// CoM samples (every dt) and the ZMP of the model.
 struct CartTrajectory {

@@ -6,10 +6,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "passid/scenario/walk_settings.hpp"
 #include "passid/wbc/contact_loss_detector.hpp"
 
 namespace passid::scenario {
@@ -66,6 +68,12 @@ struct MonitorSettings {
   double force_settle = 2.0;  ///< [s] skipped at the start of a force plateau in the RMS
 };
 
+/// The names a scripted scenario's planner section gives (planner.*): the supervisor keys on
+/// them, the planner plans with them. A walk has only posture_task.
+struct ScriptNames {
+  std::string tool_frame, hand_task, contact, force_task, target_body, posture_task;
+};
+
 struct Scenario {
   std::string file;  ///< absolute path of the scenario file
   std::string dir;   ///< its folder: relative paths inside start here
@@ -82,6 +90,8 @@ struct Scenario {
   LossResponse response;
   ForceSensorSettings force_sensor;
   YAML::Node planner;  ///< the planner section
+  ScriptNames script;  ///< its names
+  std::optional<WalkSettings> walk;  ///< planner.walk, read (nullopt: not a walk)
   MonitorSettings monitor;
   YAML::Node root;  ///< the whole scenario after the overrides
 
