@@ -32,7 +32,7 @@ target_include_directories(passid_sim_bridge_core SYSTEM PUBLIC ${passid_bullet_
 # PUBLIC: every translation unit that sees a Bullet header must agree on btScalar.
 target_compile_definitions(passid_sim_bridge_core PUBLIC BT_USE_DOUBLE_PRECISION)
 target_link_libraries(passid_sim_bridge_core PUBLIC passid::dynamics passid::scenario
-  ${passid_bullet_libraries} PRIVATE urdfdom::urdfdom_model yaml-cpp)
+  passid::config ${passid_bullet_libraries} PRIVATE urdfdom::urdfdom_model)
 
 add_library(passid_sim_component src/sim_component.cpp)
 add_library(passid::sim_component ALIAS passid_sim_component)

@@ -2,6 +2,7 @@
 # the --set overrides and where the installed data lives.
 add_library(passid_config
   src/node.cpp
+  src/monitor_section.cpp
   src/paths.cpp)
 add_library(passid::config ALIAS passid_config)
 target_include_directories(passid_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -9,7 +9,7 @@ add_library(passid::passivity_monitor_core ALIAS passid_passivity_monitor_core)
 target_include_directories(passid_passivity_monitor_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(passid_passivity_monitor_core PUBLIC passid::config
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(passid_passivity_monitor
   src/monitor_component.cpp)

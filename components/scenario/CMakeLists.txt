@@ -3,4 +3,4 @@ add_library(passid_scenario
   src/scenario.cpp)
 add_library(passid::scenario ALIAS passid_scenario)
 target_include_directories(passid_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(passid_scenario PUBLIC passid::config passid::wbc yaml-cpp Eigen3::Eigen)
+target_link_libraries(passid_scenario PUBLIC passid::config passid::wbc Eigen3::Eigen)

@@ -11,4 +11,4 @@ add_library(passid_wbc
   src/contact_loss_detector.cpp)
 add_library(passid::wbc ALIAS passid_wbc)
 target_include_directories(passid_wbc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(passid_wbc PUBLIC passid::dynamics passid::qp PRIVATE yaml-cpp)
+target_link_libraries(passid_wbc PUBLIC passid::dynamics passid::qp passid::config)

@@ -1,8 +1,6 @@
 // scenarioPlantConfig: sim.config + sim.bodies of a scenario.
 #include "passid/sim_bridge/scenario_plant_config.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <filesystem>
 
 namespace passid::sim_bridge {
@@ -13,9 +11,7 @@ PlantConfig scenarioPlantConfig(const scenario::Scenario& s) {
     throw scenario::ScenarioError(s.file + ": robot: '" + s.robot_yaml +
                                   "' is not the robot of " + s.sim_config + " ('" +
                                   config.robot_yaml + "')");
-  for (std::size_t i = 0; i < s.sim_bodies.size(); ++i)
-    config.boxes.push_back(parseBox(YAML::Dump(s.sim_bodies[i]),
-                                    s.file + ": sim.bodies[" + std::to_string(i) + "]"));
+  for (const config::Node& body : s.sim_bodies.items()) config.boxes.push_back(readBox(body));
   validate(config);
   return config;
 }

@@ -35,6 +35,8 @@
 namespace pd = passid::dds;
 namespace pm = passid::msg;
 namespace pb = passid::planner_bridge;
+namespace planning = passid::planning;
+namespace scenario = passid::scenario;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 

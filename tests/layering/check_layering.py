@@ -61,9 +61,8 @@ FORBIDDEN = [
      "the controller process contains no planning code and no Bullet"),
 ]
 
-# Readers still on yaml-cpp directly, to move onto passid::config (components/config/README.md,
-# "Still to move"); none may be added.
-YAML_PENDING = {"wbc", "scenario", "planning", "passivity_monitor", "sim_bridge", "services"}
+# Folders allowed yaml-cpp besides components/config (none: config is the one reader).
+YAML_PENDING = set()
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')
 

@@ -9,7 +9,7 @@ function(passid_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir dynamics qp wbc robot_model dynamics_oracle sim_bridge wbc_messages
+foreach(dir config dynamics qp wbc robot_model dynamics_oracle sim_bridge wbc_messages
     force_scenario walk terrain control passivity_monitor dds cli cli_run)
   add_subdirectory(${dir})
 endforeach()

@@ -35,10 +35,10 @@ ControlCycle::ControlCycle(const scenario::Scenario& scenario, const RobotDescri
     throw std::runtime_error("robot_description has no initial configuration of size nq");
   q_initial_ = robot.initial_q;
   // names for the status, from the merged controller configuration
-  for (const auto& t : scenario_.controller["tasks"])
-    task_names_.push_back(t["name"].as<std::string>());
-  for (const auto& c : scenario_.controller["contacts"])
-    contact_names_.push_back(c["name"].as<std::string>());
+  for (const config::Node& t : scenario_.controller["tasks"].items())
+    task_names_.push_back(t["name"].text());
+  for (const config::Node& c : scenario_.controller["contacts"].items())
+    contact_names_.push_back(c["name"].text());
   state_.q = Eigen::VectorXd::Zero(m.nq);
   state_.v = Eigen::VectorXd::Zero(m.nv);
   ramps_.settings = settings_.ramps;
@@ -65,15 +65,16 @@ void ControlCycle::build(const Eigen::VectorXd& q0) {
     if (pending_) current_ = std::move(pending_);
   }
   // Built apart before anything replaces the running controller: a failure leaves it as it was.
-  YAML::Node config = scenario_.controller;
-  if (current_ && current_->tank) {
-    config = YAML::Clone(scenario_.controller);
-    config["tank"]["e_max"] = current_->tank->e_max;
-    config["tank"]["e_init"] = current_->tank->e_init;
-    config["tank"]["p_low"] = current_->tank->p_low;
+  config::Node config = scenario_.controller;
+  if (current_ && current_->tank) {  // the plan's tank budget replaces the file's
+    config = scenario_.controller.clone();
+    if (!config["tank"].isMap()) config.set("tank", config::Node::emptyMap(config.file()));
+    config::Node tank = config["tank"];
+    tank.set("e_max", current_->tank->e_max);
+    tank.set("e_init", current_->tank->e_init);
+    tank.set("p_low", current_->tank->p_low);
   }
-  auto controller =
-      wbc::buildControllerFromYamlNode(*model_, config, q0, scenario_.controller_source);
+  auto controller = wbc::buildControllerFromConfig(*model_, config, q0);
   auto supervisor = std::make_unique<ForceContactSupervisor>(
       SupervisorSettings::fromScenario(scenario_, wrist_frame_), *controller);
   if (current_) {

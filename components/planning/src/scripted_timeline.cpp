@@ -12,48 +12,34 @@
 namespace passid::planning {
 namespace {
 
+/// One phase of planner.timeline ({at: t, do: ..., ...}); errors name it (planner.timeline[i]).
 class Phase {
  public:
-  Phase(const std::string& file, const YAML::Node& node, std::size_t index)
-      : file_(file), node_(node), field_("planner.timeline[" + std::to_string(index) + "]") {}
+  explicit Phase(config::Node node) : node_(std::move(node)) {}
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw scenario::ScenarioError(file_ + ": " + field_ + (key.empty() ? "" : "." + key) + ": " + what);
+    if (key.empty()) node_.fail(what);
+    node_.fail(key, what);
   }
-  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
-  double number(const std::string& key) const {
-    const YAML::Node n = node_[key];
-    if (!n) fail(key, "missing");
-    double x = NAN;
-    if (const std::string e = scenario::readFiniteNumber(n, &x); !e.empty()) fail(key, e);
-    return x;
-  }
+  bool has(const std::string& key) const { return node_[key].defined(); }
+  double number(const std::string& key) const { return node_[key].number(); }
   std::string text(const std::string& key) const {
-    const YAML::Node n = node_[key];
-    if (!n || !n.IsScalar()) fail(key, "missing or not a word");
-    return n.as<std::string>();
+    const config::Node n = node_[key];
+    if (!n.isScalar()) fail(key, "missing or not a word");
+    return n.text();
   }
   Eigen::VectorXd vector(const std::string& key, int size) const {
-    const YAML::Node n = node_[key];
-    if (!n || !n.IsSequence() || static_cast<int>(n.size()) != size)
+    const config::Node n = node_[key];
+    if (!n.isList() || static_cast<int>(n.size()) != size)
       fail(key, "needs a list of " + std::to_string(size) + " numbers");
     Eigen::VectorXd v(size);
-    for (int i = 0; i < size; ++i) {
-      try {
-        v[i] = n[i].as<double>();
-      } catch (const YAML::Exception&) {
-        fail(key, "entry " + std::to_string(i) + " is not a number");
-      }
-    }
+    for (int i = 0; i < size; ++i) v[i] = n[static_cast<std::size_t>(i)].number();
     return v;
   }
-  const YAML::Node& node() const { return node_; }
+  const config::Node& node() const { return node_; }
 
  private:
-  const std::string& file_;
-  YAML::Node node_;
-  std::string field_;
+  config::Node node_;
 };
-
 
 }  // namespace
 
@@ -98,7 +84,7 @@ ScriptInfo buildScriptedTimeline(const scenario::Scenario& s, const dynamics::Mo
                                  const Eigen::VectorXd& q0, wbc::ReferenceTimeline& timeline) {
   timeline.clear();
   ScriptInfo info;
-  if (s.planner["walk"]) {
+  if (s.walk) {
     info.walk = true;
     info.posture_task = s.script.posture_task;
     info.walk_settings = *s.walk;
@@ -119,13 +105,11 @@ ScriptInfo buildScriptedTimeline(const scenario::Scenario& s, const dynamics::Mo
   const scenario::ScenarioBody& target = s.body(info.target_body);
   // Arm joints whose posture references follow each hand move (inverse kinematics at q0's base).
   std::vector<int> ik_joints;
-  if (const YAML::Node ik = s.planner["ik_joints"]) {
-    if (!ik.IsSequence()) throw scenario::ScenarioError(s.file + ": planner.ik_joints: not a list");
-    for (const auto& j : ik) {
-      const auto id = model.jointId(j.as<std::string>());
-      if (!id)
-        throw scenario::ScenarioError(s.file + ": planner.ik_joints: no joint named '" + j.as<std::string>() +
-                            "'");
+  if (const config::Node ik = s.planner["ik_joints"]; ik.defined()) {
+    if (!ik.isList()) ik.fail("not a list");
+    for (const config::Node& j : ik.items()) {
+      const auto id = model.jointId(j.text());
+      if (!id) ik.fail("no joint named '" + j.text() + "'");
       ik_joints.push_back(*id);
     }
   } else {
@@ -144,18 +128,17 @@ ScriptInfo buildScriptedTimeline(const scenario::Scenario& s, const dynamics::Mo
       info.plateaus.push_back({last_force_change, t_end, force});
   };
 
-  const YAML::Node phases = s.planner["timeline"];
-  if (!phases || !phases.IsSequence())
-    throw scenario::ScenarioError(s.file + ": planner.timeline: missing or not a list");
+  const config::Node phases = s.planner["timeline"];
+  if (!phases.isList()) phases.fail("missing or not a list");
   // Phases run in time order (stable: equal times keep the file's order); each move starts
   // from the previous one's goal.
   std::vector<std::pair<double, std::size_t>> order;
   for (std::size_t i = 0; i < phases.size(); ++i)
-    order.emplace_back(Phase(s.file, phases[i], i).number("at"), i);
+    order.emplace_back(Phase(phases[i]).number("at"), i);
   std::stable_sort(order.begin(), order.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [at, i] : order) {
-    const Phase ph(s.file, phases[i], i);
+    const Phase ph(phases[i]);
     const std::string what = ph.text("do");
     auto event = [&](wbc::TimelineEvent::Kind kind, const std::string& name, double duration) {
       timeline.add(wbc::TimelineEvent{at, kind, name, duration});
@@ -205,18 +188,13 @@ ScriptInfo buildScriptedTimeline(const scenario::Scenario& s, const dynamics::Mo
     } else if (what == "posture_move") {
       const double duration = ph.number("duration");
       if (!(duration > 0.0)) ph.fail("duration", "must be > 0");
-      const YAML::Node joints = ph.node()["joints"];
-      if (!joints || !joints.IsMap()) ph.fail("joints", "needs a map joint name -> position");
+      const config::Node joints = ph.node()["joints"];
+      if (!joints.isMap()) ph.fail("joints", "needs a map joint name -> position");
       Eigen::VectorXd goal = posture;
-      for (const auto& kv : joints) {
-        const std::string j = kv.first.as<std::string>();
+      for (const std::string& j : joints.keys()) {
         const auto id = model.jointId(j);
         if (!id) ph.fail("joints." + j, "no joint named '" + j + "'");
-        try {
-          goal[*id] = kv.second.as<double>();
-        } catch (const YAML::Exception&) {
-          ph.fail("joints." + j, "'" + YAML::Dump(kv.second) + "' is not a number");
-        }
+        goal[*id] = joints[j].number();
       }
       timeline.add(wbc::minimumJerk(info.posture_task, at, at + duration, posture, goal));
       posture = goal;

@@ -34,7 +34,10 @@ std::string num(double x) {
 }
 
 std::string vec(const Eigen::Vector3d& v) {
-  return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]";
+  std::ostringstream s;  // (a chain of string + trips GCC 12's -Wrestrict here)
+  s.precision(10);
+  s << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+  return s.str();
 }
 
 // Checks the numbers of the settings; `fail(key, what)` throws.
@@ -185,46 +188,37 @@ std::string resolvePath(const std::string& text, const std::string& dir) {
 
 }  // namespace
 
-TerrainSettings parseTerrainSettings(const YAML::Node& node, const std::string& source_file,
-                                     const std::string& dir) {
-  const std::string prefix = "planner.terrain";
+TerrainSettings parseTerrainSettings(const config::Node& node, const std::string& dir) {
   auto fail = [&](const std::string& key, const std::string& what) {
-    throw scenario::ScenarioError(source_file + ": " + prefix + (key.empty() ? "" : "." + key) + ": " + what);
+    if (key.empty()) node.fail(what);
+    node.fail(key, what);
   };
   TerrainSettings s;
-  if (!node || node.IsNull()) return s;
-  if (!node.IsMap()) fail("", "'" + YAML::Dump(node) + "' is not a map");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+  if (node.isNull()) return s;
+  if (!node.isMap()) fail("", "'" + node.dump() + "' is not a map");
+  for (const std::string& key : node.keys())
     if (key != "min" && key != "max" && key != "resolution" && key != "bt_file" && key != "save_bt")
       fail(key, "unknown key (known: min, max, resolution, bt_file, save_bt)");
-  }
-  auto number = [&](const YAML::Node& n, const std::string& field) {
-    if (!n.IsScalar()) fail(field, "'" + YAML::Dump(n) + "' is not a number");
-    double x = NAN;
-    if (const std::string e = scenario::readFiniteNumber(n, &x); !e.empty()) fail(field, e);
-    return x;
-  };
   auto vec3 = [&](const std::string& key, Eigen::Vector3d& v) {
-    const YAML::Node n = node[key];
-    if (!n || n.IsNull()) return;
-    if (!n.IsSequence() || n.size() != 3)
-      fail(key, "'" + YAML::Dump(n) + "' is not a list of 3 numbers [x, y, z]");
-    for (int i = 0; i < 3; ++i) v[i] = number(n[i], key + "[" + std::to_string(i) + "]");
+    const config::Node n = node[key];
+    if (n.isNull()) return;
+    if (!n.isList() || n.size() != 3)
+      fail(key, "'" + n.dump() + "' is not a list of 3 numbers [x, y, z]");
+    for (int i = 0; i < 3; ++i) v[i] = n[static_cast<std::size_t>(i)].number();
   };
   auto path = [&](const std::string& key) -> std::string {
-    const YAML::Node n = node[key];
-    if (!n || n.IsNull()) return {};
-    if (!n.IsScalar()) fail(key, "'" + YAML::Dump(n) + "' is not a path");
-    const std::string text = n.as<std::string>();
+    const config::Node n = node[key];
+    if (n.isNull()) return {};
+    if (!n.isScalar()) fail(key, "'" + n.dump() + "' is not a path");
+    const std::string text = n.text();
     if (text.empty()) return {};
     return resolvePath(text, dir);
   };
   vec3("min", s.min);
   vec3("max", s.max);
-  if (const YAML::Node r = node["resolution"]; r && !r.IsNull()) {
-    s.resolution = number(r, "resolution");
-    if (s.resolution <= 0.0) fail("resolution", "value " + YAML::Dump(r) + " must be > 0");
+  if (const config::Node r = node["resolution"]; !r.isNull()) {
+    s.resolution = r.number();
+    if (s.resolution <= 0.0) fail("resolution", "value " + r.dump() + " must be > 0");
   }
   checkSettings(s, fail);
   s.bt_file = path("bt_file");

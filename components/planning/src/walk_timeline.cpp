@@ -27,13 +27,13 @@ WalkSettings parseWalkSettings(const scenario::Scenario& s) {
 
 SoleFrames soleFrames(const scenario::Scenario& s, const WalkSettings& w, const dynamics::Model& model) {
   SoleFrames f;
-  for (const auto& c : s.controller["contacts"]) {
-    const std::string name = c["name"].as<std::string>();
+  for (const config::Node& c : s.controller["contacts"].items()) {
+    const std::string name = c["name"].text();
     if (name != w.left_contact && name != w.right_contact) continue;
-    const auto id = model.frameId(c["frame"].as<std::string>());
+    const auto id = model.frameId(c["frame"].text());
     if (!id)
-      throw scenario::ScenarioError(s.controller_source + ": contacts." + name + ".frame: no frame '" +
-                          c["frame"].as<std::string>() + "'");
+      throw scenario::ScenarioError(s.controller_source + ": contacts." + name +
+                                    ".frame: no frame '" + c["frame"].text() + "'");
     (name == w.left_contact ? f.left : f.right) = *id;
   }
   if (f.left < 0 || f.right < 0)
@@ -43,9 +43,9 @@ SoleFrames soleFrames(const scenario::Scenario& s, const WalkSettings& w, const 
 }
 
 SupportQuery scenarioSupport(const scenario::Scenario& s, const WalkSettings& w) {
-  const YAML::Node node = s.planner["terrain"];
-  if (!node) return flatGround();
-  const TerrainSettings settings = parseTerrainSettings(node, s.file, s.dir);
+  const config::Node node = s.planner["terrain"];
+  if (!node.defined()) return flatGround();
+  const TerrainSettings settings = parseTerrainSettings(node, s.dir);
   const auto map = std::make_shared<const TerrainMap>(TerrainMap::build(settings, s.bodies));
   const Eigen::Vector2d half(w.sole_half_size.x() + w.edge_clearance, w.sole_half_size.y());
   return [map, half](const Eigen::Vector2d& xy, double yaw, double& h, Eigen::Vector3d& n) {

@@ -1,9 +1,8 @@
-// YAML -> Controller, with errors that name the file, field and value.
+// The controller file -> Controller, with errors that name the file, field and value.
 #include "passid/wbc/controller_config.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
+#include <filesystem>
 
 #include "passid/dynamics/centroidal.hpp"
 #include "passid/dynamics/kinematics.hpp"
@@ -11,92 +10,42 @@
 namespace passid::wbc {
 namespace {
 
+using config::Node;
+
+/// Reads the controller file's values; every error names the file, the field and the value.
 class Reader {
  public:
-  explicit Reader(std::string path) : path_(std::move(path)) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw ConfigError(path_ + ": " + field + ": " + what);
+  [[noreturn]] static void fail(const Node& n, const std::string& what) { n.fail(what); }
+  static double number(const Node& n, double fallback, bool required = false) {
+    if (!n.defined() && required) n.fail("missing");
+    return n.number(fallback);
   }
-
-  double number(const YAML::Node& node, const std::string& field, double fallback,
-                bool required = false) const {
-    const YAML::Node n = node[leaf(field)];
-    if (!n) {
-      if (required) fail(field, "missing");
-      return fallback;
-    }
-    double x;
-    try {
-      x = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(field, "'" + YAML::Dump(n) + "' is not a number");
-    }
-    if (!std::isfinite(x)) fail(field, "value " + YAML::Dump(n) + " is not finite");
-    return x;
+  static double nonNegative(const Node& n, double fallback) { return n.nonNegative(fallback); }
+  static std::string text(const Node& n, const std::string& fallback, bool required = false) {
+    if (!n.defined() && required) n.fail("missing");
+    return n.text(fallback);
   }
-
-  double nonNegative(const YAML::Node& node, const std::string& field, double fallback) const {
-    const double x = number(node, field, fallback);
-    if (x < 0.0) fail(field, "value " + std::to_string(x) + " must be >= 0");
-    return x;
-  }
-
-  std::string text(const YAML::Node& node, const std::string& field, const std::string& fallback,
-                   bool required = false) const {
-    const YAML::Node n = node[leaf(field)];
-    if (!n) {
-      if (required) fail(field, "missing");
-      return fallback;
-    }
-    if (!n.IsScalar()) fail(field, "'" + YAML::Dump(n) + "' is not a single word");
-    return n.as<std::string>();
-  }
-
-  bool flag(const YAML::Node& node, const std::string& field, bool fallback) const {
-    const YAML::Node n = node[leaf(field)];
-    if (!n) return fallback;
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(field, "'" + YAML::Dump(n) + "' is not true/false");
-    }
-  }
+  static bool flag(const Node& n, bool fallback) { return n.flag(fallback); }
 
   /// A scalar (broadcast to size) or a list of `size` finite non-negative numbers.
-  Eigen::VectorXd gains(const YAML::Node& node, const std::string& field, int size,
-                        const Eigen::VectorXd& fallback) const {
-    const YAML::Node n = node[leaf(field)];
-    if (!n) return fallback;
+  static Eigen::VectorXd gains(const Node& n, int size, const Eigen::VectorXd& fallback) {
+    if (!n.defined()) return fallback;
     Eigen::VectorXd out(size);
-    if (n.IsScalar()) {
-      out.setConstant(nonNegative(node, field, 0.0));
+    if (n.isScalar()) {
+      out.setConstant(n.nonNegative(0.0));
       return out;
     }
-    if (!n.IsSequence() || static_cast<int>(n.size()) != size)
-      fail(field, "'" + YAML::Dump(n) + "' is not a number or a list of " + std::to_string(size) +
-                      " numbers");
+    if (!n.isList() || static_cast<int>(n.size()) != size)
+      n.fail("'" + n.dump() + "' is not a number or a list of " + std::to_string(size) +
+             " numbers");
     for (int i = 0; i < size; ++i) {
-      double x;
-      try {
-        x = n[i].as<double>();
-      } catch (const YAML::Exception&) {
-        fail(field + "[" + std::to_string(i) + "]", "'" + YAML::Dump(n[i]) + "' is not a number");
-      }
-      if (!std::isfinite(x) || x < 0.0)
-        fail(field + "[" + std::to_string(i) + "]",
-             "value " + YAML::Dump(n[i]) + " must be finite and >= 0");
-      out[i] = x;
+      const Node x = n[static_cast<std::size_t>(i)];
+      const double v = x.number();
+      if (v < 0.0) x.fail("value " + x.dump() + " must be finite and >= 0");
+      out[i] = v;
     }
     return out;
   }
-
- private:
-  static std::string leaf(const std::string& field) {
-    const auto dot = field.rfind('.');
-    return dot == std::string::npos ? field : field.substr(dot + 1);
-  }
-  std::string path_;
 };
 
 }  // namespace
@@ -104,53 +53,47 @@ class Reader {
 std::unique_ptr<Controller> buildControllerFromYaml(const dynamics::Model& model,
                                                     const std::string& path,
                                                     const Eigen::VectorXd& q0) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
+  if (!std::filesystem::is_regular_file(path))
     throw ConfigError(path + ": cannot open the controller configuration");
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ": not valid YAML (" + e.what() + ")");
-  }
-  return buildControllerFromYamlNode(model, root, q0, path);
+  return buildControllerFromConfig(model, config::Node::loadFile(path), q0);
 }
 
-std::unique_ptr<Controller> buildControllerFromYamlNode(const dynamics::Model& model,
-                                                        const YAML::Node& root,
-                                                        const Eigen::VectorXd& q0,
-                                                        const std::string& path) {
-  if (!root.IsMap()) throw ConfigError(path + ": the controller configuration is not a map");
-  const Reader r(path);
+std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& model,
+                                                      const config::Node& root,
+                                                      const Eigen::VectorXd& q0) {
+  const std::string& path = root.file();
+  if (!root.isMap()) throw ConfigError(path + ": the controller configuration is not a map");
+  using R = Reader;
 
   ControllerSettings s;
-  const std::string mode = r.text(root, "mode", "passive");
+  const std::string mode = R::text(root["mode"], "passive");
   if (mode == "passive")
     s.mode = ControllerMode::Passive;
   else if (mode == "classic")
     s.mode = ControllerMode::Classic;
   else
-    r.fail("mode", "'" + mode + "' is not passive or classic");
-  const std::string cmode = r.text(root, "contact_mode", "cost");
+    root["mode"].fail("'" + mode + "' is not passive or classic");
+  const std::string cmode = R::text(root["contact_mode"], "cost");
   if (cmode == "cost")
     s.contact_mode = ContactMode::Cost;
   else if (cmode == "constraint")
     s.contact_mode = ContactMode::Constraint;
   else
-    r.fail("contact_mode", "'" + cmode + "' is not cost or constraint");
-  s.dt = r.number(root, "dt", s.dt);
-  if (!(s.dt > 0.0)) r.fail("dt", "value " + std::to_string(s.dt) + " must be > 0");
-  s.force_regularisation = r.nonNegative(root, "force_regularisation", s.force_regularisation);
+    root["contact_mode"].fail("'" + cmode + "' is not cost or constraint");
+  s.dt = R::number(root["dt"], s.dt);
+  if (!(s.dt > 0.0)) root["dt"].fail("value " + root["dt"].dump() + " must be > 0");
+  s.force_regularisation = R::nonNegative(root["force_regularisation"], s.force_regularisation);
   s.acceleration_regularisation =
-      r.nonNegative(root, "acceleration_regularisation", s.acceleration_regularisation);
-  s.fallback_damping = r.nonNegative(root, "fallback_damping", s.fallback_damping);
-  s.qp_warm_start = r.flag(root, "qp_warm_start", s.qp_warm_start);
-  if (const YAML::Node t = root["tank"]) {
-    s.tank.e_max = r.number(t, "tank.e_max", s.tank.e_max);
-    s.tank.e_min = r.number(t, "tank.e_min", s.tank.e_min);
-    s.tank.p_low = r.number(t, "tank.p_low", s.tank.p_low);
-    s.tank.e_init = r.number(t, "tank.e_init", s.tank.e_init);
-    s.tank.energy_band = r.number(t, "tank.energy_band", s.tank.energy_band);
-    s.tank.power_band = r.number(t, "tank.power_band", s.tank.power_band);
+      R::nonNegative(root["acceleration_regularisation"], s.acceleration_regularisation);
+  s.fallback_damping = R::nonNegative(root["fallback_damping"], s.fallback_damping);
+  s.qp_warm_start = R::flag(root["qp_warm_start"], s.qp_warm_start);
+  if (const Node t = root["tank"]; t.defined()) {
+    s.tank.e_max = R::number(t["e_max"], s.tank.e_max);
+    s.tank.e_min = R::number(t["e_min"], s.tank.e_min);
+    s.tank.p_low = R::number(t["p_low"], s.tank.p_low);
+    s.tank.e_init = R::number(t["e_init"], s.tank.e_init);
+    s.tank.energy_band = R::number(t["energy_band"], s.tank.energy_band);
+    s.tank.power_band = R::number(t["power_band"], s.tank.power_band);
   }
   if (const std::string why = s.tank.validate(); !why.empty()) throw ConfigError(path + ": " + why);
 
@@ -159,62 +102,53 @@ std::unique_ptr<Controller> buildControllerFromYamlNode(const dynamics::Model& m
   dynamics::computeCentroidal(model, data, q0, Eigen::VectorXd::Zero(model.nv));
   dynamics::updateFramePlacements(model, data);
 
-  const YAML::Node contacts = root["contacts"];
-  for (std::size_t k = 0; contacts && k < contacts.size(); ++k) {
-    const YAML::Node c = contacts[k];
-    const std::string f = "contacts[" + std::to_string(k) + "]";
+  const Node contacts = root["contacts"];
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const Node c = contacts[k];
     ContactConfig cc;
-    cc.name = r.text(c, f + ".name", "", true);
-    if (controller->contact(cc.name)) r.fail(f + ".name", "'" + cc.name + "' names two contacts");
-    cc.frame = r.text(c, f + ".frame", "", true);
-    if (!model.frameId(cc.frame)) r.fail(f + ".frame", "no frame named '" + cc.frame + "'");
-    const YAML::Node verts = c["vertices"];
-    if (!verts || !verts.IsSequence() || verts.size() == 0)
-      r.fail(f + ".vertices", "needs a list of [x, y, z] points");
-    cc.vertices.resize(3, verts.size());
+    cc.name = R::text(c["name"], "", true);
+    if (controller->contact(cc.name)) c["name"].fail("'" + cc.name + "' names two contacts");
+    cc.frame = R::text(c["frame"], "", true);
+    if (!model.frameId(cc.frame)) c["frame"].fail("no frame named '" + cc.frame + "'");
+    const Node verts = c["vertices"];
+    if (!verts.isList() || verts.size() == 0) verts.fail("needs a list of [x, y, z] points");
+    cc.vertices.resize(3, static_cast<Eigen::Index>(verts.size()));
     for (std::size_t i = 0; i < verts.size(); ++i) {
-      if (!verts[i].IsSequence() || verts[i].size() != 3)
-        r.fail(f + ".vertices[" + std::to_string(i) + "]", "needs 3 numbers");
-      for (int j = 0; j < 3; ++j) {
-        double x = NAN;
-        try {
-          x = verts[i][j].as<double>();
-        } catch (const YAML::Exception&) {
-        }
-        if (!std::isfinite(x))
-          r.fail(f + ".vertices[" + std::to_string(i) + "]", "value is not a finite number");
-        cc.vertices(j, i) = x;
+      const Node v = verts[i];
+      if (!v.isList() || v.size() != 3) v.fail("needs 3 numbers");
+      for (std::size_t j = 0; j < 3; ++j) {
+        if (!v[j].isScalar()) v.fail("value is not a finite number");
+        cc.vertices(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(i)) = v[j].number();
       }
     }
-    cc.mu = r.number(c, f + ".mu", cc.mu);
-    cc.min_normal_force = r.nonNegative(c, f + ".min_normal_force", cc.min_normal_force);
-    cc.max_normal_force = r.nonNegative(c, f + ".max_normal_force", cc.max_normal_force);
-    cc.weight = r.nonNegative(c, f + ".weight", cc.weight);
-    cc.kp = r.nonNegative(c, f + ".kp", cc.kp);
-    cc.kd = r.number(c, f + ".kd", -1.0);
+    cc.mu = R::number(c["mu"], cc.mu);
+    cc.min_normal_force = R::nonNegative(c["min_normal_force"], cc.min_normal_force);
+    cc.max_normal_force = R::nonNegative(c["max_normal_force"], cc.max_normal_force);
+    cc.weight = R::nonNegative(c["weight"], cc.weight);
+    cc.kp = R::nonNegative(c["kp"], cc.kp);
+    cc.kd = R::number(c["kd"], -1.0);
     try {
       controller->addContact(cc);
     } catch (const std::invalid_argument& e) {
-      r.fail(f, e.what());
+      c.fail(e.what());
     }
-    if (r.flag(c, f + ".active", false)) controller->activateContact(cc.name, q0);
+    if (R::flag(c["active"], false)) controller->activateContact(cc.name, q0);
   }
 
-  const YAML::Node tasks = root["tasks"];
-  for (std::size_t k = 0; tasks && k < tasks.size(); ++k) {
-    const YAML::Node t = tasks[k];
-    const std::string f = "tasks[" + std::to_string(k) + "]";
-    const std::string name = r.text(t, f + ".name", "", true);
-    if (controller->task(name)) r.fail(f + ".name", "'" + name + "' names two tasks");
-    const std::string type = r.text(t, f + ".type", "", true);
+  const Node tasks = root["tasks"];
+  for (std::size_t k = 0; k < tasks.size(); ++k) {
+    const Node t = tasks[k];
+    const std::string name = R::text(t["name"], "", true);
+    if (controller->task(name)) t["name"].fail("'" + name + "' names two tasks");
+    const std::string type = R::text(t["type"], "", true);
     MotionTask* task = nullptr;
     if (type == "com") {
       ComTask& c = controller->addComTask(name);
       c.setReference(data.com);
       task = &c;
     } else if (type == "se3") {
-      const std::string frame = r.text(t, f + ".frame", "", true);
-      if (!model.frameId(frame)) r.fail(f + ".frame", "no frame named '" + frame + "'");
+      const std::string frame = R::text(t["frame"], "", true);
+      if (!model.frameId(frame)) t["frame"].fail("no frame named '" + frame + "'");
       SE3Task& se3 = controller->addSE3Task(name, frame);
       se3.setReference(data.oMf[*model.frameId(frame)]);
       task = &se3;
@@ -224,40 +158,39 @@ std::unique_ptr<Controller> buildControllerFromYamlNode(const dynamics::Model& m
       task = &p;
     } else if (type == "angular_momentum") {
       AngularMomentumTask& am = controller->addAngularMomentumTask(name);
-      am.setGain(r.nonNegative(t, f + ".kp", 10.0));
+      am.setGain(R::nonNegative(t["kp"], 10.0));
       task = &am;
     } else {
-      r.fail(f + ".type", "'" + type + "' is not com, se3, posture or angular_momentum");
+      t["type"].fail("'" + type + "' is not com, se3, posture or angular_momentum");
     }
     const int d = task->fullDim();
     if (type != "angular_momentum") {
-      const Eigen::VectorXd kp = r.gains(t, f + ".kp", d, Eigen::VectorXd::Zero(d));
-      Eigen::VectorXd kd = r.gains(t, f + ".kd", d, Eigen::VectorXd(2.0 * kp.array().sqrt()));
+      const Eigen::VectorXd kp = R::gains(t["kp"], d, Eigen::VectorXd::Zero(d));
+      Eigen::VectorXd kd = R::gains(t["kd"], d, Eigen::VectorXd(2.0 * kp.array().sqrt()));
       task->setGains(kp, kd);
     }
-    task->setWeight(r.nonNegative(t, f + ".weight", 1.0));
-    if (const YAML::Node m = t["mask"]) {
-      const Eigen::VectorXd mask = r.gains(t, f + ".mask", d, Eigen::VectorXd::Ones(d));
+    task->setWeight(R::nonNegative(t["weight"], 1.0));
+    if (t["mask"].defined()) {
+      const Eigen::VectorXd mask = R::gains(t["mask"], d, Eigen::VectorXd::Ones(d));
       task->setMask(mask.cast<int>());
     }
-    controller->setTaskActive(name, r.flag(t, f + ".active", true));
+    controller->setTaskActive(name, R::flag(t["active"], true));
   }
 
-  const YAML::Node forces = root["force_tasks"];
-  for (std::size_t k = 0; forces && k < forces.size(); ++k) {
-    const YAML::Node t = forces[k];
-    const std::string f = "force_tasks[" + std::to_string(k) + "]";
-    const std::string name = r.text(t, f + ".name", "", true);
-    if (controller->forceTask(name)) r.fail(f + ".name", "'" + name + "' names two force tasks");
-    const std::string contact = r.text(t, f + ".contact", "", true);
-    if (!controller->contact(contact)) r.fail(f + ".contact", "no contact named '" + contact + "'");
+  const Node forces = root["force_tasks"];
+  for (std::size_t k = 0; k < forces.size(); ++k) {
+    const Node t = forces[k];
+    const std::string name = R::text(t["name"], "", true);
+    if (controller->forceTask(name)) t["name"].fail("'" + name + "' names two force tasks");
+    const std::string contact = R::text(t["contact"], "", true);
+    if (!controller->contact(contact)) t["contact"].fail("no contact named '" + contact + "'");
     ForceTask& ft = controller->addForceTask(name, contact);
-    ft.setWeight(r.nonNegative(t, f + ".weight", ft.weight()));
-    ft.setGains(r.gains(t, f + ".kp", 6, Eigen::VectorXd::Constant(6, 10.0)),
-                r.gains(t, f + ".ki", 6, Eigen::VectorXd::Constant(6, 5.0)));
-    ft.setWindupLimit(r.nonNegative(t, f + ".windup_limit", 20.0));
-    ft.setMask(r.gains(t, f + ".mask", 6, Eigen::VectorXd::Ones(6)));
-    controller->setForceTaskActive(name, r.flag(t, f + ".active", false));
+    ft.setWeight(R::nonNegative(t["weight"], ft.weight()));
+    ft.setGains(R::gains(t["kp"], 6, Eigen::VectorXd::Constant(6, 10.0)),
+                R::gains(t["ki"], 6, Eigen::VectorXd::Constant(6, 5.0)));
+    ft.setWindupLimit(R::nonNegative(t["windup_limit"], 20.0));
+    ft.setMask(R::gains(t["mask"], 6, Eigen::VectorXd::Ones(6)));
+    controller->setForceTaskActive(name, R::flag(t["active"], false));
   }
   controller->prepare();  // the first step allocates nothing
   return controller;

@@ -1,8 +1,6 @@
 // toRunSamples, the command check and the summary JSON of a recorded run.
 #include "passid/cli/run_summary.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -13,6 +11,7 @@
 #include "passid/dynamics/configuration.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/run_analysis/run_analysis.hpp"
+#include "passid/sim_bridge/plant_config.hpp"
 #include "passid/wbc/reference_timeline.hpp"
 
 namespace passid::cli {
@@ -25,9 +24,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double groundHeight(const scenario::Scenario& s) {
   try {
-    const YAML::Node h = YAML::LoadFile(s.sim_config)["world"]["ground"]["height"];
-    return h ? h.as<double>() : 0.0;
-  } catch (const YAML::Exception&) {
+    return sim_bridge::loadPlantConfig(s.sim_config).ground.height;
+  } catch (const std::exception&) {
     return 0.0;
   }
 }
@@ -43,20 +41,14 @@ json numberOrNull(double x) {
 }  // namespace
 
 planning::ScriptInfo scenarioScript(const scenario::Scenario& s) {
-  const YAML::Node robot = YAML::LoadFile(s.robot_yaml);
-  if (!robot["urdf"]) throw scenario::ScenarioError(s.robot_yaml + ": urdf: missing");
-  const fs::path urdf = fs::path(s.robot_yaml).parent_path() / robot["urdf"].as<std::string>();
-  const dynamics::Model model = dynamics::buildModelFromUrdfFile(urdf.string());
+  const sim_bridge::PlantConfig plant = sim_bridge::loadPlantConfig(s.sim_config);
+  const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.urdf);
   // q0: the robot's half-sitting (the hand moves are solved from there, as the planner does)
   Eigen::VectorXd q0 = dynamics::neutralConfiguration(model);
-  if (const YAML::Node hs = robot["half_sitting"]) {
-    for (int i = 0; i < 3 && hs["base_position"]; ++i) q0[i] = hs["base_position"][i].as<double>();
-    for (int i = 0; i < 4 && hs["base_quaternion_xyzw"]; ++i)
-      q0[3 + i] = hs["base_quaternion_xyzw"][i].as<double>();
-    for (const auto& kv : hs["joints"])
-      if (const auto id = model.jointId(kv.first.as<std::string>()))
-        q0[7 + *id] = kv.second.as<double>();
-  }
+  q0.head<3>() = plant.half_sitting_base_position;
+  q0.segment<4>(3) = plant.half_sitting_base_quaternion_xyzw;
+  for (const auto& [name, value] : plant.half_sitting_joints)
+    if (const auto id = model.jointId(name)) q0[7 + *id] = value;
   wbc::ReferenceTimeline timeline;
   return planning::buildScriptedTimeline(s, model, q0, timeline);
 }

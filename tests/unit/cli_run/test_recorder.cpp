@@ -221,7 +221,7 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   EXPECT_EQ(check.states, static_cast<std::uint64_t>(kSamples - 1));
   EXPECT_EQ(check.missing, 0u);
   EXPECT_EQ(check.duplicate, 0u);
-  const auto scenario = scenario::loadScenario(std::string(PASSID_CONFIG_DIR) +
+  const auto scenario = passid::scenario::loadScenario(std::string(PASSID_CONFIG_DIR) +
                                                              "/scenarios/force_contact.yaml");
   const nlohmann::json summary = pc::summaryJson(scenario, run, "", "scenario_end");
   pc::writeJsonFile((dir / "summary.json").string(), summary);

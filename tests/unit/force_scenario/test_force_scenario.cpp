@@ -45,8 +45,8 @@ TEST(ForceScenario, PassiveStandsTracksTheForceAndDetectsTheLoss) {
   EXPECT_LE(sum.force_rms_10n, 2.0);
   EXPECT_GE(sum.force_rms_30n, 0.0);
   EXPECT_LE(sum.force_rms_30n, 2.0);
-  const double e_min = s.controller["tank"]["e_min"].as<double>();
-  const double e_max = s.controller["tank"]["e_max"].as<double>();
+  const double e_min = s.controller["tank"]["e_min"].number();
+  const double e_max = s.controller["tank"]["e_max"].number();
   EXPECT_GE(sum.tank_min, e_min - 1e-9);
   EXPECT_LE(sum.tank_max, e_max + 1e-9);
   EXPECT_EQ(sum.passivity_violations, 0) << "worst excess " << sum.worst_passivity_excess << " W";
@@ -73,14 +73,14 @@ TEST(ForceScenario, ClassicIsRecorded) {
 // task lifts the tool 2 cm off the block.
 TEST(ForceScenario, PlannedReleaseRampsTheContactForceDown) {
   scenario::Scenario s = scenario::loadScenario(scenarioFile(), {"duration=15.0", "sim.bodies.0.remove_at=100.0"});
-  YAML::Node timeline = s.planner["timeline"];
+  config::Node timeline = s.planner["timeline"];
   for (const char* phase :
        {"{at: 12.0, do: force_ramp, duration: 0.5, to: 0.0}",
         "{at: 12.0, do: remove_contact, name: hand, duration: 0.5}",
         "{at: 12.5, do: deactivate_force_task, name: hand_force}",
         "{at: 12.5, do: activate_task, name: hand_motion}",
         "{at: 12.5, do: hand_move, duration: 1.5, above_target: 0.02, orientation: keep}"})
-    timeline.push_back(YAML::Load(phase));
+    timeline.push(config::Node::parse(phase, "test"));
   const run_analysis::RunResult r = runInProcess(s);
   std::cout << run_analysis::describe(r.summary);
   maybeWriteCsv(r, "release");

@@ -196,20 +196,20 @@ TEST(Scenario, LoadsWithOverridesAndMergesTheControllerSection) {
   EXPECT_EQ(s.name, "force_contact");
   EXPECT_EQ(s.mode, "classic");
   EXPECT_EQ(s.duration, 10.0);
-  EXPECT_EQ(s.controller["tank"]["e_init"].as<double>(), 2.5);
-  EXPECT_EQ(s.controller["tank"]["energy_band"].as<double>(), 0.1);  // kept from talos.yaml
+  EXPECT_EQ(s.controller["tank"]["e_init"].number(), 2.5);
+  EXPECT_EQ(s.controller["tank"]["energy_band"].number(), 0.1);  // kept from talos.yaml
   EXPECT_EQ(s.body("block").remove_at, 30.0);
   // tasks merged by name: hand_motion's weight from the scenario, its gains from talos.yaml.
   bool seen = false;
-  for (const auto& t : s.controller["tasks"])
-    if (t["name"].as<std::string>() == "hand_motion") {
+  for (const auto& t : s.controller["tasks"].items())
+    if (t["name"].text() == "hand_motion") {
       seen = true;
-      EXPECT_EQ(t["weight"].as<double>(), 100.0);
-      EXPECT_EQ(t["kp"].as<double>(), 100.0);
+      EXPECT_EQ(t["weight"].number(), 100.0);
+      EXPECT_EQ(t["kp"].number(), 100.0);
     }
   EXPECT_TRUE(seen);
   EXPECT_EQ(s.controller["tasks"].size(), 7u);
-  EXPECT_FALSE(s.controller["contact_loss"]);  // the scenario's own keys are not merged
+  EXPECT_FALSE(s.controller["contact_loss"].defined());  // the scenario's own keys are not merged
   EXPECT_EQ(s.contact_loss.debounce, 0.05);
   EXPECT_NE(s.robot_yaml.find("robots/talos/talos.yaml"), std::string::npos);
 
@@ -246,7 +246,7 @@ TEST(Scenario, WrenchAtTheToolTipAndTheScriptedTimeline) {
   const auto s = scenario::loadScenario(scenarioFile());
   const dynamics::Model& m = talos();
   const Eigen::VectorXd q = standing(m);
-  auto c = wbc::buildControllerFromYamlNode(m, s.controller, q, s.controller_source);
+  auto c = wbc::buildControllerFromConfig(m, s.controller, q);
   // the planner plans, the supervisor executes what it adopts
   const planning::ScenarioPlan planned = planning::planScenario(s, m, q);
   control::ForceContactSupervisor sup(

@@ -15,6 +15,9 @@
 #include <string>
 
 namespace fs = std::filesystem;
+namespace config = passid::config;
+namespace planning = passid::planning;
+namespace scenario = passid::scenario;
 
 namespace {
 
@@ -71,8 +74,8 @@ void expectError(const std::function<void()>& f, std::initializer_list<std::stri
   }
 }
 
-YAML::Node yaml(const std::string& text) {
-  return YAML::Load(text);
+config::Node yaml(const std::string& text) {
+  return config::Node::parse(text, "scene.yaml", "planner.terrain");
 }
 
 }  // namespace
@@ -286,21 +289,21 @@ TEST(TerrainSettings, ParsesEveryKeyAndResolvesPaths) {
   const planning::TerrainSettings s = planning::parseTerrainSettings(
       yaml("{min: [-0.5, -0.6, -0.1], max: [3, 0.7, 1], resolution: 0.02, bt_file: terrain.bt, "
            "save_bt: out/saved.bt}"),
-      "scene.yaml", dir.string());
+      dir.string());
   EXPECT_EQ(s.min, Eigen::Vector3d(-0.5, -0.6, -0.1));
   EXPECT_EQ(s.max, Eigen::Vector3d(3.0, 0.7, 1.0));
   EXPECT_EQ(s.resolution, 0.02);
   EXPECT_EQ(fs::path(s.bt_file), fs::weakly_canonical(dir / "terrain.bt"));
   EXPECT_EQ(fs::path(s.save_bt), fs::weakly_canonical(dir / "out/saved.bt"));
 
-  const planning::TerrainSettings defaults = planning::parseTerrainSettings(YAML::Node(), "scene.yaml", "/");
+  const planning::TerrainSettings defaults = planning::parseTerrainSettings(config::Node(), "/");
   EXPECT_EQ(defaults.min, planning::TerrainSettings{}.min);
   EXPECT_EQ(defaults.max, planning::TerrainSettings{}.max);
   EXPECT_EQ(defaults.resolution, 0.01);
   EXPECT_TRUE(defaults.bt_file.empty());
   EXPECT_TRUE(defaults.save_bt.empty());
   const planning::TerrainSettings partial =
-      planning::parseTerrainSettings(yaml("{resolution: 0.05, save_bt: /tmp/a.bt}"), "f.yaml", "/");
+      planning::parseTerrainSettings(yaml("{resolution: 0.05, save_bt: /tmp/a.bt}"), "/");
   EXPECT_EQ(partial.resolution, 0.05);
   EXPECT_EQ(partial.max, planning::TerrainSettings{}.max);
   EXPECT_EQ(partial.save_bt, "/tmp/a.bt");
@@ -309,7 +312,7 @@ TEST(TerrainSettings, ParsesEveryKeyAndResolvesPaths) {
 
 TEST(TerrainSettings, ErrorsNameTheFileTheFieldAndTheValue) {
   auto parse = [](const std::string& text) {
-    return [text] { planning::parseTerrainSettings(yaml(text), "scene.yaml", "/nonexistent"); };
+    return [text] { planning::parseTerrainSettings(yaml(text), "/nonexistent"); };
   };
   expectError(parse("{resolution: 0}"), {"scene.yaml", "planner.terrain.resolution", "0"});
   expectError(parse("{resolution: -0.01}"), {"planner.terrain.resolution", "-0.01"});

@@ -1,5 +1,4 @@
-// The plant's configuration (solver, contacts, joints, world, sensors, fall detection) and its YAML
-// loader.
+// The plant's configuration (solver, contacts, joints, world, sensors, fall detection) and its loader.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,13 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "passid/config/error.hpp"
+#include "passid/config/node.hpp"
+
 namespace passid::sim_bridge {
 
-/// A configuration that cannot be used; the message names the file, the field and the value.
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// A configuration that cannot be used (config::ConfigError): the message names the file, the
+/// field and the value.
+using config::ConfigError;
 
 struct SolverConfig {
   int iterations = 30;          ///< PGS iterations (btMultiBodyConstraintSolver)
@@ -114,7 +114,7 @@ struct PlantConfig {
 PlantConfig loadPlantConfig(const std::string& path);
 /// Checks values that need no model (sizes, masses, times, solver figures); raises ConfigError.
 void validate(const PlantConfig& config);
-/// Reads one box from YAML text (for bodies added at run time); `source` names it in messages.
-BoxConfig parseBox(const std::string& yaml_text, const std::string& source);
+/// Reads one box (world.bodies, a scenario's sim.bodies); errors name the node's file and field.
+BoxConfig readBox(const config::Node& node);
 
 }  // namespace passid::sim_bridge

@@ -5,29 +5,29 @@
 #include <string>
 #include <vector>
 
+#include "passid/config/error.hpp"
+#include "passid/config/monitor_section.hpp"
 #include "passid/passivity_monitor/passivity_balance.hpp"
 
 namespace passid::passivity_monitor {
 
-/// A bad file, key or value; the message names the file, the field and the value.
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// A bad file, key or value (config::ConfigError); the message names the file, the field and
+/// the value.
+using config::ConfigError;
 
-/// Ranges shared by the YAML check and the runtime parameters.
-inline constexpr double kMaxRateTolerance = 1e3;    // W
-inline constexpr double kMaxEnergyTolerance = 1e3;  // J
-inline constexpr double kMaxTankTolerance = 1.0;    // J
+/// Ranges shared by the file's check and the runtime parameters (config/monitor_section.hpp).
+using config::kMaxEnergyTolerance;
+using config::kMaxRateTolerance;
+using config::kMaxTankTolerance;
 
 struct MonitorConfig {
   Tolerances tolerances;   ///< monitor.tolerance, monitor.energy_tolerance, monitor.tank_tolerance
   int match_window = 256;  ///< monitor.match_window: cycles the seq ring holds [2, 65536]
 };
 
-/// Reads `file`, applies the `monitor.*` entries of `sets` ("key.path=value", value parsed as
-/// YAML; other keys are ignored: they belong to other components), then reads `monitor:`.
-/// A missing section or key keeps the default. Other keys of the section are ignored.
+/// Reads `file`, applies the `monitor.*` entries of `sets` (config::applySets scoped to
+/// `monitor`, missing maps created; other keys belong to other components), then reads
+/// `monitor:` (config::readMonitorSection: a missing section or key keeps the default).
 MonitorConfig loadMonitorConfig(const std::string& file, const std::vector<std::string>& sets);
 
 }  // namespace passid::passivity_monitor

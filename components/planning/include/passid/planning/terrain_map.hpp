@@ -1,13 +1,12 @@
 // Terrain map for the planner bridge: OctoMap octree of ground and boxes, height/support queries.
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "passid/config/node.hpp"
 #include "passid/scenario/scenario.hpp"
 
 namespace octomap {
@@ -24,15 +23,14 @@ struct TerrainSettings {
   std::string save_bt;  ///< absolute; when set, build() also writes the octree there
 };
 
-/// Reads a YAML map {min: [x,y,z], max: [x,y,z], resolution: r, bt_file: path, save_bt: path}.
+/// Reads a map {min: [x,y,z], max: [x,y,z], resolution: r, bt_file: path, save_bt: path}.
 /// Every key is optional (an absent, null or empty node gives the defaults); relative paths
-/// start at `dir`; an empty path means "not set"; bt_file must exist. Errors (ScenarioError)
-/// name `source_file`, the field (planner.terrain.<key>) and the value: unknown key, not a
+/// start at `dir`; an empty path means "not set"; bt_file must exist. Errors (ConfigError)
+/// name the node's file, the field (planner.terrain.<key>) and the value: unknown key, not a
 /// number, non-finite, resolution <= 0, a list that is not 3 numbers, min >= max on an axis, an
 /// extent beyond the octree's key range (+-32767 voxels around 0) or of more than 1e8 voxel
 /// columns. The same numbers are checked again by build() (for settings made in code).
-TerrainSettings parseTerrainSettings(const YAML::Node& node, const std::string& source_file,
-                                     const std::string& dir);
+TerrainSettings parseTerrainSettings(const config::Node& node, const std::string& dir);
 
 /// An occupancy octree of the world the feet walk on, with its top-surface height field.
 ///

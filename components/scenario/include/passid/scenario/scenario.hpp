@@ -1,39 +1,23 @@
 // Loads a scenario file (config/scenarios/*.yaml) with `key.path=value` overrides applied first.
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <cmath>
+#include <limits>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "passid/config/error.hpp"
+#include "passid/config/monitor_section.hpp"
+#include "passid/config/node.hpp"
 #include "passid/scenario/walk_settings.hpp"
 #include "passid/wbc/contact_loss_detector.hpp"
 
 namespace passid::scenario {
 
-/// A bad scenario: the message names the file, the field and the value.
-class ScenarioError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// The finite number at `n` into *x; "" or why not ("'abc' is not a number", "value .nan is not
-/// finite"), for the caller to prefix with its file and field. Every scenario section reads its
-/// numbers with it.
-inline std::string readFiniteNumber(const YAML::Node& n, double* x) {
-  try {
-    *x = n.as<double>();
-  } catch (const YAML::Exception&) {
-    return "'" + YAML::Dump(n) + "' is not a number";
-  }
-  if (!std::isfinite(*x)) return "value " + YAML::Dump(n) + " is not finite";
-  return "";
-}
+/// A bad scenario: config::ConfigError, its message naming the file, the field and the value.
+using ScenarioError = config::ConfigError;
 
 /// A box of the scenario's world (sim.bodies), as far as the planner needs it.
 struct ScenarioBody {
@@ -61,13 +45,6 @@ struct ForceSensorSettings {
   double filter_time_constant = 0.02;
 };
 
-/// Post-run analysis settings (monitor section).
-struct MonitorSettings {
-  double tolerance = 1e-6;    ///< [W] slack of the passivity check Hdot <= -v^T N^T tau
-  double fall_height = 0.8;   ///< [m] the base below this counts as a fall
-  double force_settle = 2.0;  ///< [s] skipped at the start of a force plateau in the RMS
-};
-
 /// The names a scripted scenario's planner section gives (planner.*): the supervisor keys on
 /// them, the planner plans with them. A walk has only posture_task.
 struct ScriptNames {
@@ -80,35 +57,33 @@ struct Scenario {
   std::string name;
   double duration = 0.0;
   std::string robot_yaml;  ///< absolute
-  std::string sim_config;  ///< absolute plant configuration
-  YAML::Node sim_bodies;   ///< sim.bodies (a sequence), to add to the plant's world
+  // sim
+  std::string sim_config;    ///< absolute plant configuration
+  config::Node sim_bodies;   ///< sim.bodies (a list), for the plant's world (sim_bridge reads it)
   std::vector<ScenarioBody> bodies;
+  // controller
   std::string controller_source;  ///< absolute path of controller.config
-  YAML::Node controller;          ///< the controller config merged with the scenario's section
+  config::Node controller;        ///< the controller config merged with the scenario's section
   std::string mode;               ///< controller mode after the merge (passive | classic)
   wbc::ContactLossParameters contact_loss;
   LossResponse response;
   ForceSensorSettings force_sensor;
-  YAML::Node planner;  ///< the planner section
-  ScriptNames script;  ///< its names
+  // planner
+  config::Node planner;              ///< the planner section (its timeline, terrain: planning)
+  ScriptNames script;                ///< its names
   std::optional<WalkSettings> walk;  ///< planner.walk, read (nullopt: not a walk)
-  MonitorSettings monitor;
-  YAML::Node root;  ///< the whole scenario after the overrides
+  // monitor
+  config::MonitorSection monitor;
+  config::Node root;  ///< the whole scenario after the overrides
 
   /// The body named `name`; throws ScenarioError listing the known ones.
   const ScenarioBody& body(const std::string& name) const;
 };
 
-/// Reads the scenario, applies every override `a.b.0.c=value` (value parsed as YAML; list
-/// indices as numbers; the path must exist up to its last key) and interprets it. The
-/// controller section's keys, except `config`, `contact_loss`, `response` and `force_sensor`, are
-/// merged into the controller configuration file: maps key by key, lists of named entries
-/// (contacts, tasks) entry by entry by `name`, anything else replaced.
+/// Reads the scenario, applies every override `a.b.0.c=value` (config::applySets: value parsed
+/// as YAML; list indices as numbers; the path must exist up to its last key) and interprets
+/// it. The controller section's keys, except `config`, `contact_loss`, `response` and
+/// `force_sensor`, are merged into the controller configuration file (config::Node::merged).
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
-
-/// Applies one override to a YAML tree; `source` names the tree in errors.
-void applyOverride(YAML::Node root, const std::string& assignment, const std::string& source);
-/// Deep merge of `over` into a copy of `base` (rules of loadScenario).
-YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& over);
 
 }  // namespace passid::scenario

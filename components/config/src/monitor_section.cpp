@@ -1,0 +1,25 @@
+// readMonitorSection: one set of rules for the monitor section.
+#include "passid/config/monitor_section.hpp"
+
+#include <cmath>
+
+namespace passid::config {
+
+MonitorSection readMonitorSection(const Node& root) {
+  MonitorSection m;
+  const Node n = root["monitor"];
+  if (n.isNull()) return m;
+  if (!n.isMap()) n.fail("'" + n.dump() + "' is not a map");
+  m.tolerance = n["tolerance"].inRange(0.0, kMaxRateTolerance, m.tolerance);
+  m.energy_tolerance = n["energy_tolerance"].inRange(0.0, kMaxEnergyTolerance, m.energy_tolerance);
+  m.tank_tolerance = n["tank_tolerance"].inRange(0.0, kMaxTankTolerance, m.tank_tolerance);
+  const Node w = n["match_window"];
+  const double window = w.inRange(2, 65536, m.match_window);
+  if (window != std::floor(window)) w.fail(w.dump() + " is not an integer");
+  m.match_window = static_cast<int>(window);
+  m.fall_height = n["fall_height"].inRange(0.0, 10.0, m.fall_height);
+  m.force_settle = n["force_settle"].inRange(0.0, 1e3, m.force_settle);
+  return m;
+}
+
+}  // namespace passid::config
