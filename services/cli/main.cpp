@@ -2,10 +2,10 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "passid/cli/echo_command.hpp"
 #include "passid/cli/exit_status.hpp"
 #include "passid/cli/json_io.hpp"
 #include "passid/cli/model_command.hpp"
-#include "passid/cli/echo_command.hpp"
 #include "passid/cli/param_command.hpp"
 #include "passid/cli/run_command.hpp"
 #include "passid/cli/topics_command.hpp"

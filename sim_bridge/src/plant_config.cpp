@@ -1,4 +1,5 @@
-// The plant file -> PlantConfig with messages that name the file, the field and the offending value.
+// The plant file -> PlantConfig with messages that name the file, the field and the offending
+// value.
 #include "passid/sim_bridge/plant_config.hpp"
 
 #include <cmath>
@@ -70,7 +71,8 @@ BoxConfig readBox(const Node& node) {
   if (node["type"].defined() && node["type"].text() != "box")
     node["type"].fail("value " + node["type"].dump() + " is not a known body type (only 'box')");
   b.size = vector<3>(node["size"], b.size);
-  if (!(b.size.minCoeff() > 0.0)) node["size"].fail("value " + node["size"].dump() + " must be > 0");
+  if (!(b.size.minCoeff() > 0.0))
+    node["size"].fail("value " + node["size"].dump() + " must be > 0");
   b.position = vector<3>(node["position"], b.position);
   b.quaternion_xyzw = vector<4>(node["quaternion_xyzw"], b.quaternion_xyzw);
   if (!(b.quaternion_xyzw.norm() > 1e-9))
@@ -92,8 +94,8 @@ PlantConfig loadPlantConfig(const std::string& path) {
   const Node root = Node::loadFile(path);
   PlantConfig c;
   c.source = path;
-  section(root,
-          {"robot", "simulation", "solver", "contact", "joints", "world", "sensors", "fall_detection"});
+  section(root, {"robot", "simulation", "solver", "contact", "joints", "world", "sensors",
+                 "fall_detection"});
 
   const Node robot = root["robot"];
   section(robot, {"model"});
@@ -110,11 +112,13 @@ PlantConfig loadPlantConfig(const std::string& path) {
   const Node solver = root["solver"];
   section(solver, {"iterations", "erp2", "split_impulse", "friction_directions",
                    "warm_starting_factor", "residual_threshold"});
-  c.solver.residual_threshold = solver["residual_threshold"].nonNegative(c.solver.residual_threshold);
+  c.solver.residual_threshold =
+      solver["residual_threshold"].nonNegative(c.solver.residual_threshold);
   c.solver.iterations = solver["iterations"].integer(c.solver.iterations);
   c.solver.erp2 = solver["erp2"].number(c.solver.erp2);
   c.solver.split_impulse = solver["split_impulse"].flag(c.solver.split_impulse);
-  c.solver.friction_directions = solver["friction_directions"].integer(c.solver.friction_directions);
+  c.solver.friction_directions =
+      solver["friction_directions"].integer(c.solver.friction_directions);
   c.solver.warm_starting_factor =
       solver["warm_starting_factor"].number(c.solver.warm_starting_factor);
 

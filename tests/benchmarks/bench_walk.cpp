@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "passid/sim_bridge/scenario_plant_config.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
-#include "passid/run_analysis/run_analysis.hpp"
 #include "passid/inprocess/run_inprocess.hpp"
 #include "passid/planning/walk_timeline.hpp"
+#include "passid/run_analysis/run_analysis.hpp"
 #include "passid/sim_bridge/plant.hpp"
+#include "passid/sim_bridge/scenario_plant_config.hpp"
 
 namespace {
 
@@ -29,7 +29,8 @@ void BM_WalkPlan(benchmark::State& st) {
   const planning::WalkSettings w = planning::parseWalkSettings(s);
   for (auto _ : st) {
     wbc::ReferenceTimeline timeline;
-    const planning::WalkPlan plan = planning::planScenarioWalk(s, w, model, q0, planning::flatGround());
+    const planning::WalkPlan plan =
+        planning::planScenarioWalk(s, w, model, q0, planning::flatGround());
     planning::appendWalkTimeline(w, plan, timeline);
     benchmark::DoNotOptimize(timeline.segments().data());
   }

@@ -24,9 +24,9 @@
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
-#include "passid/scenario/scenario.hpp"
 #include "passid/planner_bridge/walk_plan_messages.hpp"
 #include "passid/planning/walk_timeline.hpp"
+#include "passid/scenario/scenario.hpp"
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/ReferencesPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
@@ -195,7 +195,7 @@ TEST(ExternalWalkPlan, ValidatedBeforeUse) {
     const Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(
         seen.initial_q.data(), static_cast<Eigen::Index>(seen.initial_q.size()));
     const planning::SupportQuery flat = [](const Eigen::Vector2d&, double, double& h,
-                                     Eigen::Vector3d& n) {
+                                           Eigen::Vector3d& n) {
       h = 0.0;
       n = Eigen::Vector3d::UnitZ();
       return true;
@@ -205,8 +205,8 @@ TEST(ExternalWalkPlan, ValidatedBeforeUse) {
     planning::WalkSettings four = settings;
     four.distance = 4.0;
     const planning::WalkPlan fine =
-        planning::planWalk(four, planning::planFootsteps(four, plan.left0, plan.right0, flat), plan.left0,
-                     plan.right0, plan.com.front());
+        planning::planWalk(four, planning::planFootsteps(four, plan.left0, plan.right0, flat),
+                           plan.left0, plan.right0, plan.com.front());
     far_walk = fine;
     far_walk.dt = settings.com_segment;
     const auto stride = static_cast<std::size_t>(std::lround(far_walk.dt / fine.dt));

@@ -14,7 +14,6 @@
 namespace passid::control {
 namespace {
 
-
 TEST(GainRamps, RampIsAllocationFreeAndReachesTheTarget) {
   const dynamics::Model& m = wbc::testing::talos();
   const Eigen::VectorXd q0 = wbc::testing::halfSitting();

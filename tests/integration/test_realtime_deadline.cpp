@@ -31,8 +31,8 @@
 #include <optional>
 #include <thread>
 
-#include "passid/cli/child_process.hpp"
 #include "integration_util.hpp"
+#include "passid/cli/child_process.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
 #include "passid/dds/topics.hpp"

@@ -17,8 +17,8 @@
 #include <memory>
 #include <thread>
 
-#include "passid/cli/child_process.hpp"
 #include "integration_util.hpp"
+#include "passid/cli/child_process.hpp"
 
 namespace it = passid::itest;
 using namespace std::chrono_literals;

@@ -51,9 +51,8 @@ TEST(WalkScenarioRun, PassiveWalksOneMetreOverDds) {
   EXPECT_EQ(s["fallbacks"].get<int>(), 0);
   EXPECT_GE(s["beta_zero_time"].get<double>(), 0.0);
   EXPECT_GT(s["real_time_factor"].get<double>(), 0.0);
-  EXPECT_TRUE(s["commands_per_state"]["ok"].get<bool>())
-      << s["commands_per_state"].dump() << "\n"
-      << s["topics"].dump(1);
+  EXPECT_TRUE(s["commands_per_state"]["ok"].get<bool>()) << s["commands_per_state"].dump() << "\n"
+                                                         << s["topics"].dump(1);
   for (const char* plot : {"tank.png", "base_com.png", "feet.png", "footprints.png"})
     EXPECT_TRUE(std::filesystem::exists(out + "/plots/" + plot)) << plot;
   std::cout << "walk: " << s["distance_x"] << " m, CoM RMS " << s["com_rms"] << " m, feet RMS "

@@ -40,8 +40,9 @@ check_tree "$scratch/prefix" "$scratch/prefix"
 (cd "$scratch" && cpack --config "$build/CPackConfig.cmake" -B "$scratch/pkg" >"$scratch/cpack.log") ||
   { cat "$scratch/cpack.log"; fail "cpack failed"; }
 deb=$(ls "$scratch"/pkg/passid_*.deb) || fail "no passid_*.deb made"
-dpkg-deb -c "$deb" | grep -q '\./usr/bin/passid-controller$' || fail "$deb has no /usr/bin/passid-controller"
-dpkg-deb -c "$deb" | grep -q '\./usr/lib/systemd/system/passid@.target$' || fail "$deb has no unit files"
+listing=$(dpkg-deb -c "$deb")  # (not piped into grep -q: pipefail and SIGPIPE)
+grep -q '\./usr/bin/passid-controller$' <<<"$listing" || fail "$deb has no /usr/bin/passid-controller"
+grep -q '\./usr/lib/systemd/system/passid@.target$' <<<"$listing" || fail "$deb has no unit files"
 depends=$(dpkg-deb -f "$deb" Depends)
 grep -q 'libfastrtps' <<<"$depends" || fail "$deb Depends lacks the Fast DDS library: $depends"
 dpkg-deb -x "$deb" "$scratch/root"

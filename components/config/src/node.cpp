@@ -17,8 +17,7 @@ struct Node::Impl {
 
 namespace {
 
-std::shared_ptr<Node::Impl> make(YAML::Node n, bool present, std::string file,
-                                 std::string field) {
+std::shared_ptr<Node::Impl> make(YAML::Node n, bool present, std::string file, std::string field) {
   auto impl = std::make_shared<Node::Impl>();
   impl->node = std::move(n);
   impl->present = present;
@@ -120,9 +119,15 @@ Node Node::emptyMap(const std::string& file) {
   return Node(make(YAML::Node(YAML::NodeType::Map), true, file, ""));
 }
 
-const std::string& Node::file() const { return impl_->file; }
-const std::string& Node::field() const { return impl_->field; }
-std::string Node::fieldOf(const std::string& key) const { return join(impl_->field, key); }
+const std::string& Node::file() const {
+  return impl_->file;
+}
+const std::string& Node::field() const {
+  return impl_->field;
+}
+std::string Node::fieldOf(const std::string& key) const {
+  return join(impl_->field, key);
+}
 
 void Node::fail(const std::string& what) const {
   throw ConfigError(impl_->file + ": " + (impl_->field.empty() ? "" : impl_->field + ": ") + what);
@@ -131,13 +136,27 @@ void Node::fail(const std::string& key, const std::string& what) const {
   throw ConfigError(impl_->file + ": " + fieldOf(key) + ": " + what);
 }
 
-bool Node::defined() const { return impl_->present && impl_->node.IsDefined(); }
-bool Node::isNull() const { return !defined() || impl_->node.IsNull(); }
-bool Node::isMap() const { return defined() && impl_->node.IsMap(); }
-bool Node::isList() const { return defined() && impl_->node.IsSequence(); }
-bool Node::isScalar() const { return defined() && impl_->node.IsScalar(); }
-std::size_t Node::size() const { return isMap() || isList() ? impl_->node.size() : 0; }
-bool Node::has(const std::string& key) const { return !(*this)[key].isNull(); }
+bool Node::defined() const {
+  return impl_->present && impl_->node.IsDefined();
+}
+bool Node::isNull() const {
+  return !defined() || impl_->node.IsNull();
+}
+bool Node::isMap() const {
+  return defined() && impl_->node.IsMap();
+}
+bool Node::isList() const {
+  return defined() && impl_->node.IsSequence();
+}
+bool Node::isScalar() const {
+  return defined() && impl_->node.IsScalar();
+}
+std::size_t Node::size() const {
+  return isMap() || isList() ? impl_->node.size() : 0;
+}
+bool Node::has(const std::string& key) const {
+  return !(*this)[key].isNull();
+}
 
 Node Node::operator[](const std::string& key) const {
   const std::string f = fieldOf(key);
@@ -168,33 +187,35 @@ std::vector<Node> Node::items() const {
   return out;
 }
 
-std::string Node::dump() const { return defined() ? flow(impl_->node) : "<missing>"; }
-std::string Node::scalar() const { return isScalar() ? impl_->node.Scalar() : ""; }
+std::string Node::dump() const {
+  return defined() ? flow(impl_->node) : "<missing>";
+}
+std::string Node::scalar() const {
+  return isScalar() ? impl_->node.Scalar() : "";
+}
+
+double Node::anyNumber() const {
+  if (!defined()) fail("missing");
+  try {
+    if (impl_->node.IsScalar()) return impl_->node.as<double>();
+  } catch (const YAML::Exception&) {
+  }
+  fail("'" + dump() + "' is not a number");
+}
 
 double Node::number() const {
-  if (!defined()) fail("missing");
-  double x = NAN;
-  if (!impl_->node.IsScalar()) fail("'" + dump() + "' is not a number");
-  try {
-    x = impl_->node.as<double>();
-  } catch (const YAML::Exception&) {
-    fail("'" + dump() + "' is not a number");
-  }
+  const double x = anyNumber();
   if (!std::isfinite(x)) fail("value " + dump() + " is not finite");
   return x;
 }
 
-double Node::number(double fallback) const { return isNull() ? fallback : number(); }
+double Node::number(double fallback) const {
+  return isNull() ? fallback : number();
+}
 
 double Node::inRange(double lo, double hi, double fallback) const {
   if (isNull()) return fallback;
-  double x = NAN;
-  if (!impl_->node.IsScalar()) fail("'" + dump() + "' is not a number");
-  try {
-    x = impl_->node.as<double>();
-  } catch (const YAML::Exception&) {
-    fail("'" + dump() + "' is not a number");
-  }
+  const double x = anyNumber();
   if (!std::isfinite(x) || x < lo || x > hi)
     fail(dump() + " is outside [" + num(lo) + ", " + num(hi) + "]");
   return x;
@@ -240,7 +261,9 @@ bool Node::flag() const {
   fail("'" + dump() + "' is not true or false");
 }
 
-bool Node::flag(bool fallback) const { return isNull() ? fallback : flag(); }
+bool Node::flag(bool fallback) const {
+  return isNull() ? fallback : flag();
+}
 
 std::vector<double> Node::numbers(std::size_t n) const {
   if (!isList() || size() != n)

@@ -114,8 +114,8 @@ void ControlCycle::adoptPending() {
     p.p_low = plan->tank->p_low;
     if (const std::string e = p.validate(); e.empty()) {
       controller_->tank().setParameters(p);
-      detail += ", tank E_max " + std::to_string(p.e_max) + " J, P_low " +
-                std::to_string(p.p_low) + " W";
+      detail +=
+          ", tank E_max " + std::to_string(p.e_max) + " J, P_low " + std::to_string(p.p_low) + " W";
     } else {
       detail += ", its tank budget not applied (" + e + ")";
     }
@@ -187,8 +187,9 @@ void ControlCycle::telemetry(CycleTelemetry& out) const {
   out.force_task_active = controller_->forceTaskActive(sup.settings().force_task);
   out.contact_lost = sup.detector().lost();
   out.com = controller_->data().com;
-  out.com_reference = com_task_ ? com_task_->referencePosition()
-                                : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  out.com_reference = com_task_
+                          ? com_task_->referencePosition()
+                          : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   out.tool_position = sup.toolPlacement().p;
   soles_->read(*controller_, out.sole, out.sole_reference);
 }

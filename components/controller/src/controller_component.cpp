@@ -152,9 +152,9 @@ void ControllerComponent::configure() {
     robot.urdf = d.urdf();
     for (const auto& n : d.joint_names()) robot.joint_names.push_back(n.to_string());
     for (size_t k = 0; k < d.wrench_names().size(); ++k)
-      robot.force_torque.push_back({d.wrench_names()[k].to_string(),
-                                    k < d.wrench_frames().size() ? d.wrench_frames()[k].to_string()
-                                                                 : std::string()});
+      robot.force_torque.push_back(
+          {d.wrench_names()[k].to_string(),
+           k < d.wrench_frames().size() ? d.wrench_frames()[k].to_string() : std::string()});
     robot.initial_q = Eigen::Map<const Eigen::VectorXd>(
         d.initial_q().data(), static_cast<Eigen::Index>(d.initial_q().size()));
   }

@@ -105,7 +105,10 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
         detail = "from the next cycle";
         return std::string();
       },
-      {}, [&c] { return std::string(c.cycle_->ramps().settings.smoothstep ? "smoothstep" : "linear"); });
+      {},
+      [&c] {
+        return std::string(c.cycle_->ramps().settings.smoothstep ? "smoothstep" : "linear");
+      });
   auto tank_param = [&](const std::string& key, double lo, double hi, const char* unit,
                         double wbc::TankParameters::*field) {
     dds::ParameterSpec s;
@@ -129,7 +132,9 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
           detail = "applied at once";
           return std::string();
         },
-        [&c, field] { return std::vector<double>{c.cycle_->controller().tank().parameters().*field}; });
+        [&c, field] {
+          return std::vector<double>{c.cycle_->controller().tank().parameters().*field};
+        });
   };
   tank_param("e_max", 0.0, 1e4, "J", &wbc::TankParameters::e_max);
   tank_param("e_min", 0.0, 1e4, "J", &wbc::TankParameters::e_min);
@@ -145,7 +150,7 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
       mode,
       [&c](const std::vector<double>&, const std::string& text, std::string& detail) {
         c.cycle_->controller().setMode(text == "classic" ? wbc::ControllerMode::Classic
-                                                 : wbc::ControllerMode::Passive);
+                                                         : wbc::ControllerMode::Passive);
         detail = "from the next cycle";
         return std::string();
       },

@@ -72,9 +72,10 @@ run_analysis::RunResult runInProcess(const scenario::Scenario& s) {
   sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
   Prepared prepared = prepare(s, plant);
   control::ControlCycle& cycle = *prepared.cycle;
-  InProcessPort port(plant, plant.forceTorqueIndex(
-                                plant.config().force_torque[static_cast<std::size_t>(
-                                    cycle.wristSensorIndex())].name));
+  InProcessPort port(
+      plant,
+      plant.forceTorqueIndex(
+          plant.config().force_torque[static_cast<std::size_t>(cycle.wristSensorIndex())].name));
 
   run_analysis::RunResult result;
   run_analysis::RunSummary& sum = result.summary;

@@ -22,8 +22,8 @@
 #include "passid/dynamics/data.hpp"
 #include "passid/dynamics/kinematics.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
-#include "passid/planning/scenario_plan.hpp"
 #include "passid/planner_bridge/walk_plan_messages.hpp"
+#include "passid/planning/scenario_plan.hpp"
 #include "passid/planning/walk_timeline.hpp"
 #include "passid/wbc_messages/reference_messages.hpp"
 #include "passid_msgs/EventsPubSubTypes.h"
@@ -131,7 +131,8 @@ void PlannerComponent::configure() {
     throw std::runtime_error("robot_description: initial_q has " + std::to_string(q0.size()) +
                              " values, the model needs " + std::to_string(model.nq));
   // the one plan of the scenario, with the tank it needs (a designed walk's)
-  const planning::ScenarioPlan planned = planning::planScenario(scenario_, model, q0, next_plan_id_++);
+  const planning::ScenarioPlan planned =
+      planning::planScenario(scenario_, model, q0, next_plan_id_++);
   const wbc::ReferenceTimeline& timeline = planned.plan.timeline;
   known_tasks_ = timeline.taskNames();
   if (scenario_.walk) {
@@ -149,9 +150,10 @@ void PlannerComponent::configure() {
   publishPlan(wbc_messages::toMessages(timeline, planned.plan.id, true, planned.plan.tank));
   std::cerr << "passid-planner: plan of " << timeline.segments().size() << " segments and "
             << timeline.events().size() << " events published"
-            << (planned.plan.tank ? ", with its tank (E_max " + std::to_string(planned.plan.tank->e_max) +
-                                        " J, P_low " + std::to_string(planned.plan.tank->p_low) + " W)"
-                                  : std::string())
+            << (planned.plan.tank
+                    ? ", with its tank (E_max " + std::to_string(planned.plan.tank->e_max) +
+                          " J, P_low " + std::to_string(planned.plan.tank->p_low) + " W)"
+                    : std::string())
             << "\n";
 }
 

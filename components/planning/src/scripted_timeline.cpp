@@ -101,7 +101,8 @@ ScriptInfo buildScriptedTimeline(const scenario::Scenario& s, const dynamics::Mo
   info.posture_task = s.script.posture_task;
   const auto frame = model.frameId(info.tool_frame);
   if (!frame)
-    throw scenario::ScenarioError(s.file + ": planner.tool_frame: no frame named '" + info.tool_frame + "'");
+    throw scenario::ScenarioError(s.file + ": planner.tool_frame: no frame named '" +
+                                  info.tool_frame + "'");
   const scenario::ScenarioBody& target = s.body(info.target_body);
   // Arm joints whose posture references follow each hand move (inverse kinematics at q0's base).
   std::vector<int> ik_joints;

@@ -154,11 +154,12 @@ std::shared_ptr<const TerrainMap::Data> TerrainMap::Data::fromTree(
     }
     blocks.push_back(b);
   }
-  if (blocks.empty()) throw scenario::ScenarioError(what + ": the terrain octree has no occupied voxel");
+  if (blocks.empty())
+    throw scenario::ScenarioError(what + ": the terrain octree has no occupied voxel");
   const double columns = (double(hi[0]) - lo[0] + 1) * (double(hi[1]) - lo[1] + 1);
   if (columns > kMaxColumns)
     throw scenario::ScenarioError(what + ": the terrain octree spans " + num(columns) +
-                        " voxel columns, more than " + num(kMaxColumns));
+                                  " voxel columns, more than " + num(kMaxColumns));
   d->ix0 = lo[0];
   d->iy0 = lo[1];
   d->nx = hi[0] - lo[0] + 1;
@@ -248,7 +249,8 @@ TerrainMap TerrainMap::build(const TerrainSettings& settings,
   }
   if (lo[0] > hi[0] || lo[1] > hi[1])
     throw scenario::ScenarioError("terrain settings: the extent " + vec(settings.min) + " - " +
-                        vec(settings.max) + " holds no voxel column at resolution " + num(r));
+                                  vec(settings.max) + " holds no voxel column at resolution " +
+                                  num(r));
 
   auto tree = std::make_unique<octomap::OcTree>(r);
   const float occupied = tree->getClampingThresMaxLog();
@@ -303,7 +305,8 @@ TerrainMap TerrainMap::build(const TerrainSettings& settings,
 
 TerrainMap TerrainMap::load(const std::string& bt_path) {
   std::error_code ec;
-  if (!fs::is_regular_file(bt_path, ec)) throw scenario::ScenarioError(bt_path + ": no such terrain file");
+  if (!fs::is_regular_file(bt_path, ec))
+    throw scenario::ScenarioError(bt_path + ": no such terrain file");
   std::ifstream in(bt_path, std::ios_base::binary);
   if (!in) throw scenario::ScenarioError(bt_path + ": cannot open the terrain file");
   auto tree = std::make_unique<octomap::OcTree>(0.1);  // readBinary sets the file's resolution

@@ -25,7 +25,8 @@ WalkSettings parseWalkSettings(const scenario::Scenario& s) {
   return *s.walk;
 }
 
-SoleFrames soleFrames(const scenario::Scenario& s, const WalkSettings& w, const dynamics::Model& model) {
+SoleFrames soleFrames(const scenario::Scenario& s, const WalkSettings& w,
+                      const dynamics::Model& model) {
   SoleFrames f;
   for (const config::Node& c : s.controller["contacts"].items()) {
     const std::string name = c["name"].text();
@@ -37,8 +38,9 @@ SoleFrames soleFrames(const scenario::Scenario& s, const WalkSettings& w, const 
     (name == w.left_contact ? f.left : f.right) = *id;
   }
   if (f.left < 0 || f.right < 0)
-    throw scenario::ScenarioError(s.file + ": planner.walk.contacts: the controller has no contact '" +
-                        (f.left < 0 ? w.left_contact : w.right_contact) + "'");
+    throw scenario::ScenarioError(s.file +
+                                  ": planner.walk.contacts: the controller has no contact '" +
+                                  (f.left < 0 ? w.left_contact : w.right_contact) + "'");
   return f;
 }
 
@@ -58,8 +60,9 @@ SupportQuery scenarioSupport(const scenario::Scenario& s, const WalkSettings& w)
   };
 }
 
-WalkPlan planScenarioWalk(const scenario::Scenario& s, const WalkSettings& w, const dynamics::Model& model,
-                          const Eigen::VectorXd& q0, const SupportQuery& support) {
+WalkPlan planScenarioWalk(const scenario::Scenario& s, const WalkSettings& w,
+                          const dynamics::Model& model, const Eigen::VectorXd& q0,
+                          const SupportQuery& support) {
   const SoleFrames frames = soleFrames(s, w, model);
   dynamics::Data data(model);
   dynamics::forwardKinematics(model, data, q0);

@@ -21,8 +21,6 @@ void RunSamples::reserve(std::size_t n) {
   status.reserve(n);
 }
 
-
-
 namespace {
 
 /// RMS of |a - b| over the samples where both are finite; -1 when there are none.
@@ -63,8 +61,8 @@ void summariseWalk(const planning::ScriptInfo& script, const RunSamples& rec, Ru
 
 }  // namespace
 
-RunSummary summarise(const scenario::Scenario& s, const planning::ScriptInfo& script, const RunSamples& rec,
-                     const RunEvents& events) {
+RunSummary summarise(const scenario::Scenario& s, const planning::ScriptInfo& script,
+                     const RunSamples& rec, const RunEvents& events) {
   RunSummary sum;
   sum.mode = s.mode;
   sum.cycles = static_cast<int>(rec.size());

@@ -195,8 +195,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   s.name = need(root, "name").text();
   const Node duration = need(root, "duration");
   s.duration = duration.number();
-  if (!(s.duration > 0.0))
-    duration.fail("value " + std::to_string(s.duration) + " must be > 0");
+  if (!(s.duration > 0.0)) duration.fail("value " + std::to_string(s.duration) + " must be > 0");
   s.robot_yaml = existingPath(need(root, "robot"), s.dir);
 
   const Node sim = need(root, "sim");

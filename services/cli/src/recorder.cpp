@@ -5,12 +5,12 @@
 #include <cstring>
 #include <filesystem>
 
+#include "passid/cli/topic_recorder.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
 #include "passid_msgs/TelemetryPubSubTypes.h"
-#include "passid/cli/topic_recorder.hpp"
 
 namespace passid::cli {
 namespace {

@@ -10,12 +10,12 @@
 
 #include "passid/cli/child_process.hpp"
 #include "passid/cli/exit_status.hpp"
-#include "passid/dds/shutdown_signal.hpp"
-#include "passid/scenario/scenario.hpp"
 #include "passid/cli/plot_runner.hpp"
 #include "passid/cli/recorder.hpp"
 #include "passid/cli/run_folder.hpp"
 #include "passid/cli/run_summary.hpp"
+#include "passid/dds/shutdown_signal.hpp"
+#include "passid/scenario/scenario.hpp"
 
 namespace passid::cli {
 namespace fs = std::filesystem;

@@ -119,8 +119,8 @@ CommandCheck checkCommandsPerState(const RecordedRun& run) {
   return check;
 }
 
-json summaryJson(const scenario::Scenario& s, const RecordedRun& run, const std::string& monitor_json,
-                 const std::string& end_reason) {
+json summaryJson(const scenario::Scenario& s, const RecordedRun& run,
+                 const std::string& monitor_json, const std::string& end_reason) {
   run_analysis::RunEvents events;
   for (const EventRow& e : run.events) {
     if (e.kind == "fell" && !events.fell) {

@@ -7,6 +7,10 @@
 #include <mutex>
 #include <thread>
 
+#include "passid/cli/recorder.hpp"
+#include "passid/cli/run_folder.hpp"
+#include "passid/cli/run_summary.hpp"
+#include "passid/cli/sample_ring.hpp"
 #include "passid/dds/reader.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
@@ -14,10 +18,6 @@
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
 #include "passid_msgs/TelemetryPubSubTypes.h"
-#include "passid/cli/recorder.hpp"
-#include "passid/cli/run_folder.hpp"
-#include "passid/cli/run_summary.hpp"
-#include "passid/cli/sample_ring.hpp"
 
 namespace pc = passid::cli;
 namespace pd = passid::dds;
@@ -222,7 +222,7 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   EXPECT_EQ(check.missing, 0u);
   EXPECT_EQ(check.duplicate, 0u);
   const auto scenario = passid::scenario::loadScenario(std::string(PASSID_CONFIG_DIR) +
-                                                             "/scenarios/force_contact.yaml");
+                                                       "/scenarios/force_contact.yaml");
   const nlohmann::json summary = pc::summaryJson(scenario, run, "", "scenario_end");
   pc::writeJsonFile((dir / "summary.json").string(), summary);
   EXPECT_TRUE(fs::exists(dir / "summary.json"));

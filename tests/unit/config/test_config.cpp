@@ -31,7 +31,9 @@ TEST(ConfigNode, TypedReadsNameTheFileTheFieldAndTheValue) {
   EXPECT_EQ(errorOf([&] { root["gone"].text(); }), "f.yaml: gone: missing");
   EXPECT_NE(errorOf([&] { root["a"]["b"][0].inRange(2, 3, 0); }).find("1 is outside [2, 3]"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { root.onlyKeys({"a", "n", "w"}); }).find("f.yaml: t: unknown key"),
+  EXPECT_NE(errorOf([&] {
+              root.onlyKeys({"a", "n", "w"});
+            }).find("f.yaml: t: unknown key"),
             std::string::npos);
   EXPECT_NE(errorOf([] { Node::loadFile("/nonexistent.yaml"); }).find("cannot be read"),
             std::string::npos);

@@ -60,7 +60,8 @@ TEST(ForceScenario, PassiveStandsTracksTheForceAndDetectsTheLoss) {
 // The paper's robot falls without the tank and the passivity constraint. Here: recorded and
 // printed only (2.2 s after the removal), with finite values.
 TEST(ForceScenario, ClassicIsRecorded) {
-  const scenario::Scenario s = scenario::loadScenario(scenarioFile(), {"controller.mode=classic", "duration=34.5"});
+  const scenario::Scenario s =
+      scenario::loadScenario(scenarioFile(), {"controller.mode=classic", "duration=34.5"});
   const run_analysis::RunResult r = runInProcess(s);
   std::cout << run_analysis::describe(r.summary);
   maybeWriteCsv(r, "classic");
@@ -72,7 +73,8 @@ TEST(ForceScenario, ClassicIsRecorded) {
 // contact's normal-force bound ramp to 0 over 0.5 s; then the force task goes off and the hand
 // task lifts the tool 2 cm off the block.
 TEST(ForceScenario, PlannedReleaseRampsTheContactForceDown) {
-  scenario::Scenario s = scenario::loadScenario(scenarioFile(), {"duration=15.0", "sim.bodies.0.remove_at=100.0"});
+  scenario::Scenario s =
+      scenario::loadScenario(scenarioFile(), {"duration=15.0", "sim.bodies.0.remove_at=100.0"});
   config::Node timeline = s.planner["timeline"];
   for (const char* phase :
        {"{at: 12.0, do: force_ramp, duration: 0.5, to: 0.0}",

@@ -2,10 +2,10 @@
 // overrides, wrist-to-contact wrench transform.
 #include <gtest/gtest.h>
 
+#include "passid/control/force_contact_supervisor.hpp"
 #include "passid/dynamics/configuration.hpp"
 #include "passid/dynamics/kinematics.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
-#include "passid/control/force_contact_supervisor.hpp"
 #include "passid/planning/scenario_plan.hpp"
 #include "passid/scenario/scenario.hpp"
 #include "passid/wbc/contact_loss_detector.hpp"

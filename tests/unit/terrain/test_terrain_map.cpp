@@ -25,8 +25,8 @@ constexpr double kExact = 1e-9;
 constexpr double kPi = 3.14159265358979323846;
 
 scenario::ScenarioBody box(const std::string& name, const Eigen::Vector3d& size,
-                     const Eigen::Vector3d& position,
-                     const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity()) {
+                           const Eigen::Vector3d& position,
+                           const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity()) {
   scenario::ScenarioBody b;
   b.name = name;
   b.size = size;
@@ -100,7 +100,8 @@ TEST(TerrainMap, FlatGroundIsAtZeroWithUpNormal) {
 }
 
 TEST(TerrainMap, PlatformIsFiveCentimetresHighAndGroundBesideIt) {
-  const planning::TerrainMap map = planning::TerrainMap::build(planning::TerrainSettings{}, {platform()});
+  const planning::TerrainMap map =
+      planning::TerrainMap::build(planning::TerrainSettings{}, {platform()});
   planning::TerrainMap::Surface s;
   for (const auto& [x, y] : {std::pair{0.8, 0.0}, {0.505, 0.495}, {1.095, -0.495}}) {
     ASSERT_TRUE(map.surfaceAt(x, y, s));
@@ -123,7 +124,8 @@ TEST(TerrainMap, PlatformIsFiveCentimetresHighAndGroundBesideIt) {
 }
 
 TEST(TerrainMap, SoleStraddlingThePlatformEdgeIsNotFlat) {
-  const planning::TerrainMap map = planning::TerrainMap::build(planning::TerrainSettings{}, {platform()});
+  const planning::TerrainMap map =
+      planning::TerrainMap::build(planning::TerrainSettings{}, {platform()});
   planning::TerrainMap::Support sup;
   // Across the x = 0.5 edge (sole along x) and across the y = 0.5 edge (sole turned 90 deg).
   ASSERT_TRUE(map.supportAt(0.5, 0.0, 0.0, 0.1, 0.065, sup));
@@ -141,7 +143,8 @@ TEST(TerrainMap, SoleStraddlingThePlatformEdgeIsNotFlat) {
 }
 
 TEST(TerrainMap, TiltedBoxGivesItsNormal) {
-  const planning::TerrainMap map = planning::TerrainMap::build(planning::TerrainSettings{}, {tiltedBox()});
+  const planning::TerrainMap map =
+      planning::TerrainMap::build(planning::TerrainSettings{}, {tiltedBox()});
   const Eigen::Vector3d expected(std::sin(kTilt), 0.0, std::cos(kTilt));
   const Eigen::Vector3d top = tiltedTop();
   for (double yaw : {0.0, 0.5, -1.2}) {
@@ -169,7 +172,7 @@ TEST(TerrainMap, HeightsAreQuantisedToTheResolution) {
   // A face between voxel boundaries reads as the top of the last voxel whose centre is inside.
   const planning::TerrainMap map =
       planning::TerrainMap::build(coarse, {box("a", {0.2, 0.2, 0.03}, {0.0, 0.0, 0.015}),
-                                     box("b", {0.2, 0.2, 0.029}, {0.5, 0.0, 0.0145})});
+                                           box("b", {0.2, 0.2, 0.029}, {0.5, 0.0, 0.0145})});
   planning::TerrainMap::Surface s;
   ASSERT_TRUE(map.surfaceAt(0.0, 0.0, s));
   EXPECT_NEAR(s.height, 0.04, kExact);
@@ -188,7 +191,8 @@ TEST(TerrainMap, SaveThenLoadGivesTheSameMap) {
   const planning::TerrainMap loaded = planning::TerrainMap::load(bt);
   planning::TerrainSettings from_file;
   from_file.bt_file = settings.save_bt;
-  const planning::TerrainMap rebuilt = planning::TerrainMap::build(from_file, {});  // bodies not used
+  const planning::TerrainMap rebuilt =
+      planning::TerrainMap::build(from_file, {});  // bodies not used
 
   for (const planning::TerrainMap* other : {&loaded, &rebuilt}) {
     EXPECT_DOUBLE_EQ(other->resolution(), map.resolution());
@@ -216,7 +220,8 @@ TEST(TerrainMap, SaveThenLoadGivesTheSameMap) {
 }
 
 TEST(TerrainMap, OutsideTheExtentIsFalse) {
-  const planning::TerrainMap map = planning::TerrainMap::build(planning::TerrainSettings{}, {platform()});
+  const planning::TerrainMap map =
+      planning::TerrainMap::build(planning::TerrainSettings{}, {platform()});
   planning::TerrainMap::Surface s;
   EXPECT_FALSE(map.surfaceAt(2.5, 0.0, s));
   EXPECT_FALSE(map.surfaceAt(3.0, 0.0, s));

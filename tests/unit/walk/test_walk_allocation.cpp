@@ -3,17 +3,18 @@
 #include <gtest/gtest.h>
 
 #include "../allocation_counter.hpp"
-#include "passid/sim_bridge/scenario_plant_config.hpp"
 #include "passid/dynamics/data.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/inprocess/run_inprocess.hpp"
 #include "passid/sim_bridge/plant.hpp"
+#include "passid/sim_bridge/scenario_plant_config.hpp"
 
 namespace passid::inprocess {
 namespace {
 
 TEST(WalkAllocation, WalkingCyclesAllocateNothing) {
-  const scenario::Scenario s = scenario::loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_20cm.yaml");
+  const scenario::Scenario s =
+      scenario::loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_20cm.yaml");
   sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
   // the control cycle of the controller component, on the plan the planner makes
   Prepared built = prepare(s, plant);

@@ -4,12 +4,12 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "passid/sim_bridge/scenario_plant_config.hpp"
 #include "passid/dynamics/configuration.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/inprocess/run_inprocess.hpp"
 #include "passid/scenario/scenario.hpp"
 #include "passid/sim_bridge/plant.hpp"
+#include "passid/sim_bridge/scenario_plant_config.hpp"
 
 namespace passid::inprocess {
 namespace {
@@ -48,8 +48,8 @@ TEST(WalkScenario, PassiveWalksOneMetreWithoutFalling) {
 }
 
 TEST(WalkScenario, StepsUpTheFiveCentimetrePlatformWithHeightsFromTheOctoMap) {
-  const scenario::Scenario s = scenario::loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_platform.yaml",
-                                  extraOverrides());
+  const scenario::Scenario s = scenario::loadScenario(
+      std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_platform.yaml", extraOverrides());
   const run_analysis::RunResult r = runInProcess(s);
   std::cout << run_analysis::describe(r.summary);
   maybeCsv(r, "walk_platform");

@@ -1,4 +1,5 @@
-// The plant's configuration (solver, contacts, joints, world, sensors, fall detection) and its loader.
+// The plant's configuration (solver, contacts, joints, world, sensors, fall detection) and its
+// loader.
 #pragma once
 
 #include <Eigen/Core>

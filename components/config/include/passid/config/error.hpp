@@ -1,4 +1,5 @@
-// The one error of passid's configuration files and overrides: its message names file, field and value.
+// The one error of passid's configuration files and overrides: its message names file, field and
+// value.
 #pragma once
 
 #include <stdexcept>

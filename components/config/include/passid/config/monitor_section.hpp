@@ -1,4 +1,5 @@
-// The monitor: section of a scenario, read by the passivity monitor and by the run analysis alike (neither depends on the other).
+// The monitor: section of a scenario, read by the passivity monitor and by the run analysis alike
+// (neither depends on the other).
 #pragma once
 
 #include "passid/config/node.hpp"

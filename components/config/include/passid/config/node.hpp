@@ -1,4 +1,5 @@
-// A value of a configuration file with the file and the field it came from: passid's one YAML reader.
+// A value of a configuration file with the file and the field it came from: passid's one YAML
+// reader.
 #pragma once
 
 #include <cstddef>
@@ -46,7 +47,7 @@ class Node {
   bool isMap() const;
   bool isList() const;
   bool isScalar() const;
-  std::size_t size() const;  ///< entries of a map or a list, else 0
+  std::size_t size() const;                ///< entries of a map or a list, else 0
   bool has(const std::string& key) const;  ///< a map with this key, not null
   /// The value at `key` (absent when there is none) / at index `i` of a list.
   Node operator[](const std::string& key) const;
@@ -71,7 +72,7 @@ class Node {
   std::vector<double> numbers(std::size_t n) const;  ///< a list of n finite numbers
 
   // changes (the document is shared: every handle on it sees them)
-  Node clone() const;  ///< a deep copy, same file and field
+  Node clone() const;                                   ///< a deep copy, same file and field
   void set(const std::string& key, const Node& value);  ///< on a map
   void set(const std::string& key, double value);
   void push(const Node& value);  ///< on a list
@@ -87,6 +88,7 @@ class Node {
   struct Impl;
 
  private:
+  double anyNumber() const;  ///< a scalar that reads as a number, finite or not
   friend void applySets(Node& root, const std::vector<std::string>& sets, const SetRules& rules);
   explicit Node(std::shared_ptr<Impl> impl);
   std::shared_ptr<Impl> impl_;

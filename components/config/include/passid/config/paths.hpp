@@ -1,4 +1,5 @@
-// Where passid's data (config/, the plot script) is: installed beside the executable, or the source tree.
+// Where passid's data (config/, the plot script) is: installed beside the executable, or the source
+// tree.
 #pragma once
 
 #include <string>

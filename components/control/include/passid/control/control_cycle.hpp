@@ -1,4 +1,5 @@
-// The one control cycle of passid (DDS-free): plan adoption, the supervisor, gain ramps, the bad-state path and the controller step, behind a plant port.
+// The one control cycle of passid (DDS-free): plan adoption, the supervisor, gain ramps, the
+// bad-state path and the controller step, behind a plant port.
 #pragma once
 
 #include <Eigen/Core>
@@ -38,7 +39,7 @@ struct CycleTelemetry {
   double force_measured = 0.0;  ///< [N] the contact's normal force as the force task saw it
   double force_raw = 0.0;       ///< [N] the same before the filter
   bool force_task_active = false, contact_lost = false;
-  Eigen::Vector3d com, com_reference, tool_position;  ///< world; NaN reference without "com"
+  Eigen::Vector3d com, com_reference, tool_position;    ///< world; NaN reference without "com"
   std::array<Eigen::Vector3d, 2> sole, sole_reference;  ///< left, right (world; NaN: none)
 };
 

@@ -1,4 +1,5 @@
-// The plant as the control cycle sees it (ros2_control's hardware interface): read the state, write the torque.
+// The plant as the control cycle sees it (ros2_control's hardware interface): read the state, write
+// the torque.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,8 +11,8 @@ namespace passid::control {
 
 /// One cycle's state as the controller reads it.
 struct PlantState {
-  double t = 0.0;                     ///< [s] the plant's (simulation) clock
-  Eigen::VectorXd q, v;               ///< nq, nv: base pose/twist and joint positions/velocities
+  double t = 0.0;        ///< [s] the plant's (simulation) clock
+  Eigen::VectorXd q, v;  ///< nq, nv: base pose/twist and joint positions/velocities
   dynamics::Vector6 wrist_wrench = dynamics::Vector6::Zero();  ///< hand F/T, sensor frame
   bool valid = true;  ///< false: the port got no usable state (the cycle holds the last torque)
 };

@@ -69,7 +69,7 @@ class ControllerComponent : public dds::Component {
   std::atomic<bool> active_{false}, have_description_{false}, have_plan_{false};
   std::atomic<unsigned> plan_id_{0};
   control::CycleTelemetry telemetry_;
-  std::mutex plan_mutex_;                 // onReferences (DDS thread) vs configure
+  std::mutex plan_mutex_;                  // onReferences (DDS thread) vs configure
   std::unique_ptr<wbc::Plan> first_plan_;  // received before the cycle exists
 };
 

@@ -1,4 +1,5 @@
-// The planner's entry point: a scenario's plan (its timeline and, for a designed walk, its tank budget).
+// The planner's entry point: a scenario's plan (its timeline and, for a designed walk, its tank
+// budget).
 #pragma once
 
 #include <Eigen/Core>

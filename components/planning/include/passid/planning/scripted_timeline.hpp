@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "passid/dynamics/model.hpp"
-#include "passid/scenario/scenario.hpp"
 #include "passid/planning/walk_plan.hpp"
+#include "passid/scenario/scenario.hpp"
 #include "passid/wbc/reference_timeline.hpp"
 
 namespace passid::planning {

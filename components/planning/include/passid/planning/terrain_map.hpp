@@ -50,7 +50,8 @@ class TerrainMap {
   /// layers are the voxels whose centres lie in [min, max]. With `bt_file` set the octree is
   /// read from it instead (load(); its resolution and extent win over the settings'); with
   /// `save_bt` set it is also written there. Bad settings or bodies throw ScenarioError.
-  static TerrainMap build(const TerrainSettings& settings, const std::vector<scenario::ScenarioBody>& bodies);
+  static TerrainMap build(const TerrainSettings& settings,
+                          const std::vector<scenario::ScenarioBody>& bodies);
 
   /// Reads an OctoMap binary tree (.bt). The extent is that of its occupied voxels. Throws
   /// ScenarioError naming the file when it is missing, unreadable, not an octree or has no

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "passid/planning/scripted_timeline.hpp"
 #include "passid/run_analysis/quantile.hpp"
 #include "passid/scenario/scenario.hpp"
-#include "passid/planning/scripted_timeline.hpp"
 
 namespace passid::run_analysis {
 
@@ -58,7 +58,6 @@ struct RunResult {
   RunSamples samples;
 };
 
-
 /// What happened during the run that the samples do not carry (times in s, < 0: never).
 struct RunEvents {
   bool fell = false;  ///< the plant reported a fall (the base height is checked as well)
@@ -74,9 +73,8 @@ struct RunEvents {
 /// h_dot - port_power > monitor.tolerance), fallbacks, bad states, step-time median and p99, and
 /// a fall when `events` says so or the base height went below monitor.fall_height. mode comes
 /// from the scenario; wall_time_s is left 0.
-RunSummary summarise(const scenario::Scenario& scenario, const planning::ScriptInfo& script, const RunSamples& samples,
-                     const RunEvents& events = {});
-
+RunSummary summarise(const scenario::Scenario& scenario, const planning::ScriptInfo& script,
+                     const RunSamples& samples, const RunEvents& events = {});
 
 /// Writes the samples as CSV (one header line, one row per cycle).
 void writeCsv(const std::string& path, const RunSamples& samples);

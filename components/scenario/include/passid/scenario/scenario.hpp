@@ -58,8 +58,8 @@ struct Scenario {
   double duration = 0.0;
   std::string robot_yaml;  ///< absolute
   // sim
-  std::string sim_config;    ///< absolute plant configuration
-  config::Node sim_bodies;   ///< sim.bodies (a list), for the plant's world (sim_bridge reads it)
+  std::string sim_config;   ///< absolute plant configuration
+  config::Node sim_bodies;  ///< sim.bodies (a list), for the plant's world (sim_bridge reads it)
   std::vector<ScenarioBody> bodies;
   // controller
   std::string controller_source;  ///< absolute path of controller.config

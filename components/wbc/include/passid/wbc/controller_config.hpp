@@ -1,4 +1,5 @@
-// Builds a Controller from its configuration file (config/controller/talos.yaml), validating every field.
+// Builds a Controller from its configuration file (config/controller/talos.yaml), validating every
+// field.
 #pragma once
 
 #include <memory>

@@ -1,4 +1,5 @@
-// A plan the controller executes: its reference timeline and, when the planner designed it, the tank it needs.
+// A plan the controller executes: its reference timeline and, when the planner designed it, the
+// tank it needs.
 #pragma once
 
 #include <optional>

@@ -7,8 +7,8 @@
 #include <thread>
 #include <vector>
 
-#include "passid/dds/participant.hpp"
 #include "passid/cli/run_data.hpp"
+#include "passid/dds/participant.hpp"
 
 namespace passid::msg {
 class Event;

@@ -4,10 +4,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "passid/cli/run_data.hpp"
+#include "passid/planning/scripted_timeline.hpp"
 #include "passid/run_analysis/run_analysis.hpp"
 #include "passid/scenario/scenario.hpp"
-#include "passid/planning/scripted_timeline.hpp"
-#include "passid/cli/run_data.hpp"
 
 namespace passid::cli {
 
@@ -17,8 +17,7 @@ planning::ScriptInfo scenarioScript(const scenario::Scenario& scenario);
 
 /// One entry per controller_status sample, joined by seq with robot_state and tank_state
 /// (NaN where the partner is missing). base_height is the base z minus the scenario's ground.
-run_analysis::RunSamples toRunSamples(const scenario::Scenario& scenario,
-                                        const RecordedRun& run);
+run_analysis::RunSamples toRunSamples(const scenario::Scenario& scenario, const RecordedRun& run);
 
 /// Every robot_state seq (the last one excepted: its command may still be in flight when the
 /// run stops) against the joint_command seqs: states without a command, and extra commands.

@@ -10,9 +10,9 @@
 #include <string>
 
 #include "passid/cli/msg_csv.hpp"
-#include "passid/dds/reader.hpp"
 #include "passid/cli/run_data.hpp"
 #include "passid/cli/sample_ring.hpp"
+#include "passid/dds/reader.hpp"
 
 namespace passid::cli {
 
