@@ -2,7 +2,8 @@
 # bounds, configuration); passid_passivity_monitor: the DDS component around them.
 find_package(yaml-cpp REQUIRED)
 add_library(passid_passivity_monitor_core
-  src/passivity_balance.cpp
+  src/consistency_check.cpp
+  src/independent_check.cpp
   src/sample_matcher.cpp
   src/monitor_config.cpp
   src/monitor_summary.cpp)

@@ -22,7 +22,8 @@ target_link_libraries(passid_planner_core PUBLIC passid_wbc passid_dynamics pass
 # resolved by name at generation.
 add_library(passid_planner_inprocess src/run_inprocess.cpp)
 add_library(passid::planner_inprocess ALIAS passid_planner_inprocess)
-target_link_libraries(passid_planner_inprocess PUBLIC passid_planner_core passid_sim_bridge_core)
+target_link_libraries(passid_planner_inprocess PUBLIC passid_planner_core passid_sim_bridge_core
+  passid_passivity_monitor_core)
 
 
 # The planner component (DDS adapter) joins when the DDS runtime is built.

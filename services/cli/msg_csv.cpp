@@ -128,7 +128,8 @@ void appendCsvRow(std::string& out, const msg::JointCommand& c, const msg::Joint
 
 std::string csvHeader(const msg::TankState&) {
   return "seq,t,mode,energy,energy_rate,alpha,beta,gamma,b_sigma,b_phi,s,s_dot,h,h_dot,"
-         "port_power,h_ext,storage_correction,lambda_kp_min_eig,e_min,e_max,p_low";
+         "port_power,h_ext,storage_correction,port_correction,storage_initial,first_seq,s_paper,"
+         "lambda_kp_min_eig,e_min,e_max,p_low";
 }
 
 void appendCsvRow(std::string& out, const msg::TankState& s, const msg::TankState&) {
@@ -137,7 +138,10 @@ void appendCsvRow(std::string& out, const msg::TankState& s, const msg::TankStat
   integer(out, s.mode());
   for (double x : {s.energy(), s.energy_rate(), s.alpha(), s.beta(), s.gamma(), s.b_sigma(),
                    s.b_phi(), s.s(), s.s_dot(), s.h(), s.h_dot(), s.port_power(), s.h_ext(),
-                   s.storage_correction(), s.lambda_kp_min_eig(), s.e_min(), s.e_max(), s.p_low()})
+                   s.storage_correction(), s.port_correction(), s.storage_initial()})
+    num(out, x);
+  integer(out, s.first_seq());
+  for (double x : {s.s_paper(), s.lambda_kp_min_eig(), s.e_min(), s.e_max(), s.p_low()})
     num(out, x);
 }
 
@@ -180,18 +184,24 @@ void appendCsvRow(std::string& out, const msg::ControllerStatus& s, const msg::C
 }
 
 std::string csvHeader(const msg::PassivityReport&) {
-  return "t,seq,port_energy,storage,storage_initial,balance,margin,tank_energy,tank_in_bounds,"
-         "violations,tank_violations,samples";
+  return "t,seq,independent_work,independent_budget,independent_margin,independent_violations,"
+         "independent_checked,balance,balance_violations,unchecked_time,storage,rate_excess,tank_"
+         "energy,tank_in_bounds,"
+         "consistency_violations,tank_violations,samples";
 }
 
 void appendCsvRow(std::string& out, const msg::PassivityReport& r, const msg::PassivityReport&) {
   appendNumber(out, r.t());
   integer(out, r.seq());
-  for (double x : {r.port_energy(), r.storage(), r.storage_initial(), r.balance(), r.margin(),
-                   r.tank_energy()})
+  for (double x : {r.independent_work(), r.independent_budget(), r.independent_margin()})
     num(out, x);
+  integer(out, r.independent_violations());
+  integer(out, r.independent_checked());
+  num(out, r.balance());
+  integer(out, r.balance_violations());
+  for (double x : {r.unchecked_time(), r.storage(), r.rate_excess(), r.tank_energy()}) num(out, x);
   integer(out, r.tank_in_bounds());
-  integer(out, r.violations());
+  integer(out, r.consistency_violations());
   integer(out, r.tank_violations());
   integer(out, r.samples());
 }

@@ -80,7 +80,8 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
       [this](const msg::TankState& s) { tank_energy_.store(s.energy()); },
       [this](const msg::TankState& s) {
         run_.tanks.push_back({s.seq(), s.t(), s.energy(), s.alpha(), s.beta(), s.gamma(),
-                              s.port_power(), s.h(), s.h_dot(), s.mode()});
+                              s.port_power(), s.h(), s.h_dot(), s.s(), s.lambda_kp_min_eig(),
+                              s.mode()});
       },
       [](const msg::TankState& s) { return s.seq(); }));
   msg::ControllerStatus status_prototype;
@@ -100,8 +101,13 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
   sinks_.push_back(std::make_unique<TopicRecorder<msg::PassivityReportPubSubType>>(
       p, topics::kPassivityReport, topics::kPassivityReport, csvPath(dir, topics::kPassivityReport),
       4096, msg::PassivityReport{}, nullptr, [this](const msg::PassivityReport& r) {
-        run_.last_report = ReportRow{r.t(),          r.balance(),         r.margin(),
-                                     r.violations(), r.tank_violations(), r.samples()};
+        run_.last_report = ReportRow{r.t(),
+                                     r.independent_margin(),
+                                     r.independent_violations(),
+                                     r.independent_checked(),
+                                     r.consistency_violations(),
+                                     r.tank_violations(),
+                                     r.samples()};
       }));
   sinks_.push_back(std::make_unique<TopicRecorder<msg::EventPubSubType>>(
       p, topics::kEvents, topics::kEvents, csvPath(dir, topics::kEvents), 1024, msg::Event{},

@@ -19,7 +19,7 @@ struct StateRow {
 };
 struct TankRow {
   std::uint64_t seq;
-  double t, energy, alpha, beta, gamma, port_power, h, h_dot;
+  double t, energy, alpha, beta, gamma, port_power, h, h_dot, s, lambda_kp_min_eig;
   int mode;
 };
 struct StatusRow {
@@ -35,8 +35,9 @@ struct EventRow {
   double value;
 };
 struct ReportRow {
-  double t, balance, margin;
-  std::uint64_t violations, tank_violations, samples;
+  double t, independent_margin;
+  std::uint64_t independent_violations, independent_checked, consistency_violations,
+      tank_violations, samples;
 };
 
 /// Per topic: samples received, dropped by the recorder's queue, and gaps in seq (samples that

@@ -69,8 +69,9 @@ pb::RunSamples toRunSamples(const pb::Scenario& s, const RecordedRun& run) {
   const double ground = groundHeight(s);
   pb::RunSamples r;
   const std::size_t n = run.statuses.size();  // (RunSamples::reserve lives with the plant)
-  for (auto* v : {&r.t, &r.force_desired, &r.force_measured, &r.e_tank, &r.alpha, &r.beta, &r.gamma,
-                  &r.base_height, &r.port_power, &r.h, &r.h_dot, &r.step_time_us})
+  for (auto* v :
+       {&r.t, &r.force_desired, &r.force_measured, &r.e_tank, &r.alpha, &r.beta, &r.gamma,
+        &r.base_height, &r.port_power, &r.h, &r.h_dot, &r.step_time_us, &r.s, &r.lambda_kp})
     v->reserve(n);
   for (const StatusRow& c : run.statuses) {
     const auto st = state_at.find(c.seq);
@@ -87,6 +88,8 @@ pb::RunSamples toRunSamples(const pb::Scenario& s, const RecordedRun& run) {
     r.port_power.push_back(tank ? tank->port_power : kNaN);
     r.h.push_back(tank ? tank->h : kNaN);
     r.h_dot.push_back(tank ? tank->h_dot : kNaN);
+    r.s.push_back(tank ? tank->s : kNaN);
+    r.lambda_kp.push_back(tank ? tank->lambda_kp_min_eig : kNaN);
     r.step_time_us.push_back(c.total_us);
     r.com.emplace_back(c.com_x, c.com_y, c.com_z);
     auto v = [](const Point3& p) { return Eigen::Vector3d(p.x, p.y, p.z); };
@@ -167,22 +170,35 @@ json summaryJson(const pb::Scenario& s, const RecordedRun& run, const std::strin
     analysis_error = e.what();
   }
 
-  long long violations = -1;
-  std::string violations_source = "none";
+  // The monitor's verdicts: its summary file, else its last passivity_report (a lost report
+  // leaves them null, never 0).
   json monitor = nullptr;
   if (!monitor_json.empty() && fs::exists(monitor_json)) {
     try {
       std::ifstream f(monitor_json);
       monitor = json::parse(f);
-      violations = monitor.at("violations").get<long long>();
-      violations_source = "monitor.json";
     } catch (const std::exception&) {
       monitor = nullptr;
     }
   }
-  if (violations < 0 && run.last_report) {
-    violations = static_cast<long long>(run.last_report->violations);
-    violations_source = "passivity_report";
+  json independent_violations = nullptr, independent_margin_min = nullptr,
+       consistency_violations = nullptr, independent_work = nullptr, unchecked_time = nullptr,
+       balance_violations = nullptr, balance_max = nullptr, storage_floor_min = nullptr;
+  std::string passivity_source = "none";
+  if (monitor.is_object() && monitor.contains("independent_violations")) {
+    independent_violations = monitor["independent_violations"];
+    independent_margin_min = monitor.value("independent_margin_min", json(nullptr));
+    consistency_violations = monitor.value("consistency_violations", json(nullptr));
+    independent_work = monitor.value("independent_work", json(nullptr));
+    unchecked_time = monitor.value("unchecked_time", json(nullptr));
+    balance_violations = monitor.value("balance_violations", json(nullptr));
+    balance_max = monitor.value("balance_max", json(nullptr));
+    storage_floor_min = monitor.value("storage_floor_min", json(nullptr));
+    passivity_source = "monitor.json";
+  } else if (run.last_report) {
+    independent_violations = run.last_report->independent_violations;
+    consistency_violations = run.last_report->consistency_violations;
+    passivity_source = "passivity_report";
   }
 
   std::uint64_t dropped = 0, gaps = 0, received = 0;
@@ -229,10 +245,21 @@ json summaryJson(const pb::Scenario& s, const RecordedRun& run, const std::strin
   j["steps_planned"] = sum.steps_planned;
   j["tank_min"] = analysed ? json(sum.tank_min) : json(nullptr);
   j["tank_max"] = analysed ? json(sum.tank_max) : json(nullptr);
-  j["passivity_violations"] = violations;
-  j["passivity_violations_source"] = violations_source;
-  j["controller_passivity_violations"] = sum.passivity_violations;
-  j["worst_passivity_excess"] = sum.worst_passivity_excess;
+  // passivity: the monitor's independent check (plant states against the declared storage),
+  // its consistency check (the controller's own rate), and the same rate from the recording
+  j["independent_violations"] = independent_violations;
+  j["independent_margin_min"] = independent_margin_min;
+  j["independent_work"] = independent_work;
+  j["unchecked_time"] = unchecked_time;
+  j["balance_violations"] = balance_violations;
+  j["balance_max"] = balance_max;
+  j["storage_floor_min"] = storage_floor_min;
+  j["consistency_violations"] = consistency_violations;
+  j["passivity_source"] = passivity_source;
+  j["recorded_consistency_violations"] = sum.consistency_violations;
+  j["worst_rate_excess"] = sum.worst_rate_excess;
+  j["storage_min"] = analysed ? numberOrNull(sum.storage_min) : json(nullptr);
+  j["lambda_kp_min_eig"] = analysed ? numberOrNull(sum.lambda_kp_min_eig) : json(nullptr);
   j["monitor"] = monitor;
   j["fallbacks"] = sum.fallbacks;
   j["bad_states"] = sum.bad_states;
@@ -278,9 +305,17 @@ std::string describeSummary(const json& j) {
       << num(j["force_rms_30n"]) << " N\n"
       << "  contact loss detected " << num(j["contact_loss_detect_delay"])
       << " s after the block's removal\n";
-  o << "  tank [" << num(j["tank_min"]) << ", " << num(j["tank_max"])
-    << "] J; passivity violations " << j["passivity_violations"].get<long long>() << " ("
-    << j["passivity_violations_source"].get<std::string>() << ")\n"
+  auto count = [](const json& x) { return x.is_null() ? std::string("-") : x.dump(); };
+  o << "  passivity, independent check: " << count(j["independent_violations"])
+    << " violations, margin min " << num(j["independent_margin_min"], 4) << " J, delivered "
+    << num(j["independent_work"], 4) << " J, unchecked " << num(j["unchecked_time"], 3)
+    << " s\n  balance against the declared storage: " << count(j["balance_violations"])
+    << " violations, max " << num(j["balance_max"], 4)
+    << " J; consistency check: " << count(j["consistency_violations"]) << " violations ("
+    << j["passivity_source"].get<std::string>() << ")\n"
+    << "  storage S min " << num(j["storage_min"], 4) << " J, min eig sym(Lambda Kp) "
+    << num(j["lambda_kp_min_eig"], 4) << "; tank [" << num(j["tank_min"]) << ", "
+    << num(j["tank_max"]) << "] J\n"
     << "  step time median " << num(j["step_time_median_us"], 1) << " us, p99 "
     << num(j["step_time_p99_us"], 1) << " us\n"
     << "  samples " << j["samples"].get<std::uint64_t>() << ", dropped "
@@ -297,11 +332,27 @@ json compareJson(const json& passive, const json& classic) {
   c["passive"] = passive;
   c["classic"] = classic;
   json diff = json::object();
-  for (const char* key :
-       {"fell", "fall_time", "force_rms_10n", "force_rms_30n", "contact_loss_detect_delay",
-        "tank_min", "tank_max", "passivity_violations", "step_time_median_us", "step_time_p99_us",
-        "real_time_factor", "min_base_height", "distance_x", "com_rms", "feet_rms",
-        "beta_zero_time"})
+  for (const char* key : {"fell",
+                          "fall_time",
+                          "force_rms_10n",
+                          "force_rms_30n",
+                          "contact_loss_detect_delay",
+                          "tank_min",
+                          "tank_max",
+                          "independent_violations",
+                          "independent_margin_min",
+                          "balance_violations",
+                          "consistency_violations",
+                          "storage_min",
+                          "lambda_kp_min_eig",
+                          "step_time_median_us",
+                          "step_time_p99_us",
+                          "real_time_factor",
+                          "min_base_height",
+                          "distance_x",
+                          "com_rms",
+                          "feet_rms",
+                          "beta_zero_time"})
     diff[key] = {{"passive", passive.value(key, json(nullptr))},
                  {"classic", classic.value(key, json(nullptr))}};
   c["comparison"] = diff;

@@ -214,24 +214,27 @@ def plot_common(topics, plots, status, events, title, tank_figure):
     save(fig, os.path.join(plots, "base_com.png"))
 
     report = read_columns(os.path.join(topics, "passivity_report.csv"),
-                          ["t", "balance", "margin", "port_energy", "storage", "storage_initial",
-                           "violations"])
+                          ["t", "independent_work", "independent_budget", "independent_margin",
+                           "storage", "rate_excess"])
     fig, (a0, a1) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
-    stored = [s - s0 for s, s0 in zip(report["storage"], report["storage_initial"])]
-    a0.plot(report["t"], stored, label="H(t) - H(0)", color="tab:blue")
-    a0.plot(report["t"], report["port_energy"], label="port energy", color="tab:green")
-    a0.plot(report["t"], report["balance"], label="balance", color="tab:red")
+    a0.plot(report["t"], report["independent_work"], color="tab:green",
+            label="energy delivered by the controller, sum tau^T dq (plant)")
+    a0.plot(report["t"], report["independent_budget"], color="tab:red", linestyle="--",
+            label="budget H(0) - E_min (declared at start)")
+    a0.plot(report["t"], report["storage"], color="tab:blue", linewidth=0.8,
+            label="H(t) reported by the controller")
     mark_events(a0, events)
     a0.set_ylabel("energy [J]")
-    a0.set_title("passivity balance from the monitor (eq. 11) - " + title)
+    a0.set_title("independent passivity check (eq. 9, 11) - " + title)
     a0.grid(True, alpha=0.3)
-    a0.legend(loc="best")
-    a1.plot(report["t"], report["margin"], label="margin (>= 0: passive)", color="tab:blue")
+    a0.legend(loc="best", fontsize="small")
+    a1.plot(report["t"], report["independent_margin"], color="tab:blue",
+            label="independent margin budget - delivered (>= 0: passive)")
     a1.axhline(0.0, color="black", linewidth=0.8)
     a1.set_xlabel("t [s]")
     a1.set_ylabel("margin [J]")
     a1.grid(True, alpha=0.3)
-    a1.legend(loc="best")
+    a1.legend(loc="best", fontsize="small")
     save(fig, os.path.join(plots, "passivity.png"))
 
 

@@ -191,6 +191,7 @@ void ControllerComponent::build(const Eigen::VectorXd& q0) {
   soles_.emplace(*controller_, supervisor_->info());
   ramps_.configure(*controller_, task_names_);  // a rebuilt controller drops running ramps
   adopted_ = false;
+  stepped_ = false;
   adoptPlan();  // the planner's plan replaces the scenario's own script
 }
 
@@ -299,6 +300,10 @@ void ControllerComponent::onState(const msg::RobotState& state) {
     supervisor_->update(t, q_, v_, wbc_messages::wrench(state, wrist_index_));
   }
   const wbc::ControllerOutput& out = controller_->step(t, q_, v_);
+  if (!stepped_ && out.status != wbc::StepStatus::BadState) {
+    stepped_ = true;  // this controller's first cycle: its storage_initial belongs to it
+    first_seq_ = state.seq();
+  }
   auto& c = dds_->command_msg;
   c.seq(state.seq());
   c.t(t);
@@ -322,16 +327,17 @@ void ControllerComponent::onState(const msg::RobotState& state) {
 void ControllerComponent::publish(const msg::RobotState& state, const wbc::ControllerOutput& out) {
   auto& k = dds_->tank_msg;
   const auto& tk = out.tank;
-  const auto& tp = controller_->settings().tank;
   k.seq(state.seq());
   k.t(out.t);
   k.mode(controller_->settings().mode == wbc::ControllerMode::Passive ? 0 : 1);
   k.energy(tk.energy), k.energy_rate(tk.energy_rate), k.alpha(tk.alpha), k.beta(tk.beta);
   k.gamma(tk.gamma), k.b_sigma(tk.b_sigma), k.b_phi(tk.b_phi), k.s(tk.s), k.s_dot(tk.s_dot);
   k.h(tk.h), k.h_dot(tk.h_dot), k.port_power(tk.port_power), k.h_ext(tk.h_ext);
-  k.storage_correction(tk.storage_correction);
-  k.lambda_kp_min_eig(tk.lambda_kp_min_eig), k.e_min(tp.e_min), k.e_max(tp.e_max);
-  k.p_low(tp.p_low);
+  k.storage_correction(tk.storage_correction), k.port_correction(tk.port_correction);
+  k.storage_initial(tk.storage_initial), k.first_seq(first_seq_), k.s_paper(tk.s_paper);
+  const auto& tank_now = controller_->tank().parameters();
+  k.lambda_kp_min_eig(tk.lambda_kp_min_eig), k.e_min(tank_now.e_min), k.e_max(tank_now.e_max);
+  k.p_low(tank_now.p_low);
   dds_->tank->write(k);
 
   auto& s = dds_->status_msg;

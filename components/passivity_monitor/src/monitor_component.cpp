@@ -1,4 +1,4 @@
-// MonitorComponent: the DDS adapter around SampleMatcher and PassivityBalance.
+// MonitorComponent: the DDS adapter around IndependentCheck, SampleMatcher and ConsistencyCheck.
 #include "passid/passivity_monitor/monitor_component.hpp"
 
 #include <cstdio>
@@ -45,7 +45,9 @@ MonitorComponent::~MonitorComponent() {
 void MonitorComponent::configure() {
   config_ = loadMonitorConfig(options_.common.config, options_.sets);
   matcher_ = std::make_unique<SampleMatcher>(config_.match_window);
-  balance_ = PassivityBalance(config_.tolerances);
+  consistency_ = ConsistencyCheck(config_.tolerances);
+  independent_ =
+      std::make_unique<IndependentCheck>(config_.match_window, config_.tolerances.independent);
   dds_ = std::make_unique<Dds>();
   dds_->participant = std::make_unique<dds::Participant>(options_.common.dds);
   dds::Participant& p = *dds_->participant;
@@ -62,7 +64,13 @@ void MonitorComponent::configure() {
       [this, sink](const msg::RobotState& s, const SampleInfo&) {
         if (!active_.load()) return;
         std::lock_guard<std::mutex> lock(mutex_);
-        if (active_.load()) matcher_->addState(s.seq(), s.t(), s.nj(), s.v().data(), sink);
+        if (!active_.load()) return;
+        const std::uint64_t before =
+            independent_->totals().violations + independent_->totals().balance_violations;
+        independent_->addState(PlantState{s.seq(), s.t(), s.nj(), s.q().data(), s.tau().data(),
+                                          (s.flags() & msg::STATE_DAMPING) == 0});
+        afterIndependent(before);
+        matcher_->addState(s.seq(), s.t(), s.nj(), s.v().data(), sink);
       });
   dds_->commands = std::make_unique<dds::Reader<msg::JointCommandPubSubType>>(
       p, topics::kJointCommand, topics::kJointCommandRecorderProfile,
@@ -76,8 +84,15 @@ void MonitorComponent::configure() {
       [this, sink](const msg::TankState& k, const SampleInfo&) {
         if (!active_.load()) return;
         const TankSample tank{k.h(), k.energy(), k.e_min(), k.e_max(), k.h_dot(), k.port_power()};
+        const StorageDeclaration declared{
+            k.seq(), k.h(), k.port_power(), k.e_min(), k.storage_initial(), k.first_seq()};
         std::lock_guard<std::mutex> lock(mutex_);
-        if (active_.load()) matcher_->addTank(k.seq(), tank, sink);
+        if (!active_.load()) return;
+        const std::uint64_t before =
+            independent_->totals().violations + independent_->totals().balance_violations;
+        independent_->addDeclaration(declared);
+        afterIndependent(before);
+        matcher_->addTank(k.seq(), tank, sink);
       });
 }
 
@@ -90,9 +105,10 @@ void MonitorComponent::declareParameters() {
     const char* doc;
   };
   const Spec specs[] = {
-      {"tolerance", &Tolerances::rate, kMaxRateTolerance, "W", "slack of Hdot <= -qdot^T tau"},
-      {"energy_tolerance", &Tolerances::energy, kMaxEnergyTolerance, "J",
-       "slack of H(t) - H(t0) <= integral of -qdot^T tau"},
+      {"tolerance", &Tolerances::rate, kMaxRateTolerance, "W",
+       "consistency: slack of Hdot <= -qdot^T tau"},
+      {"independent_tolerance", &Tolerances::independent, kMaxIndependentTolerance, "J",
+       "independent: slack of W(t) <= H(0) - E_min"},
       {"tank_tolerance", &Tolerances::tank, kMaxTankTolerance, "J",
        "slack of E_min <= E_tank <= E_max"},
   };
@@ -109,15 +125,16 @@ void MonitorComponent::declareParameters() {
         spec,
         [this, field](const std::vector<double>& v, const std::string&, std::string&) {
           std::lock_guard<std::mutex> lock(mutex_);
-          Tolerances t = balance_.tolerances();
+          Tolerances t = consistency_.tolerances();
           t.*field = v[0];
-          balance_.setTolerances(t);
+          consistency_.setTolerances(t);
+          independent_->setTolerance(t.independent);
           config_.tolerances = t;
           return std::string();
         },
         [this, field] {
           std::lock_guard<std::mutex> lock(mutex_);
-          return std::vector<double>{balance_.tolerances().*field};
+          return std::vector<double>{consistency_.tolerances().*field};
         });
   }
 }
@@ -136,42 +153,67 @@ bool MonitorComponent::spinOnce() {
 }
 
 void MonitorComponent::onCycle(const CycleInput& in) {
-  const CycleResult& r = balance_.feed(in);
+  const CycleResult& r = consistency_.feed(in);
   last_t_.store(r.t);
-  if (schedule_.reportDue(r)) publishReport(r);
-  if (schedule_.alarmDue(r)) publishAlarm(r);
+  if (schedule_.reportDue(r.t, r.anyViolation())) publishReport(r.t, r.seq);
+  if (schedule_.alarmDue(r.t, r.anyViolation())) {
+    char what[160];
+    std::snprintf(what, sizeof what, "%s%s%s Hdot - P %.4g W (tol %.3g W), E_tank %.4g J",
+                  r.rate_violated ? " rate (eq. 34)" : "", r.tank_in_bounds ? "" : " tank bounds",
+                  r.non_finite ? " non-finite" : "", r.rate_excess, consistency_.tolerances().rate,
+                  r.tank_energy);
+    publishAlarm("consistency", what, r.t, r.seq, -r.rate_excess);
+  }
 }
 
-void MonitorComponent::publishReport(const CycleResult& r) {
-  const Totals& s = balance_.totals();
+void MonitorComponent::afterIndependent(std::uint64_t violations_before) {
+  const IndependentTotals& totals = independent_->totals();
+  if (totals.violations + totals.balance_violations == violations_before) return;
+  const IndependentResult& r = independent_->last();
+  if (schedule_.reportDue(r.t, true)) publishReport(r.t, r.seq);
+  if (independent_schedule_.alarmDue(r.t, true)) {  // the bound or the balance
+    char what[160];
+    std::snprintf(what, sizeof what,
+                  " delivered %.6g J, budget H(0) - E_min %.6g J (margin %.4g J), beyond the "
+                  "declared storage's decrease %.4g J (tol %.3g J)",
+                  r.work, r.budget, r.margin, independent_->lastBalance(),
+                  independent_->tolerance());
+    publishAlarm("independent", what, r.t, r.seq, r.margin);
+  }
+}
+
+void MonitorComponent::publishReport(double t, std::uint64_t seq) {
+  const Totals& s = consistency_.totals();
+  const CycleResult& c = consistency_.last();
+  const IndependentResult& i = independent_->last();
+  const IndependentTotals& it = independent_->totals();
   msg::PassivityReport& m = dds_->report;
-  m.t(r.t);
-  m.seq(r.seq);
-  m.port_energy(r.port_energy);
-  m.storage(r.storage);
-  m.storage_initial(r.storage_initial);
-  m.balance(r.balance);
-  m.margin(r.margin);
-  m.tank_energy(r.tank_energy);
-  m.tank_in_bounds(r.tank_in_bounds);
-  m.violations(static_cast<uint32_t>(s.violations));
+  m.t(t);
+  m.seq(seq);
+  m.independent_work(i.work);
+  m.independent_budget(i.budget);
+  m.independent_margin(i.margin);
+  m.independent_violations(static_cast<uint32_t>(it.violations));
+  m.independent_checked(static_cast<uint32_t>(it.checked));
+  m.balance(independent_->lastBalance());
+  m.balance_violations(static_cast<uint32_t>(it.balance_violations));
+  m.unchecked_time(it.unchecked_time);
+  m.storage(c.storage);
+  m.rate_excess(c.rate_excess);
+  m.tank_energy(c.tank_energy);
+  m.tank_in_bounds(c.tank_in_bounds);
+  m.consistency_violations(static_cast<uint32_t>(s.violations));
   m.tank_violations(static_cast<uint32_t>(s.tank_violations));
   m.samples(static_cast<uint32_t>(s.samples));
   dds_->reports->write(m);
 }
 
-void MonitorComponent::publishAlarm(const CycleResult& r) {
-  const Tolerances& tol = balance_.tolerances();
+void MonitorComponent::publishAlarm(const char* check, const char* what, double t,
+                                    std::uint64_t seq, double value) {
   char text[256];
-  std::snprintf(text, sizeof text,
-                "seq %llu t %.4f s:%s%s%s%s balance %.4g J (tol %.3g J, margin %.4g J), "
-                "Hdot - P %.4g W (tol %.3g W), E_tank %.4g J",
-                static_cast<unsigned long long>(r.seq), r.t,
-                r.balance_violated ? " storage balance (eq. 11)" : "",
-                r.rate_violated ? " rate (eq. 34)" : "", r.tank_in_bounds ? "" : " tank bounds",
-                r.non_finite ? " non-finite" : "", r.balance, tol.energy, r.margin, r.rate_excess,
-                tol.rate, r.tank_energy);
-  dds_->events->publish(r.t, "passivity_alarm", text, r.margin);
+  std::snprintf(text, sizeof text, "%s check, seq %llu t %.4f s:%s", check,
+                static_cast<unsigned long long>(seq), t, what);
+  dds_->events->publish(t, "passivity_alarm", text, value);
 }
 
 void MonitorComponent::deactivate() {
@@ -183,9 +225,12 @@ void MonitorComponent::deactivate() {
     active_.store(false);
     if (dds_) dds_->params->setActive(false);
     matcher_->finish([this](const CycleInput& in) { onCycle(in); });
-    if (balance_.totals().samples > 0 && dds_) publishReport(balance_.last());
-    s.totals = balance_.totals();
-    s.tolerances = balance_.tolerances();
+    independent_->finish();
+    if (consistency_.totals().samples > 0 && dds_)
+      publishReport(consistency_.last().t, consistency_.last().seq);
+    s.totals = consistency_.totals();
+    s.independent = independent_->totals();
+    s.tolerances = consistency_.tolerances();
     s.missing_samples = matcher_->missing();
     s.invalid_samples = matcher_->invalid();
     s.stale_samples = matcher_->stale();

@@ -79,7 +79,8 @@ MonitorConfig loadMonitorConfig(const std::string& file, const std::vector<std::
   if (!m.IsMap()) throw ConfigError(file + ": monitor: is not a map");
   Tolerances& t = c.tolerances;
   t.rate = readNumber(m, "tolerance", t.rate, 0.0, kMaxRateTolerance, file);
-  t.energy = readNumber(m, "energy_tolerance", t.energy, 0.0, kMaxEnergyTolerance, file);
+  t.independent =
+      readNumber(m, "independent_tolerance", t.independent, 0.0, kMaxIndependentTolerance, file);
   t.tank = readNumber(m, "tank_tolerance", t.tank, 0.0, kMaxTankTolerance, file);
   const double w = readNumber(m, "match_window", c.match_window, 2, 65536, file);
   if (w != std::floor(w))

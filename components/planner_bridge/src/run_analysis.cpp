@@ -101,6 +101,9 @@ RunSummary summarise(const Scenario& s, const ScriptInfo& script, const RunSampl
     }
   };
   finiteMinMax(rec.e_tank, sum.tank_min, sum.tank_max);
+  double unused = 0.0;
+  finiteMinMax(rec.s, sum.storage_min, unused);
+  finiteMinMax(rec.lambda_kp, sum.lambda_kp_min_eig, unused);
   double height_max = 0.0;
   finiteMinMax(rec.base_height, sum.min_base_height, height_max);
 
@@ -122,8 +125,8 @@ RunSummary summarise(const Scenario& s, const ScriptInfo& script, const RunSampl
     if (rec.status[k] != static_cast<int>(wbc::StepStatus::Ok)) continue;
     const double excess = rec.h_dot[k] - rec.port_power[k];
     if (!std::isfinite(excess)) continue;
-    sum.worst_passivity_excess = std::max(sum.worst_passivity_excess, excess);
-    if (excess > s.monitor.tolerance) ++sum.passivity_violations;
+    sum.worst_rate_excess = std::max(sum.worst_rate_excess, excess);
+    if (excess > s.monitor.tolerance) ++sum.consistency_violations;
   }
   if (script.walk) summariseWalk(script, rec, sum);
   std::vector<double> steps;

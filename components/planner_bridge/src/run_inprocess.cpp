@@ -10,6 +10,7 @@
 
 #include "passid/dynamics/kinematics.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
+#include "passid/passivity_monitor/independent_check.hpp"
 #include "passid/planner_bridge/force_contact_supervisor.hpp"
 #include "passid/planner_bridge/run_analysis.hpp"
 #include "passid/planner_bridge/scenario_controller.hpp"
@@ -21,7 +22,7 @@ namespace {}  // namespace
 
 void RunSamples::reserve(std::size_t n) {
   for (auto* v : {&t, &force_desired, &force_measured, &force_filtered, &e_tank, &alpha, &beta,
-                  &gamma, &base_height, &port_power, &h, &h_dot, &step_time_us})
+                  &gamma, &base_height, &port_power, &h, &h_dot, &step_time_us, &s, &lambda_kp})
     v->reserve(n);
   for (auto* v : {&com, &tool_position, &base_position, &com_reference, &left_foot, &right_foot,
                   &left_foot_ref, &right_foot_ref})
@@ -50,7 +51,7 @@ void readControllerState(const sim_bridge::Plant& plant, Eigen::VectorXd& q, Eig
   v.tail(nj) = sens.joint_velocity;
 }
 
-RunResult runInProcess(const Scenario& s) {
+RunResult runInProcess(const Scenario& s, const wbc::FaultInjection& fault) {
   const auto wall0 = std::chrono::steady_clock::now();
   sim_bridge::Plant plant(scenarioPlantConfig(s));
   const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
@@ -61,6 +62,7 @@ RunResult runInProcess(const Scenario& s) {
     if (ft.name == "left_wrist") wrist_frame = ft.frame;
   ScenarioController built = buildScenarioController(s, model, q0, wrist_frame);
   wbc::Controller* controller = built.controller.get();
+  if (fault.active()) controller->injectFault(fault);
   ForceContactSupervisor& supervisor = *built.supervisor;
   const SoleTracker soles(*controller, supervisor.info());
   const auto* com_task = dynamic_cast<const wbc::ComTask*>(controller->task("com"));
@@ -73,6 +75,17 @@ RunResult runInProcess(const Scenario& s) {
   const auto n = static_cast<std::size_t>(std::ceil(s.duration / dt)) + 2;
   rec.reserve(n);
 
+  // The monitor's independent check, fed as the DDS monitor is: the plant's states (joint
+  // positions, the torque applied over the last step) and the controller's declared storage.
+  passivity_monitor::IndependentCheck independent(256, s.monitor.independent_tolerance);
+  std::uint64_t seq = 0;
+  auto feedState = [&] {
+    const sim_bridge::SensorReadings& sens = plant.sensors();
+    independent.addState({seq, plant.time(), static_cast<int>(sens.joint_position.size()),
+                          sens.joint_position.data(), sens.joint_torque.data(), true});
+  };
+  feedState();
+
   Eigen::VectorXd q(model.nq), v(model.nv);
   std::array<Eigen::Vector3d, 2> sole, sole_ref;
   const Eigen::Vector3d nan3 = Eigen::Vector3d::Constant(std::nan(""));
@@ -82,6 +95,9 @@ RunResult runInProcess(const Scenario& s) {
     readControllerState(plant, q, v);
     supervisor.update(t, q, v, plant.sensors().force_torque[wrist]);
     const wbc::ControllerOutput& out = controller->step(t, q, v);
+    independent.addDeclaration({seq, out.tank.h, out.tank.port_power,
+                                controller->tank().parameters().e_min, out.tank.storage_initial,
+                                0});
 
     rec.t.push_back(t);
     rec.force_desired.push_back(supervisor.desiredNormalForce());
@@ -95,6 +111,8 @@ RunResult runInProcess(const Scenario& s) {
     rec.port_power.push_back(out.tank.port_power);
     rec.h.push_back(out.tank.h);
     rec.h_dot.push_back(out.tank.h_dot);
+    rec.s.push_back(out.tank.s);
+    rec.lambda_kp.push_back(out.tank.lambda_kp_min_eig);
     rec.step_time_us.push_back(out.timings.total_us);
     rec.com.push_back(controller->data().com);
     rec.tool_position.push_back(supervisor.toolPlacement().p);
@@ -108,6 +126,8 @@ RunResult runInProcess(const Scenario& s) {
     rec.right_foot_ref.push_back(sole_ref[1]);
 
     plant.step(out.tau);
+    ++seq;
+    feedState();
     const double height = plant.q()[2] - plant.config().ground.height;
     if (!sum.fell && (plant.fallen() || height < s.monitor.fall_height)) {
       sum.fell = true;
@@ -128,6 +148,18 @@ RunResult runInProcess(const Scenario& s) {
     events.contact_loss_reason = det.reason();
   }
   result.summary = summarise(s, supervisor.info(), rec, events);
+  independent.finish();
+  const passivity_monitor::IndependentTotals& it = independent.totals();
+  result.summary.independent_checked = static_cast<long long>(it.checked);
+  result.summary.independent_violations = static_cast<long long>(it.violations);
+  result.summary.independent_margin_min = it.margin_min;
+  result.summary.independent_work = it.work;
+  result.summary.unchecked_time = it.unchecked_time;
+  if (it.violations > 0)
+    result.summary.independent_first_violation = independent.firstViolation().t;
+  result.summary.balance_violations = static_cast<long long>(it.balance_violations);
+  result.summary.balance_max = it.balance_max;
+  result.summary.storage_floor_min = it.storage_floor_min;
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return result;
 }
@@ -180,8 +212,16 @@ std::string describe(const RunSummary& s) {
                                            s.contact_loss_reason + ")"
                                      : std::string())
       << "\n";
-  o << "tank: [" << s.tank_min << ", " << s.tank_max << "] J; passivity violations "
-    << s.passivity_violations << " (worst excess " << s.worst_passivity_excess << " W)\n"
+  o << "passivity, independent: " << s.independent_violations << " violations of "
+    << s.independent_checked << " states, margin min " << s.independent_margin_min
+    << " J, delivered " << s.independent_work << " J, unchecked " << s.unchecked_time << " s\n"
+    << "passivity, balance against the declared storage: " << s.balance_violations
+    << " violations, max " << s.balance_max << " J, storage - E_min min " << s.storage_floor_min
+    << " J\n"
+    << "passivity, consistency: " << s.consistency_violations << " violations (worst excess "
+    << s.worst_rate_excess << " W); S min " << s.storage_min << " J, min eig sym(Lambda Kp) "
+    << s.lambda_kp_min_eig << "\n"
+    << "tank: [" << s.tank_min << ", " << s.tank_max << "] J\n"
     << "fallbacks " << s.fallbacks << ", bad states " << s.bad_states << "; step time median "
     << s.step_time_median_us << " us, p99 " << s.step_time_p99_us << " us\n";
   return o.str();

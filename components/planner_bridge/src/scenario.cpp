@@ -296,6 +296,11 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   s.monitor.fall_height = r.number(mon, "fall_height", "monitor");
   s.monitor.force_settle = r.number(mon, "force_settle", "monitor");
   if (s.monitor.tolerance < 0.0) r.fail("monitor.tolerance", "must be >= 0");
+  if (mon["independent_tolerance"]) {
+    s.monitor.independent_tolerance = r.number(mon, "independent_tolerance", "monitor");
+    if (!(s.monitor.independent_tolerance >= 0.0))
+      r.fail("monitor.independent_tolerance", "must be >= 0");
+  }
   return s;
 }
 

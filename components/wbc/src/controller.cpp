@@ -64,27 +64,56 @@ struct Controller::Stack {
   Eigen::MatrixXd J, Jw;                             // stacked J, W J (Lmax x nv)
   Eigen::VectorXd drift, e, e_dot, xd, xdd, kp, kd;  // stacked rows
   Eigen::VectorXd w, w_cost, o, wo;                  // tank weights, QP weights, task law o
+  Eigen::VectorXd sqrt_kp;               // per row: sqrt(Kp) on the rows that enter S, else 0
   std::vector<int> sel;                  // per row: selected velocity coordinate, or -1 (dense row)
   int L_dense = 0;                       // rows [0, L_dense) are dense, [L_dense, L) selection rows
   int L_contacts = 0;                    // rows [0, L_contacts) are the contacts' motion tasks
+  std::vector<int> contact_row;          // per contact: its first stack row, -1 when not in the QP
   std::vector<int> layout, layout_prev;  // which tasks fill the stack, in order
   int L_prev = 0;
-  Eigen::MatrixXd K;           // J^T W J (nv x nv), lower triangle
+  Eigen::MatrixXd K;              // J^T W J (nv x nv), lower triangle
   Eigen::MatrixXd llt, llt_prev;  // its lower Cholesky factor, this and the previous cycle
   Eigen::MatrixXd J_prev, Jw_prev, M_prev;
-  Eigen::MatrixXd X, JtWX, U;  // right-hand sides, J^T W X, J^+ X (5 columns)
+  Eigen::MatrixXd X, JtWX, U;  // right-hand sides, J^T W X, J^+ X (kColumns columns)
   Eigen::MatrixXd G;           // sum_k J_k^T T_k, nv x nf
   Matrix6X J6;
-  Eigen::VectorXd Mv, tmp, f_prev, tau_last, tau_ws;
+  Eigen::VectorXd Mv, tmp, f_prev, tau_last, tau_ws, tau_ledger;
   Eigen::VectorXd p_force, p_contact;  // contact power per unit force: force-task / other contacts
-  double b_sigma_free = 0.0, v_h = 0.0, rate_floor = 0.0;
+  double b_sigma_free = 0.0, b_phi_free = 0.0, rate_floor = 0.0;
   // Storage bookkeeping (README.md, "Storage of the scaled tasks"): beta gamma S of the last
   // cycle, and what the tank pays this cycle so that H moves exactly as its rate says.
   double prev_scaled_s = 0.0, prev_bg = 1.0, storage_correction = 0.0;
   bool have_prev_storage = false;
+  // Port energy (README.md, "Port energy"): the joint positions when the last torque was sent,
+  // that torque as the ledger knows it, and the energy the ledger counted for it.
+  Eigen::VectorXd q_sent;
+  double counted = 0.0, port_correction = 0.0, t_prev = 0.0;
+  bool have_port = false, have_t = false;
+  // The check of sym(Lambda Kp) (Sec. V-A): J^+ of the rows entering S, Lambda Kp, its solver.
+  Eigen::MatrixXd Jp, MJp, sym;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig;
+  std::vector<int> srows;
+  int cycles_to_check = 0;
+  // The fallback's damping per joint, capped for the sampled loop (README.md, "Fallback").
+  Eigen::MatrixXd Minv;
+  Eigen::VectorXd damping;
   Eigen::Matrix<double, 6, Eigen::Dynamic> Tw;  // weighted force generator of a force task
   std::vector<Vector6> twist;                   // per contact, local twist
 };
+
+namespace {
+// Right-hand sides of the tank stage, one column each, solved by J^+ together (eq. 16-18):
+enum Column {
+  kSqrtKpE,      // Kp^1/2 e (task rows): S = 1/2 |J^+ Kp^1/2 e|_M^2
+  kKpE,          // Kp e (task rows): spring power xdot^T Lambda Kp e
+  kKdEdot,       // Kd edot (task rows): damping power xdot^T Lambda Kd edot
+  kSqrtKpEdot,   // Kp^1/2 edot (task rows): Sdot's (Kp^1/2 edot)^T Lambda (Kp^1/2 e)
+  kFeedForward,  // xddot* - Jdot v (task rows): xdot^T Lambda (xddot* - Jdot v)
+  kContactLaw,   // the contact rows' law, unscaled (contact rows): its power is in B_phi
+  kE,            // e (task rows): eq. 18's S = 1/2 (J^+ e)^T M (J^+ Kp e), for comparison
+  kColumns
+};
+}  // namespace
 
 Controller::Controller(const Model& model, const ControllerSettings& settings)
     : model_(model), settings_(settings), data_(model), tank_(settings.tank) {
@@ -209,16 +238,24 @@ void Controller::allocate() {
   s.Lmax += 6 * static_cast<int>(contacts_.size());
   auto vec = [&](Eigen::VectorXd& x) { x = Eigen::VectorXd::Zero(s.Lmax); };
   s.J = s.Jw = s.J_prev = s.Jw_prev = Eigen::MatrixXd::Zero(s.Lmax, nv);
-  for (Eigen::VectorXd* x :
-       {&s.drift, &s.e, &s.e_dot, &s.xd, &s.xdd, &s.kp, &s.kd, &s.w, &s.w_cost, &s.o, &s.wo})
+  for (Eigen::VectorXd* x : {&s.drift, &s.e, &s.e_dot, &s.xd, &s.xdd, &s.kp, &s.kd, &s.w, &s.w_cost,
+                             &s.o, &s.wo, &s.sqrt_kp})
     vec(*x);
   s.sel.assign(s.Lmax, -1);
+  s.contact_row.assign(contacts_.size(), -1);
+  s.srows.reserve(s.Lmax);
+  s.Jp = s.MJp = Eigen::MatrixXd::Zero(nv, s.Lmax);
+  s.sym = Eigen::MatrixXd::Zero(s.Lmax, s.Lmax);
+  s.Minv = Eigen::MatrixXd::Zero(nv, nv);
+  s.damping = Eigen::VectorXd::Zero(model_.nj);
+  s.eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(s.Lmax);
+  s.cycles_to_check = 0;
   s.layout.reserve(tasks_.size() + contacts_.size());
   s.layout_prev.reserve(tasks_.size() + contacts_.size());
   s.K = s.M_prev = Eigen::MatrixXd::Zero(nv, nv);
   s.llt = s.llt_prev = Eigen::MatrixXd::Zero(nv, nv);
-  s.X = Eigen::MatrixXd::Zero(s.Lmax, 5);
-  s.JtWX = s.U = Eigen::MatrixXd::Zero(nv, 5);
+  s.X = Eigen::MatrixXd::Zero(s.Lmax, kColumns);
+  s.JtWX = s.U = Eigen::MatrixXd::Zero(nv, kColumns);
   s.G = Eigen::MatrixXd::Zero(nv, nf_);
   s.J6 = Matrix6X::Zero(6, nv);
   s.Mv = s.tmp = Eigen::VectorXd::Zero(nv);
@@ -226,7 +263,7 @@ void Controller::allocate() {
   for (auto& c : contacts_) max_forces = std::max(max_forces, c->numForces());
   s.Tw = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, max_forces);
   s.f_prev = s.p_force = s.p_contact = Eigen::VectorXd::Zero(nf_);
-  s.tau_last = s.tau_ws = Eigen::VectorXd::Zero(model_.nj);
+  s.tau_last = s.tau_ws = s.tau_ledger = s.q_sent = Eigen::VectorXd::Zero(model_.nj);
   s.twist.assign(contacts_.size(), Vector6::Zero());
 
   const int n = nv + nf_;
@@ -234,15 +271,21 @@ void Controller::allocate() {
   for (auto& c : contacts_) m += c->numRows();
   problem_.H = Eigen::MatrixXd::Zero(n, n);
   problem_.g = Eigen::VectorXd::Zero(n);
-  problem_.A = Eigen::MatrixXd::Zero(6, n);
-  problem_.b = Eigen::VectorXd::Zero(6);
+  // Equalities: the floating-base rows of eq. 2, and in constraint mode 6 rows per contact slot
+  // (its acceleration, eq. 8, while in the QP; its wrench T f = 0 while inactive), so that the
+  // QP's size never changes with the contact set.
+  const int n_eq = 6 + (settings_.contact_mode == ContactMode::Constraint
+                            ? 6 * static_cast<int>(contacts_.size())
+                            : 0);
+  problem_.A = Eigen::MatrixXd::Zero(n_eq, n);
+  problem_.b = Eigen::VectorXd::Zero(n_eq);
   problem_.C = Eigen::MatrixXd::Zero(m, n);
   problem_.l = Eigen::VectorXd::Zero(m);
   problem_.u = Eigen::VectorXd::Zero(m);
   problem_.x_lo = Eigen::VectorXd::Constant(n, -qp::kInf);
   problem_.x_hi = Eigen::VectorXd::Constant(n, qp::kInf);
   for (int k = 0; k < nf_ / 3; ++k) problem_.x_lo[nv + 3 * k + 2] = 0.0;  // f_z >= 0
-  solver_.resize(n, 6, m, true);
+  solver_.resize(n, n_eq, m, true);
   out_.tau = Eigen::VectorXd::Zero(model_.nj);
   out_.a = Eigen::VectorXd::Zero(nv);
   out_.forces = Eigen::VectorXd::Zero(nf_);
@@ -254,29 +297,44 @@ int Controller::stackTasks(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   Stack& s = *stack_;
   s.layout.clear();
   int L = 0;
-  auto add = [&](MotionTask& task, int id, bool in_cost) {
+  // in_storage: the task's springs enter S (every motion task; not the contacts, README.md)
+  auto add = [&](MotionTask& task, int id, bool in_cost, bool in_storage) {
     const int d = task.dim();
     task.compute(model_, data_, q, v,
                  MotionRows{s.J.middleRows(L, d), s.drift.segment(L, d), s.e.segment(L, d),
                             s.e_dot.segment(L, d), s.xd.segment(L, d), s.xdd.segment(L, d)});
     s.kp.segment(L, d) = task.kp();
     s.kd.segment(L, d) = task.kd();
+    if (in_storage)
+      s.sqrt_kp.segment(L, d) = task.kp().cwiseSqrt();
+    else
+      s.sqrt_kp.segment(L, d).setZero();
     s.w.segment(L, d).setConstant(task.weight());
     s.w_cost.segment(L, d).setConstant(in_cost ? task.weight() : 0.0);
     for (int k = 0; k < d; ++k) s.sel[L + k] = task.selectedCoordinate(k);
     s.layout.push_back(id);
     L += d;
   };
+  // The support contacts first: active, without a force task. They are the contacts of eq. 41,
+  // never scaled (a constraint in constraint mode). A contact with a force task is the
+  // Cartesian force-contact task (Table I: a cost task, eq. 25), and a contact being released is
+  // leaving: their rows are tasks like the others (scaled, in S).
   const bool contacts_in_cost = settings_.contact_mode == ContactMode::Cost;
-  for (std::size_t k = 0; k < contacts_.size(); ++k)
-    if (contacts_[k]->inQp())
-      add(contacts_[k]->motionTask(), static_cast<int>(tasks_.size() + k), contacts_in_cost);
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    s.contact_row[k] = isSupport(k) ? L : -1;
+    if (s.contact_row[k] >= 0)
+      add(contacts_[k]->motionTask(), static_cast<int>(tasks_.size() + k), contacts_in_cost, false);
+  }
   s.L_contacts = L;
+  for (std::size_t k = 0; k < contacts_.size(); ++k)
+    if (contacts_[k]->inQp() && s.contact_row[k] < 0)
+      add(contacts_[k]->motionTask(), static_cast<int>(tasks_.size() + k), true, true);
   // Dense tasks first, then the selection tasks (posture), whose rows skip the dense products.
   for (int pass = 0; pass < 2; ++pass) {
     for (std::size_t i = 0; i < tasks_.size(); ++i) {
       const bool selection = tasks_[i]->dim() > 0 && tasks_[i]->selectedCoordinate(0) >= 0;
-      if (task_active_[i] && selection == (pass == 1)) add(*tasks_[i], static_cast<int>(i), true);
+      if (task_active_[i] && selection == (pass == 1))
+        add(*tasks_[i], static_cast<int>(i), true, true);
     }
     if (pass == 0) s.L_dense = L;
   }
@@ -284,6 +342,13 @@ int Controller::stackTasks(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   s.o.head(L) = s.xdd.head(L) - s.drift.head(L) - s.kp.head(L).cwiseProduct(s.e.head(L)) -
                 s.kd.head(L).cwiseProduct(s.e_dot.head(L));
   return L;
+}
+
+bool Controller::isSupport(std::size_t k) const {
+  if (contacts_[k]->state() != Contact::State::Active) return false;
+  for (std::size_t i = 0; i < force_tasks_.size(); ++i)
+    if (force_active_[i] && force_tasks_[i]->contact() == static_cast<int>(k)) return false;
+  return true;
 }
 
 void Controller::weightedNormal(int L, Eigen::Ref<Eigen::MatrixXd> K) {
@@ -313,40 +378,69 @@ void Controller::contactJacobians() {
   }
 }
 
-void Controller::tankStage(int L, const Eigen::VectorXd& v) {
+void Controller::settlePort(double t, const Eigen::VectorXd& q) {
+  Stack& s = *stack_;
+  const int nj = model_.nj;
+  // The torque sent last acted from the state it answered to this one (a zero-order hold, over
+  // one plant step or more when states were skipped): it delivered exactly tau^T (q_k - q_j)
+  // (eq. 11 integrated). The ledger counted qdot_j^T tau dt for it; the tank settles the rest.
+  s.port_correction = 0.0;
+  if (s.have_port) s.port_correction = s.counted - s.tau_ledger.dot(q.tail(nj) - s.q_sent);
+  out_.tank.dt = s.have_t && t > s.t_prev ? t - s.t_prev : settings_.dt;
+  s.t_prev = t;
+  s.have_t = true;
+}
+
+void Controller::tankStage(int L, const Eigen::VectorXd& v, double dt) {
   Stack& s = *stack_;
   TankTelemetry& tm = out_.tank;
   const Eigen::MatrixXd& M = data_.M;
+  const bool passive = settings_.mode == ControllerMode::Passive;
+  const int Lc = s.L_contacts;
   // Weighted pseudo-inverse J^+ = (J^T W J)^-1 J^T W (eq. 16 with the QP's weights).
   weightedNormal(L, s.K);
   s.llt.triangularView<Eigen::Lower>() = s.K;
   choleskyLower(s.llt, s.tmp);
-  // Columns: e, Kp e, Kd edot, xdot*, xddot* - Jdot v.
-  s.X.col(0).head(L) = s.e.head(L);
-  s.X.col(1).head(L) = s.kp.head(L).cwiseProduct(s.e.head(L));
-  s.X.col(2).head(L) = s.kd.head(L).cwiseProduct(s.e_dot.head(L));
-  s.X.col(3).head(L) = s.xd.head(L);
-  s.X.col(4).head(L) = s.xdd.head(L) - s.drift.head(L);
+  // The right-hand sides (enum Column); the contact rows are not tasks of the storage: their
+  // law enters the QP unscaled (eq. 41), so its power is an uncontrollable flow (B_phi).
+  auto task_rows = [&](int col) { return s.X.col(col).segment(Lc, L - Lc); };
+  auto contact_rows = [&](int col) { return s.X.col(col).head(Lc); };
+  s.X.col(kSqrtKpE).head(L) = s.sqrt_kp.head(L).cwiseProduct(s.e.head(L));
+  s.X.col(kSqrtKpEdot).head(L) = s.sqrt_kp.head(L).cwiseProduct(s.e_dot.head(L));
+  task_rows(kKpE) = s.kp.segment(Lc, L - Lc).cwiseProduct(s.e.segment(Lc, L - Lc));
+  task_rows(kKdEdot) = s.kd.segment(Lc, L - Lc).cwiseProduct(s.e_dot.segment(Lc, L - Lc));
+  task_rows(kFeedForward) = s.xdd.segment(Lc, L - Lc) - s.drift.segment(Lc, L - Lc);
+  task_rows(kE) = s.e.segment(Lc, L - Lc);
+  task_rows(kContactLaw).setZero();
+  for (int col : {kKpE, kKdEdot, kFeedForward, kE}) contact_rows(col).setZero();
+  // cost mode: the contact's PD law; constraint mode: J_c a = -Jdot_c v (eq. 8)
+  if (settings_.contact_mode == ContactMode::Cost)
+    contact_rows(kContactLaw) = s.o.head(Lc);
+  else
+    contact_rows(kContactLaw) = -s.drift.head(Lc);
   weightedTransposeProduct(L, s.Jw, s.X, s.U);
   choleskySolveInPlace(s.llt, s.U);
   s.Mv.noalias() = M * v;
   // Bilinear forms x^T Lambda y = (J^+ x)^T M (J^+ y) (eq. 17), with J^+ xdot = v (eq. 16).
-  const auto ue = s.U.col(0), ukpe = s.U.col(1), ukde = s.U.col(2), uxd = s.U.col(3),
-             uacc = s.U.col(4);
-  s.tmp.noalias() = M * ukpe;
-  const double s_now = 0.5 * ue.dot(s.tmp);
-  const double damping = s.Mv.dot(ukde);                // xdot^T Lambda Kd edot
-  const double ref_power = uxd.dot(s.tmp);              // xdot*^T Lambda Kp e
-  const double inertial = s.Mv.dot(uacc);               // xdot^T Lambda (xddot* - Jdot v)
-  const double edot_kp_e = s.Mv.dot(ukpe) - ref_power;  // edot^T Lambda Kp e
-  // 1/2 e^T Lambda_dot Kp e by finite differences of Lambda over one cycle (same tasks).
+  s.tmp.noalias() = M * s.U.col(kSqrtKpE);
+  const double sign = settings_.fault.flip_storage_sign ? -1.0 : 1.0;
+  const double s_now = sign * 0.5 * s.U.col(kSqrtKpE).dot(s.tmp);
+  const double s_rate = sign * s.U.col(kSqrtKpEdot).dot(s.tmp);  // (Kp^1/2 edot)^T L (Kp^1/2 e)
+  const double spring = s.Mv.dot(s.U.col(kKpE));                 // xdot^T Lambda Kp e
+  const double damping = s.Mv.dot(s.U.col(kKdEdot));             // xdot^T Lambda Kd edot
+  const double inertial = s.Mv.dot(s.U.col(kFeedForward));       // xdot^T Lambda (xddot* - Jdot v)
+  const double contact_power = s.Mv.dot(s.U.col(kContactLaw));   // xdot^T Lambda o_c
+  s.tmp.noalias() = M * s.U.col(kKpE);
+  tm.s_paper = 0.5 * s.U.col(kE).dot(s.tmp);  // eq. 18
+  // 1/2 (Kp^1/2 e)^T Lambda_dot (Kp^1/2 e) by finite differences of Lambda over the measured
+  // time since the last state (same tasks).
   double lambda_dot = 0.0;
   if (L == s.L_prev && s.layout == s.layout_prev) {
-    weightedTransposeProduct(L, s.Jw_prev, s.X.leftCols<2>(), s.JtWX.leftCols<2>());
-    choleskySolveInPlace(s.llt_prev, s.JtWX.leftCols<2>());
-    s.tmp.noalias() = s.M_prev * s.JtWX.col(1);
-    const double s_prev = 0.5 * s.JtWX.col(0).dot(s.tmp);
-    lambda_dot = (s_now - s_prev) / settings_.dt;
+    weightedTransposeProduct(L, s.Jw_prev, s.X.col(kSqrtKpE), s.JtWX.col(kSqrtKpE));
+    choleskySolveInPlace(s.llt_prev, s.JtWX.col(kSqrtKpE));
+    s.tmp.noalias() = s.M_prev * s.JtWX.col(kSqrtKpE);
+    const double s_prev = sign * 0.5 * s.JtWX.col(kSqrtKpE).dot(s.tmp);
+    lambda_dot = (s_now - s_prev) / dt;
   }
   // Contact powers are linear in the forces: (J_k v)^T T_k f_k = p^T f. The force task's
   // contact counts in B_sigma (eq. 25), the others in B_phi (eq. 26).
@@ -361,39 +455,48 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v) {
     (has_force_task ? s.p_force : s.p_contact).segment(force_offset_[k], c.numForces()).noalias() =
         c.generator().transpose() * s.twist[k];
   }
-  s.b_sigma_free = damping + ref_power - lambda_dot - inertial;  // eq. 25 without the force term
-  s.v_h = v.dot(data_.nle);
-  // The valves are set with the previous cycle's forces (the QP has not chosen this cycle's).
-  tm.b_sigma = s.b_sigma_free + s.p_force.dot(s.f_prev);
-  tm.b_phi = s.v_h - s.p_contact.dot(s.f_prev);
   tm.s = s_now;
   tm.lambda_dot_term = lambda_dot;
-  tm.s_dot = edot_kp_e + lambda_dot;  // eq. 18
-  TankCoefficients c = tank_.coefficients(tm.b_sigma, tm.b_phi);
-  tm.alpha = c.alpha;
-  tm.beta = c.beta;
-  tm.gamma = c.gamma;
+  tm.s_dot = s_rate + lambda_dot;
+  // eq. 25 without the force term: the tasks' power -xdot^T Lambda o_t less Sdot (README.md)
+  s.b_sigma_free = damping + spring - inertial - tm.s_dot;
+  // eq. 26 without the contact forces, plus the unscaled contact law's power
+  s.b_phi_free = v.dot(data_.nle) + contact_power;
+  // The valves are set with the previous cycle's forces (the QP has not chosen this cycle's).
+  tm.b_sigma = s.b_sigma_free + s.p_force.dot(s.f_prev);
+  tm.b_phi = s.b_phi_free - s.p_contact.dot(s.f_prev);
+  TankCoefficients c;  // classic: no tank, beta gamma = 1 (README.md, "Classic mode")
+  if (passive) c = tank_.coefficients(tm.b_sigma, tm.b_phi);
   // The QP applies the tasks scaled by beta gamma (eq. 31): the springs it applies store
   // beta gamma S. The tank pays (or receives) the change of that storage the rate beta gamma
   // Sdot does not account for: a change of beta gamma, of the task set or of a gain, and the
   // discretisation remainder, so that H = beta gamma S + E_tank moves by exactly Hdot dt.
   // Re-engaging the scaled springs costs (bg - bg_prev) S: beta gamma rises no faster than
   // the tank above E_min can pay for it (the storage valve, README.md).
-  if (s.have_prev_storage && c.beta * c.gamma > s.prev_bg && s_now > 0.0) {
-    const double available = std::max(0.0, tank_.energy() - tank_.parameters().e_min);
+  if (passive && s.have_prev_storage && c.beta * c.gamma > s.prev_bg && s_now > 0.0) {
+    const double available =
+        std::max(0.0, tank_.energy() + s.port_correction - tank_.parameters().e_min -
+                          tank_.parameters().reserve);
     const double bg_max = s.prev_bg + available / s_now;
     if (c.beta * c.gamma > bg_max && c.beta > 0.0) c.gamma = bg_max / c.beta;
-    tm.gamma = c.gamma;
   }
+  tm.alpha = c.alpha;
+  tm.beta = c.beta;
+  tm.gamma = c.gamma;
   const double bg_now = c.beta * c.gamma;
-  s.storage_correction = s.have_prev_storage
+  if (!s.have_prev_storage) tm.storage_initial = bg_now * s_now + tank_.energy();
+  s.storage_correction = passive && s.have_prev_storage
                              ? bg_now * tm.s_dot * settings_.dt - (bg_now * s_now - s.prev_scaled_s)
                              : 0.0;
   tm.storage_correction = s.storage_correction;
-  s.rate_floor = tank_.admissibleRate(-qp::kInf, settings_.dt, s.storage_correction);
-  tm.energy_rate = tank_.admissibleRate(EnergyTank::rate(c, tm.b_sigma, tm.b_phi), settings_.dt,
-                                        s.storage_correction);
-  tm.h_dot = c.beta * c.gamma * tm.s_dot + tm.energy_rate;  // eq. 33 (re-evaluated after the QP)
+  tm.port_correction = passive ? s.port_correction : 0.0;
+  const double offset = s.storage_correction + tm.port_correction;
+  const double reserve = tank_.parameters().reserve;
+  s.rate_floor = tank_.admissibleRate(-qp::kInf, settings_.dt, offset, reserve);
+  tm.energy_rate = passive ? tank_.admissibleRate(EnergyTank::rate(c, tm.b_sigma, tm.b_phi),
+                                                  settings_.dt, offset, reserve)
+                           : 0.0;
+  tm.h_dot = bg_now * tm.s_dot + tm.energy_rate;  // eq. 33 (re-evaluated after the QP)
 
   // Keep this cycle's matrices for the next Lambda_dot.
   s.Jw_prev.topRows(s.L_dense) = s.Jw.topRows(s.L_dense);
@@ -403,7 +506,7 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v) {
   s.layout_prev = s.layout;
 }
 
-void Controller::buildQp(int L, const Eigen::VectorXd& v) {
+void Controller::buildQp(int L, const Eigen::VectorXd& v, double dt) {
   Stack& s = *stack_;
   const int nv = model_.nv, nj = model_.nj;
   const bool passive = settings_.mode == ControllerMode::Passive;
@@ -420,10 +523,14 @@ void Controller::buildQp(int L, const Eigen::VectorXd& v) {
   if (settings_.contact_mode == ContactMode::Constraint && s.L_contacts > 0)
     P.H.topLeftCorner(nv, nv).noalias() -=
         s.J.topRows(s.L_contacts).transpose() * s.Jw.topRows(s.L_contacts);
+  // The contact rows are not scaled (eq. 41 keeps J_c a = -Jdot_c v; in cost mode the same
+  // rows with their PD law): beta gamma scales the tasks only.
+  const int Lc = s.L_contacts;
   s.wo.head(L) = s.w_cost.head(L).cwiseProduct(s.o.head(L));
+  s.wo.segment(Lc, L - Lc) *= scale;
   P.g.head(nv).noalias() = s.J.topRows(s.L_dense).transpose() * s.wo.head(s.L_dense);
   for (int r = s.L_dense; r < L; ++r) P.g[s.sel[r]] += s.wo[r];
-  P.g.head(nv) *= -scale;
+  P.g.head(nv) *= -1.0;
   P.H.diagonal().head(nv).array() += settings_.acceleration_regularisation;
   // K holds its lower triangle only; mirror it so that the recorded problem is symmetric.
   P.H.topLeftCorner(nv, nv).triangularView<Eigen::StrictlyUpper>() =
@@ -434,7 +541,7 @@ void Controller::buildQp(int L, const Eigen::VectorXd& v) {
     ForceTask& ft = *force_tasks_[i];
     const Contact& c = *contacts_[ft.contact()];
     if (!c.inQp()) continue;
-    const Vector6 o_f = ft.update(settings_.dt);  // eq. 6
+    const Vector6 o_f = ft.update(dt);  // eq. 6, over the measured time since the last state
     const int off = nv + force_offset_[ft.contact()], nc = c.numForces();
     const Eigen::MatrixXd& T = c.generator();
     const Vector6 wm = ft.weight() * ft.mask();
@@ -444,9 +551,22 @@ void Controller::buildQp(int L, const Eigen::VectorXd& v) {
   }
 
   // Floating-base rows of eq. 2: M_u a - (J_c^T T)_u f = -h_u.
-  P.A.leftCols(nv) = M.topRows<6>();
-  P.A.rightCols(nf_) = -s.G.topRows<6>();
-  P.b = -h.head<6>();
+  P.A.topLeftCorner(6, nv) = M.topRows<6>();
+  P.A.topRightCorner(6, nf_) = -s.G.topRows<6>();
+  P.b.head<6>() = -h.head<6>();
+  // Constraint mode (eq. 8): J_c a = -Jdot_c v for each support contact; the slot of any
+  // other contact holds zero rows (redundant, which the QP's elimination sets aside).
+  if (settings_.contact_mode == ContactMode::Constraint) {
+    for (std::size_t k = 0; k < contacts_.size(); ++k) {
+      const int r0 = 6 + 6 * static_cast<int>(k), sr = s.contact_row[k];
+      P.A.middleRows(r0, 6).setZero();
+      P.b.segment<6>(r0).setZero();
+      if (sr >= 0) {
+        P.A.block(r0, 0, 6, nv) = s.J.middleRows(sr, 6);
+        P.b.segment<6>(r0) = -s.drift.segment<6>(sr);
+      }
+    }
+  }
 
   // Torque bounds: tau = M_j a + h_j - G_j f in [-tau_max, tau_max].
   P.C.topLeftCorner(nj, nv) = M.bottomRows(nj);
@@ -475,22 +595,57 @@ void Controller::buildQp(int L, const Eigen::VectorXd& v) {
   P.C.row(row + 1) = P.C.row(row);
   P.C.row(row).tail(nf_) += open * (bg * s.p_force + s.p_contact).transpose();
   P.l[row] = P.l[row + 1] = -qp::kInf;
-  P.u[row] = passive ? -qdot.dot(h.tail(nj)) - bg * tm.s_dot - open * (bg * s.b_sigma_free - s.v_h)
-                     : qp::kInf;
-  P.u[row + 1] = passive ? -qdot.dot(h.tail(nj)) - bg * tm.s_dot - s.rate_floor : qp::kInf;
+  const bool rows = passive && !settings_.fault.drop_passivity_rows;
+  P.u[row] =
+      rows ? -qdot.dot(h.tail(nj)) - bg * tm.s_dot - open * (bg * s.b_sigma_free - s.b_phi_free)
+           : qp::kInf;
+  P.u[row + 1] = rows ? -qdot.dot(h.tail(nj)) - bg * tm.s_dot - s.rate_floor : qp::kInf;
 }
 
 void Controller::fallback(const Eigen::VectorXd& v) {
   Stack& s = *stack_;
+  TankTelemetry& tm = out_.tank;
   const int nj = model_.nj;
-  if (have_last_tau_) {
-    out_.tau = s.tau_last;
-  } else {
-    out_.tau = data_.nle.tail(nj);  // gravity and velocity terms as if the base were fixed
+  const auto qdot = v.tail(nj);
+  auto clamp = [&](Eigen::VectorXd& tau) {
+    tau = tau.cwiseMax(-model_.effort_limit).cwiseMin(model_.effort_limit);
+  };
+  // Joint damping D_j = min(D, 1 / (2 dt (M^-1)_jj)): a damping torque held over the step
+  // slows a joint without reversing it (D dt / I_eff <= 1/2), so that it delivers no energy in
+  // the sampled loop; the grippers and wrists are light enough to need the cap. M^-1 from the
+  // Cholesky factor of M (this cycle's, when the dynamics were computed; fallback cycles only).
+  s.Minv = data_.M;
+  choleskyLower(s.Minv, s.tmp);
+  s.Minv.triangularView<Eigen::StrictlyUpper>().setZero();
+  s.K.setIdentity();                                        // K is rebuilt at the next tank stage
+  s.Minv.triangularView<Eigen::Lower>().solveInPlace(s.K);  // K = L^-1
+  for (int j = 0; j < nj; ++j) {
+    const double minv_jj = s.K.col(6 + j).squaredNorm();  // (L^-T L^-1)_jj
+    s.damping[j] = std::min(settings_.fallback_damping, 0.5 / (settings_.dt * minv_jj));
   }
-  if (v.size() == model_.nv && v.allFinite()) out_.tau -= settings_.fallback_damping * v.tail(nj);
-  out_.tau = out_.tau.cwiseMax(-model_.effort_limit).cwiseMin(model_.effort_limit);
-  if (!out_.tau.allFinite()) out_.tau.setZero();
+  // The candidate: the last good torque (or gravity and velocity terms as if the base were
+  // fixed) minus joint damping.
+  if (have_last_tau_)
+    out_.tau = s.tau_last;
+  else
+    out_.tau = data_.nle.tail(nj);
+  out_.tau -= s.damping.cwiseProduct(qdot);
+  clamp(out_.tau);
+  if (settings_.mode != ControllerMode::Passive) return;
+  // Passive (README.md, "Fallback"): no task spring is applied this cycle, so beta gamma = 0
+  // and their storage returns to the tank; the candidate is sent only if the tank can pay the
+  // energy it delivers over the cycle, else pure joint damping, whose power -D |qdot|^2 <= 0.
+  tm.gamma = 0.0;
+  s.storage_correction = s.have_prev_storage ? s.prev_scaled_s : 0.0;
+  tm.storage_correction = s.storage_correction;
+  const double offset = s.storage_correction + tm.port_correction;
+  const double floor = std::min(tank_.energy(), tank_.parameters().e_min);
+  if (tank_.energy() + offset - qdot.dot(out_.tau) * settings_.dt < floor) {
+    out_.tau = -s.damping.cwiseProduct(qdot);
+    clamp(out_.tau);
+  }
+  tm.energy_rate = tank_.admissibleRate(-qdot.dot(out_.tau), settings_.dt, offset);
+  tm.h_dot = tm.energy_rate;  // beta gamma = 0: Hdot = dE <= -qdot^T tau
 }
 
 const ControllerOutput& Controller::step(double t, const Eigen::VectorXd& q,
@@ -500,21 +655,28 @@ const ControllerOutput& Controller::step(double t, const Eigen::VectorXd& q,
   const auto t0 = Clock::now();
   out_.t = t;
   if (!dynamics::checkState(model_, q, v).empty()) {  // wrong size, NaN, bad quaternion
+    // The last good torque is held; the ledger settles what it delivers at the next good state.
     out_.status = StepStatus::BadState;
     if (have_last_tau_) out_.tau = s.tau_last;
     return out_;
   }
   for (auto& c : contacts_) c->update(t);
+  settlePort(t, q);
+  const double dt = out_.tank.dt;
 
   computeCycleTerms(model_, data_, q, v);
   contactJacobians();
   const int L = stackTasks(q, v);
   const auto t1 = Clock::now();
 
-  tankStage(L, v);
+  tankStage(L, v, dt);
+  if (settings_.storage_check_period > 0 && --s.cycles_to_check <= 0) {
+    s.cycles_to_check = settings_.storage_check_period;
+    checkLambdaKpPositivity();
+  }
   const auto t2 = Clock::now();
 
-  buildQp(L, v);
+  buildQp(L, v, dt);
   const auto t3 = Clock::now();
 
   qp::Settings qs = settings_.qp;
@@ -537,7 +699,12 @@ const ControllerOutput& Controller::step(double t, const Eigen::VectorXd& q,
     ok = s.tau_ws.allFinite();
   }
   if (ok) {
-    out_.tau = s.tau_ws.cwiseMax(-model_.effort_limit).cwiseMin(model_.effort_limit);
+    s.tau_ledger = s.tau_ws.cwiseMax(-model_.effort_limit).cwiseMin(model_.effort_limit);
+    out_.tau = s.tau_ledger;
+    if (settings_.fault.torque_scale != 1.0) {  // test-only: the ledger does not see it
+      out_.tau = settings_.fault.torque_scale * s.tau_ws;
+      out_.tau = out_.tau.cwiseMax(-model_.effort_limit).cwiseMin(model_.effort_limit);
+    }
     s.tau_last = out_.tau;
     s.f_prev = out_.forces;
     have_last_tau_ = true;
@@ -545,29 +712,16 @@ const ControllerOutput& Controller::step(double t, const Eigen::VectorXd& q,
     out_.status = StepStatus::Ok;
   } else {
     fallback(v);
+    s.tau_ledger = out_.tau;
     warm_ = false;
     out_.status = StepStatus::Fallback;
   }
-
-  // Tank bookkeeping with the forces and torque actually chosen (eq. 25-27, 33).
-  TankTelemetry& tm = out_.tank;
-  if (ok) {
-    tm.b_sigma = s.b_sigma_free + s.p_force.dot(out_.forces);
-    tm.b_phi = s.v_h - s.p_contact.dot(out_.forces);
-    const TankCoefficients c{tm.alpha, tm.beta, tm.gamma};
-    tm.energy_rate = tank_.admissibleRate(EnergyTank::rate(c, tm.b_sigma, tm.b_phi), settings_.dt,
-                                          s.storage_correction);
-    tm.h_dot = tm.beta * tm.gamma * tm.s_dot + tm.energy_rate;
-  }
-  tank_.integrate(tm.energy_rate, settings_.dt, s.storage_correction);
-  tm.energy = tank_.energy();
-  tm.port_power = -v.tail(nj).dot(out_.tau);
-  s.prev_bg = tm.beta * tm.gamma;
-  s.prev_scaled_s = s.prev_bg * tm.s;
-  s.have_prev_storage = true;
-  tm.h = s.prev_scaled_s + tm.energy;  // the storage of the scaled tasks plus the tank
+  account(ok, v);
   // eq. 35: H + kinetic (1/2 v^T M v, with this cycle's M v) + potential (-m g^T com) energy.
+  TankTelemetry& tm = out_.tank;
   tm.h_ext = tm.h + 0.5 * v.dot(s.Mv) - model_.total_mass * model_.gravity.dot(data_.com);
+  s.q_sent = q.tail(nj);
+  s.have_port = true;
 
   const auto t5 = Clock::now();
   auto us = [](auto a, auto b) { return std::chrono::duration<double, std::micro>(b - a).count(); };
@@ -575,18 +729,80 @@ const ControllerOutput& Controller::step(double t, const Eigen::VectorXd& q,
   return out_;
 }
 
+void Controller::account(bool ok, const Eigen::VectorXd& v) {
+  Stack& s = *stack_;
+  TankTelemetry& tm = out_.tank;
+  const bool passive = settings_.mode == ControllerMode::Passive;
+  const auto qdot = v.tail(model_.nj);
+  const double offset = s.storage_correction + tm.port_correction;
+  // Tank bookkeeping with the forces and torque actually chosen (eq. 25-27, 33).
+  if (ok) {
+    tm.b_sigma = s.b_sigma_free + s.p_force.dot(out_.forces);
+    tm.b_phi = s.b_phi_free - s.p_contact.dot(out_.forces);
+    if (passive) {
+      const TankCoefficients c{tm.alpha, tm.beta, tm.gamma};
+      tm.energy_rate = tank_.admissibleRate(EnergyTank::rate(c, tm.b_sigma, tm.b_phi), settings_.dt,
+                                            offset, tank_.parameters().reserve);
+    }
+    tm.h_dot = tm.beta * tm.gamma * tm.s_dot + tm.energy_rate;
+  }
+  // Classic mode has no tank: its energy stays where it is (E_init from the start).
+  if (passive && !settings_.fault.skip_tank_integration)
+    tank_.integrate(tm.energy_rate, settings_.dt, offset);
+  tm.energy = tank_.energy();
+  tm.port_power = -qdot.dot(out_.tau);
+  // What the ledger counts as delivered by its torque over the next interval (settlePort).
+  s.counted = qdot.dot(s.tau_ledger) * settings_.dt;
+  s.prev_bg = tm.beta * tm.gamma;
+  s.prev_scaled_s = s.prev_bg * tm.s;
+  s.have_prev_storage = true;
+  tm.h = s.prev_scaled_s + tm.energy;  // the storage of the scaled tasks plus the tank
+}
+
 double Controller::checkLambdaKpPositivity() {
   if (!stack_ || stack_->L_prev == 0) return 0.0;
   Stack& s = *stack_;
   const int L = s.L_prev;
-  // Lambda = J^+T M J^+ with J^+ = K^-1 (W J)^T.
-  Eigen::MatrixXd Jp = (s.w.head(L).asDiagonal() * s.J.topRows(L)).transpose();
-  choleskySolveInPlace(s.llt_prev, Jp);
-  const Eigen::MatrixXd Lambda = Jp.transpose() * s.M_prev * Jp;
-  const Eigen::MatrixXd LK = Lambda * s.kp.head(L).asDiagonal();
-  const Eigen::MatrixXd sym = 0.5 * (LK + LK.transpose());
-  const double min_eig =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(sym).eigenvalues().minCoeff();
+  // The rows whose springs enter S: the tasks' rows with Kp > 0 (not the contacts, not the
+  // angular momentum, whose gain acts on edot).
+  s.srows.clear();
+  for (int r = s.L_contacts; r < L; ++r)
+    if (s.kp[r] > 0.0) s.srows.push_back(r);
+  const int n = static_cast<int>(s.srows.size());
+  if (n == 0) return 0.0;
+  // J^+ columns of those rows: K^-1 (W J)^T e_r, with K's factor of this cycle (llt_prev).
+  for (int i = 0; i < n; ++i) {
+    const int r = s.srows[i];
+    if (r < s.L_dense) {
+      s.Jp.col(i) = s.Jw.row(r).transpose();
+    } else {
+      s.Jp.col(i).setZero();
+      s.Jp(s.sel[r], i) = s.w[r];
+    }
+  }
+  choleskySolveInPlace(s.llt_prev, s.Jp.leftCols(n));
+  s.MJp.leftCols(n).noalias() = data_.M * s.Jp.leftCols(n);
+  // sym(Lambda Kp) with Lambda = J^+T M J^+ (eq. 17); padded with a positive diagonal to the
+  // solver's fixed size (so that it never reallocates): the padding adds eigenvalues above
+  // every real one and leaves the smallest unchanged.
+  auto B = s.sym.topLeftCorner(n, n);
+  B.noalias() = s.Jp.leftCols(n).transpose() * s.MJp.leftCols(n);
+  double pad = 1.0;
+  for (int i = 0; i < n; ++i) {
+    const double ki = s.kp[s.srows[i]];
+    for (int j = 0; j < i; ++j) {
+      const double v = 0.5 * B(i, j) * (ki + s.kp[s.srows[j]]);
+      B(i, j) = B(j, i) = v;
+    }
+    B(i, i) *= ki;
+    pad += std::abs(B(i, i));
+  }
+  s.sym.bottomRightCorner(s.Lmax - n, s.Lmax - n).setZero();
+  s.sym.topRightCorner(n, s.Lmax - n).setZero();
+  s.sym.bottomLeftCorner(s.Lmax - n, n).setZero();
+  s.sym.diagonal().tail(s.Lmax - n).setConstant(pad);
+  s.eig.compute(s.sym, Eigen::EigenvaluesOnly);
+  const double min_eig = s.eig.eigenvalues()[0];
   out_.tank.lambda_kp_min_eig = min_eig;
   return min_eig;
 }

@@ -15,7 +15,8 @@ std::string TankParameters::validate() const {
                                                    {"p_low", p_low},
                                                    {"e_init", e_init},
                                                    {"energy_band", energy_band},
-                                                   {"power_band", power_band}};
+                                                   {"power_band", power_band},
+                                                   {"reserve", reserve}};
   for (const auto& [field, value] : fields)
     if (!std::isfinite(value))
       return std::string("tank.") + field + " = " + std::to_string(value) + " must be finite";
@@ -29,6 +30,8 @@ std::string TankParameters::validate() const {
     return "tank.energy_band = " + std::to_string(energy_band) + " must be > 0";
   if (!(power_band > 0.0))
     return "tank.power_band = " + std::to_string(power_band) + " must be > 0";
+  if (!(reserve >= 0.0 && reserve < e_max - e_min))
+    return "tank.reserve = " + std::to_string(reserve) + " must be in [0, e_max - e_min)";
   return {};
 }
 
@@ -49,10 +52,12 @@ TankCoefficients EnergyTank::coefficients(double b_sigma, double b_phi) const {
   return c;
 }
 
-double EnergyTank::admissibleRate(double rate, double dt, double offset) const {
-  const double floor = std::min(energy_, p_.e_min);
+double EnergyTank::admissibleRate(double rate, double dt, double offset, double spare) const {
+  const double floor = std::min(energy_, p_.e_min + spare);
   const double ceiling = std::max(energy_, p_.e_max);
-  return std::clamp(rate, (floor - energy_ - offset) / dt, (ceiling - energy_ - offset) / dt);
+  const double hi = (ceiling - energy_ - offset) / dt;
+  const double lo = std::min({0.0, (floor - energy_ - offset) / dt, hi});
+  return std::clamp(rate, lo, hi);
 }
 
 }  // namespace passid::wbc

@@ -228,8 +228,10 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   EXPECT_TRUE(fs::exists(dir / "summary.json"));
   for (const char* key :
        {"fell", "fall_time", "force_rms_10n", "force_rms_30n", "contact_loss_detect_delay",
-        "tank_min", "tank_max", "passivity_violations", "step_time_median_us", "step_time_p99_us",
-        "real_time_factor", "mode", "samples", "dropped_samples", "commands_per_state", "duration"})
+        "tank_min", "tank_max", "independent_violations", "independent_margin_min",
+        "consistency_violations", "storage_min", "lambda_kp_min_eig", "step_time_median_us",
+        "step_time_p99_us", "real_time_factor", "mode", "samples", "dropped_samples",
+        "commands_per_state", "duration"})
     EXPECT_TRUE(summary.contains(key)) << key;
   EXPECT_EQ(summary["dropped_samples"], 0);
   EXPECT_EQ(summary["fell"], false);
@@ -240,7 +242,10 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   EXPECT_DOUBLE_EQ(summary["tank_max"].get<double>(), 3.0);
   EXPECT_GE(summary["step_time_median_us"].get<double>(), 100.0);
   EXPECT_LE(summary["step_time_p99_us"].get<double>(), 109.0);
-  EXPECT_EQ(summary["passivity_violations_source"], "passivity_report");
+  // no monitor.json: the verdicts come from the last report (0 of each here)
+  EXPECT_EQ(summary["passivity_source"], "passivity_report");
+  EXPECT_EQ(summary["independent_violations"], 0);
+  EXPECT_EQ(summary["consistency_violations"], 0);
   EXPECT_NEAR(summary["duration"].get<double>(), 0.001 * (kSamples - 1), 1e-9);
   EXPECT_GT(summary["real_time_factor"].get<double>(), 0.0);
   fs::remove_all(dir);

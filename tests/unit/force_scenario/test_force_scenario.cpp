@@ -30,7 +30,8 @@ bool allFinite(const RunSamples& r) {
 }
 
 // Acceptance: no fall through 45 s, 30 N plateau tracked within 2 N RMS, the tank within its
-// bounds, Hdot <= -v^T N^T tau at every cycle, the loss detected after the block's removal.
+// bounds, Hdot <= -v^T N^T tau at every cycle, the independent check (the energy the plant
+// received against the declared storage) never violated, the loss detected after the removal.
 TEST(ForceScenario, PassiveStandsTracksTheForceAndDetectsTheLoss) {
   const Scenario s = loadScenario(scenarioFile(), {"controller.mode=passive"});
   const RunResult r = runInProcess(s);
@@ -49,7 +50,10 @@ TEST(ForceScenario, PassiveStandsTracksTheForceAndDetectsTheLoss) {
   const double e_max = s.controller["tank"]["e_max"].as<double>();
   EXPECT_GE(sum.tank_min, e_min - 1e-9);
   EXPECT_LE(sum.tank_max, e_max + 1e-9);
-  EXPECT_EQ(sum.passivity_violations, 0) << "worst excess " << sum.worst_passivity_excess << " W";
+  EXPECT_EQ(sum.consistency_violations, 0) << "worst excess " << sum.worst_rate_excess << " W";
+  EXPECT_EQ(sum.independent_violations, 0) << "margin min " << sum.independent_margin_min;
+  EXPECT_EQ(sum.independent_checked, sum.cycles);
+  EXPECT_GE(sum.storage_min, 0.0);
   EXPECT_EQ(sum.fallbacks, 0);
   EXPECT_EQ(sum.bad_states, 0);
   ASSERT_GE(sum.contact_loss_time, 0.0) << "the contact loss was never detected";
@@ -85,7 +89,8 @@ TEST(ForceScenario, PlannedReleaseRampsTheContactForceDown) {
   std::cout << describe(r.summary);
   maybeWriteCsv(r, "release");
   EXPECT_FALSE(r.summary.fell);
-  EXPECT_EQ(r.summary.passivity_violations, 0);
+  EXPECT_EQ(r.summary.consistency_violations, 0);
+  EXPECT_EQ(r.summary.independent_violations, 0);
   EXPECT_LT(r.summary.contact_loss_time, 0.0) << "a planned release is not a loss";
   const RunSamples& rec = r.samples;
   // Mean raw force before; peaks of the filtered force (the raw reading has single-step spikes

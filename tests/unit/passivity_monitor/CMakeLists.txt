@@ -1,6 +1,7 @@
 # The passivity monitor: the DDS-free core, its allocation freedom, and the executable over DDS.
-passid_add_test(test_passivity_balance
-  SOURCES test_passivity_balance.cpp test_sample_matcher.cpp test_monitor_config.cpp
+passid_add_test(test_monitor_checks
+  SOURCES test_consistency_check.cpp test_independent_check.cpp test_sample_matcher.cpp
+    test_monitor_config.cpp
   LIBS passid_passivity_monitor_core)
 passid_add_test(test_monitor_allocation
   SOURCES test_monitor_allocation.cpp

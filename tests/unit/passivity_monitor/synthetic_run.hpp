@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "passid/passivity_monitor/passivity_balance.hpp"
+#include "passid/passivity_monitor/consistency_check.hpp"
 
 namespace passid::passivity_monitor::testing {
 
@@ -18,6 +18,7 @@ struct SyntheticRun {
   double dt = 1e-3;
   double dissipation = 0.0;  // W drawn from the storage (passive when >= 0)
   double injection = 0.0;    // W added to the storage (non-passive when > 0)
+  double drive = 0.0;        // N.m on joint 0 turning at 1 rad/s: delivers `drive` W
   double h = 3.0;
   double energy = 3.0, e_min = 0.1, e_max = 5.0;
   std::array<double, kMaxJoints> qdot{}, tau{};
@@ -28,6 +29,7 @@ struct SyntheticRun {
       qdot[i] = std::sin(t + i);
       tau[i] = 10.0 * std::cos(2.0 * t + i);
     }
+    if (drive != 0.0) qdot[0] = 1.0, tau[0] = drive;
     const double p = portPower(nj, qdot.data(), tau.data());
     const double hdot = p - dissipation + injection;
     if (k > 0) h += dt * hdot;

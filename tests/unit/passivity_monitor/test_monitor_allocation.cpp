@@ -1,8 +1,11 @@
-// Feeding the matcher and the balance performs no heap allocation (counting operator new).
+// Feeding the matcher, the consistency and the independent checks performs no heap allocation.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include "../allocation_counter.hpp"
-#include "passid/passivity_monitor/passivity_balance.hpp"
+#include "passid/passivity_monitor/consistency_check.hpp"
+#include "passid/passivity_monitor/independent_check.hpp"
 #include "passid/passivity_monitor/report_schedule.hpp"
 #include "passid/passivity_monitor/sample_matcher.hpp"
 #include "synthetic_run.hpp"
@@ -12,11 +15,16 @@ namespace {
 
 TEST(MonitorAllocation, FeedingMatchedAndUnmatchedPartsDoesNotAllocate) {
   SampleMatcher matcher(64);
-  PassivityBalance balance;
+  ConsistencyCheck balance;
   ReportSchedule schedule;
+  IndependentCheck independent(64);
   testing::SyntheticRun run;
+  std::array<double, kMaxJoints> q{};
   int reports = 0;
-  auto sink = [&](const CycleInput& in) { reports += schedule.reportDue(balance.feed(in)); };
+  auto sink = [&](const CycleInput& in) {
+    const CycleResult& r = balance.feed(in);
+    reports += schedule.reportDue(r.t, r.anyViolation());
+  };
   long allocations = 0;
   {
     passid::testing::AllocationWindow window;
@@ -27,7 +35,12 @@ TEST(MonitorAllocation, FeedingMatchedAndUnmatchedPartsDoesNotAllocate) {
       matcher.addTank(k, in.tank, sink);
       if (k % 100 != 50) matcher.addCommand(k, in.nj, in.tau, sink);
       matcher.addState(k, in.t, in.nj, in.qdot, sink);
+      // the independent check: states with a gap every 500, a declaration per cycle
+      for (int i = 0; i < in.nj; ++i) q[i] += in.qdot[i] * run.dt;
+      if (k % 500 != 250) independent.addState({k, in.t, in.nj, q.data(), in.tau, k % 300 != 7});
+      independent.addDeclaration({k, in.tank.h, in.tank.port_power, 0.1, 3.0, 0});
     }
+    independent.finish();
     matcher.finish(sink);
     allocations = window.count();
   }
@@ -36,6 +49,8 @@ TEST(MonitorAllocation, FeedingMatchedAndUnmatchedPartsDoesNotAllocate) {
   EXPECT_EQ(balance.totals().samples, 1980u);
   EXPECT_GT(balance.totals().violations, 0u);
   EXPECT_GT(reports, 0);
+  EXPECT_EQ(independent.totals().anchors, 5u);  // the start and after each of the 4 gaps
+  EXPECT_GT(independent.totals().checked, 1900u);
 }
 
 }  // namespace

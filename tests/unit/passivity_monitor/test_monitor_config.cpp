@@ -31,7 +31,7 @@ std::string errorOf(const std::string& file, const std::vector<std::string>& set
 TEST(MonitorConfig, MissingSectionGivesTheDefaults) {
   const MonitorConfig c = loadMonitorConfig(writeYaml("none", "name: x\n"), {});
   EXPECT_DOUBLE_EQ(c.tolerances.rate, 1e-6);
-  EXPECT_DOUBLE_EQ(c.tolerances.energy, 1e-2);
+  EXPECT_DOUBLE_EQ(c.tolerances.independent, 1e-3);
   EXPECT_DOUBLE_EQ(c.tolerances.tank, 1e-9);
   EXPECT_EQ(c.match_window, 256);
 }
@@ -44,12 +44,13 @@ TEST(MonitorConfig, TheScenarioFileReads) {
 
 TEST(MonitorConfig, SectionAndSetOverridesApply) {
   const std::string f = writeYaml(
-      "section", "monitor:\n  tolerance: 1.0e-5\n  energy_tolerance: 0.5\n  fall_height: 0.8\n");
+      "section",
+      "monitor:\n  tolerance: 1.0e-5\n  independent_tolerance: 0.5\n  fall_height: 0.8\n");
   const MonitorConfig c =
-      loadMonitorConfig(f, {"controller.mode=classic", "monitor.energy_tolerance=0.25",
+      loadMonitorConfig(f, {"controller.mode=classic", "monitor.independent_tolerance=0.25",
                             "monitor.tank_tolerance=1e-6", "sim.nonsense"});
   EXPECT_DOUBLE_EQ(c.tolerances.rate, 1e-5);
-  EXPECT_DOUBLE_EQ(c.tolerances.energy, 0.25);
+  EXPECT_DOUBLE_EQ(c.tolerances.independent, 0.25);
   EXPECT_DOUBLE_EQ(c.tolerances.tank, 1e-6);
   // --set creates the section when the file has none
   const MonitorConfig d =
@@ -64,7 +65,7 @@ TEST(MonitorConfig, BadValuesNameFileFieldAndValue) {
   EXPECT_NE(e.find("monitor.tolerance"), std::string::npos) << e;
   EXPECT_NE(e.find("-1"), std::string::npos) << e;
   const std::string g = writeYaml("good", "monitor:\n  tolerance: 1e-6\n");
-  EXPECT_NE(errorOf(g, {"monitor.energy_tolerance=abc"}).find("'abc' is not a number"),
+  EXPECT_NE(errorOf(g, {"monitor.independent_tolerance=abc"}).find("'abc' is not a number"),
             std::string::npos);
   EXPECT_NE(errorOf(g, {"monitor.match_window=3.5"}).find("not an integer"), std::string::npos);
   EXPECT_NE(errorOf(g, {"monitor.tolerance"}).find("key=value"), std::string::npos);
@@ -77,16 +78,22 @@ TEST(MonitorSummary, JsonHasTheFields) {
   Summary s;
   s.totals.samples = 10;
   s.missing_samples = 2;
-  s.totals.final_balance = -0.5;
+  s.independent.checked = 12;
+  s.independent.violations = 3;
+  s.independent.margin_min = -0.5;
+  s.independent.intervals = {{1.0, 1.5}};
   const std::string path = ::testing::TempDir() + "/summary_" + std::to_string(getpid()) + ".json";
   writeSummaryJson(path, s);
   std::ifstream in(path);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for (const char* key :
-       {"\"samples\": 10", "\"missing_samples\": 2", "\"violations\"", "\"tank_violations\"",
-        "\"worst_balance\"", "\"worst_rate_excess\"", "\"port_energy\"", "\"final_balance\": -0.5"})
+       {"\"consistency_samples\": 10", "\"missing_samples\": 2", "\"consistency_violations\"",
+        "\"tank_violations\"", "\"worst_rate_excess\"", "\"independent_checked\": 12",
+        "\"independent_violations\": 3", "\"independent_margin_min\": -0.5", "\"unchecked_time\"",
+        "\"unchecked_intervals\"", "\"independent_work\""})
     EXPECT_NE(text.find(key), std::string::npos) << key << "\n" << text;
-  EXPECT_NE(summaryLine(s).find("10 samples, 2 missing"), std::string::npos);
+  EXPECT_NE(summaryLine(s).find("12 states checked, 3 violations"), std::string::npos)
+      << summaryLine(s);
   EXPECT_THROW(writeSummaryJson("/nonexistent/dir/s.json", s), std::runtime_error);
 }
 

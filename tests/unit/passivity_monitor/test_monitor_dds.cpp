@@ -1,5 +1,7 @@
-// passid-monitor as a child process on its own DDS domain: a passive stream, then one that
-// injects energy; reports and the alarm over DDS, the exit code and the summary file.
+// passid-monitor as a child process on its own DDS domain: a passive stream, then one whose
+// ledger injects energy (the consistency check) while the plant receives more energy than the
+// declared budget (the independent check); reports and alarms over DDS, the exit code and the
+// summary file.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -165,11 +167,11 @@ std::string udpOnlyProfiles() {
 
 TEST(MonitorDds, FlagsTheInjectingStreamAndWritesTheSummary) {
   const std::string config = tempPath("scenario.yaml"), summary = tempPath("summary.json");
-  std::ofstream(config) << "monitor:\n  tolerance: 1.0e-6\n  energy_tolerance: 0.5\n";
+  std::ofstream(config) << "monitor:\n  tolerance: 1.0e-6\n  independent_tolerance: 0.5\n";
   std::remove(summary.c_str());
 
   Child child({PASSID_MONITOR_EXE, "--config", config, "--domain", std::to_string(kDomain), "--set",
-               "monitor.energy_tolerance=1.0e-3", "--set", "monitor.match_window=8", "--set",
+               "monitor.independent_tolerance=1.0e-3", "--set", "monitor.match_window=8", "--set",
                "controller.mode=classic", "--summary", summary});
   ASSERT_TRUE(child.started());
 
@@ -215,6 +217,10 @@ TEST(MonitorDds, FlagsTheInjectingStreamAndWritesTheSummary) {
   pm::RobotState s;
   pm::JointCommand c;
   pm::TankState k;
+  // The plant side: q integrated from qdot (semi-implicit Euler, as Bullet), the torque applied
+  // over step k-1 -> k is the command of seq k-1; the energy it delivered is summed here.
+  std::vector<double> q(mon::kMaxJoints, 0.0), tau_applied(mon::kMaxJoints, 0.0);
+  double work = 0.0, crossed_at = -1.0;  // when work first exceeds the budget + tolerance
   auto publish = [&](std::uint64_t seq) {
     const mon::CycleInput in = run.cycle(seq);
     s.seq(seq);
@@ -223,7 +229,16 @@ TEST(MonitorDds, FlagsTheInjectingStreamAndWritesTheSummary) {
     c.seq(seq);
     c.t(in.t);
     c.nj(static_cast<uint16_t>(in.nj));
-    for (int i = 0; i < in.nj; ++i) s.v()[i] = in.qdot[i], c.tau()[i] = in.tau[i];
+    for (int i = 0; i < in.nj; ++i) {
+      const double dq = seq > 0 ? in.qdot[i] * run.dt : 0.0;
+      q[i] += dq;
+      work += tau_applied[i] * dq;
+      s.q()[i] = q[i];
+      s.tau()[i] = tau_applied[i];
+      s.v()[i] = in.qdot[i], c.tau()[i] = in.tau[i];
+      tau_applied[i] = in.tau[i];
+    }
+    if (crossed_at < 0.0 && work > 2.9 + 1e-3) crossed_at = in.t;
     k.seq(seq);
     k.t(in.t);
     k.h(in.tank.h);
@@ -232,6 +247,8 @@ TEST(MonitorDds, FlagsTheInjectingStreamAndWritesTheSummary) {
     k.e_max(in.tank.e_max);
     k.h_dot(in.tank.h_dot);
     k.port_power(in.tank.port_power);
+    k.storage_initial(3.0);  // declared before the first cycle (seq 0)
+    k.first_seq(0);
     ASSERT_TRUE(states.write(s));
     ASSERT_TRUE(commands.write(c));
     if (seq != 100) {  // seq 100's partner goes missing
@@ -257,59 +274,83 @@ TEST(MonitorDds, FlagsTheInjectingStreamAndWritesTheSummary) {
   {
     std::lock_guard<std::mutex> l(rx.m);
     const pm::PassivityReport& r = rx.reports.back();
-    EXPECT_EQ(r.violations(), 0u);
+    EXPECT_EQ(r.consistency_violations(), 0u);
+    EXPECT_EQ(r.independent_violations(), 0u);
+    EXPECT_EQ(r.balance_violations(), 0u);
     EXPECT_EQ(r.tank_violations(), 0u);
     EXPECT_TRUE(r.tank_in_bounds());
-    // 0.5 W dissipated; a lost cycle (a loaded machine) costs its rectangle dt (P_k - P_k+1)
-    EXPECT_NEAR(r.balance(), -0.5 * r.t(),
-                1e-3 + 2e-3 * static_cast<double>(r.seq() - r.samples()));
-    EXPECT_GT(r.margin(), 0.0);
+    EXPECT_NEAR(r.independent_budget(), 2.9, 1e-12);
+    EXPECT_GT(r.independent_margin(), 0.0);
+    if (r.unchecked_time() == 0.0) {  // no state lost (a loaded machine may drop some)
+      EXPECT_NEAR(r.independent_margin(), 2.9 - r.independent_work(), 1e-12);
+    }
     EXPECT_GE(rx.reports.size(), 40u);  // ~100 Hz of sim time over 0.49 s
     EXPECT_LE(rx.reports.size(), 60u);
   }
 
-  std::uint64_t lost = 0, violations = 0;
+  std::uint64_t lost = 0, violations = 0, independent = 0;
   run.dissipation = 0.0;
-  run.injection = 2.0;  // W: non-passive from seq 500 on
+  run.injection = 2.0;  // W: the ledger is non-passive from seq 500 on (consistency)
+  run.drive = 300.0;    // W into the plant: the budget is spent within ~0.3 s (independent)
   stream(500, 1000);
   ASSERT_TRUE(waitUntil([&] { return rx.lastSeq() >= 999; }, 10s)) << rx.lastSeq();
-  ASSERT_TRUE(waitUntil([&] { return rx.count("passivity_alarm") >= 1; }, 5s));
+  ASSERT_TRUE(waitUntil([&] { return rx.count("passivity_alarm") >= 2; }, 5s));
   std::this_thread::sleep_for(200ms);
-  EXPECT_EQ(rx.count("passivity_alarm"), 1);  // at most one per second of sim time
+  EXPECT_EQ(rx.count("passivity_alarm"), 2);  // one per check and second of sim time
   {
     std::lock_guard<std::mutex> l(rx.m);
-    for (const auto& e : rx.events)
-      if (e.kind().to_string() == "passivity_alarm") {
+    bool saw_consistency = false, saw_independent = false;
+    for (const auto& e : rx.events) {
+      if (e.kind().to_string() != "passivity_alarm") continue;
+      const std::string text = e.text().to_string();
+      if (text.find("consistency check") != std::string::npos) {
+        saw_consistency = true;
         EXPECT_NEAR(e.t(), 0.5, 1e-9);
-        EXPECT_NE(e.text().to_string().find("rate (eq. 34)"), std::string::npos)
-            << e.text().to_string();
+        EXPECT_NE(text.find("rate (eq. 34)"), std::string::npos) << text;
       }
+      if (text.find("independent check") != std::string::npos) {
+        saw_independent = true;
+        // the declared storage stops explaining the delivered energy (the balance) before
+        // the budget is spent (the bound, at crossed_at)
+        EXPECT_GT(e.t(), 0.5) << text;
+        EXPECT_LE(e.t(), crossed_at + 1e-9) << text;
+        EXPECT_NE(text.find("delivered"), std::string::npos) << text;
+      }
+    }
+    EXPECT_TRUE(saw_consistency);
+    EXPECT_TRUE(saw_independent);
     const pm::PassivityReport& r = rx.reports.back();
     EXPECT_EQ(r.seq(), 999u);
-    lost = 1000 - r.samples();        // seq 100, plus what a loaded machine may drop
-    EXPECT_LE(r.violations(), 500u);  // every injecting cycle that arrived violates eq. 34
-    EXPECT_GE(r.violations() + lost, 501u);
-    const double balance = -0.5 * 0.499 + 2.0 * 0.5;
-    EXPECT_NEAR(r.balance(), balance, 1e-3 + 2e-3 * static_cast<double>(lost - 1));
-    EXPECT_NEAR(r.margin(), 1e-3 - r.balance(), 1e-12);
-    EXPECT_LT(r.margin(), 0.0);
-    violations = r.violations();
+    lost = 1000 - r.samples();                    // seq 100, plus what a loaded machine may drop
+    EXPECT_LE(r.consistency_violations(), 500u);  // every injecting cycle that arrived
+    EXPECT_GE(r.consistency_violations() + lost, 501u);
+    EXPECT_GT(r.independent_violations(), 100u);
+    EXPECT_GT(r.balance_violations(), 100u);
+    EXPECT_LT(r.independent_margin(), -10.0);  // tens of J delivered against 2.9 J
+    if (r.unchecked_time() == 0.0) {
+      EXPECT_NEAR(r.independent_work(), work, 1e-9);
+    }
+    violations = r.consistency_violations();
+    independent = r.independent_violations();
   }
 
   EXPECT_EQ(child.terminate(15s), 0);
   std::ifstream in(summary);
   ASSERT_TRUE(in.good()) << summary;
   const nlohmann::json j = nlohmann::json::parse(in);
-  EXPECT_EQ(j.at("samples").get<std::uint64_t>(), 1000 - lost);
+  EXPECT_EQ(j.at("consistency_samples").get<std::uint64_t>(), 1000 - lost);
   EXPECT_GE(j.at("missing_samples").get<std::uint64_t>(), 1u);  // seq 100's tank state
   EXPECT_LE(j.at("missing_samples").get<std::uint64_t>(), lost);
-  EXPECT_EQ(j.at("violations").get<std::uint64_t>(), violations);
+  EXPECT_EQ(j.at("consistency_violations").get<std::uint64_t>(), violations);
   EXPECT_EQ(j.at("tank_violations").get<int>(), 0);
-  EXPECT_NEAR(j.at("final_balance").get<double>(), -0.5 * 0.499 + 1.0,
-              1e-3 + 2e-3 * static_cast<double>(lost - 1));
   EXPECT_NEAR(j.at("worst_rate_excess").get<double>(), 2.0, 1e-9);
-  EXPECT_GT(j.at("worst_balance").get<double>(), 0.7);
-  EXPECT_TRUE(j.contains("port_energy"));
+  EXPECT_GE(j.at("independent_violations").get<std::uint64_t>(), independent);
+  EXPECT_LT(j.at("independent_margin_min").get<double>(), -10.0);
+  EXPECT_TRUE(j.at("independent_declared").get<bool>());
+  if (j.at("unchecked_time").get<double>() == 0.0) {
+    EXPECT_EQ(j.at("independent_checked").get<std::uint64_t>(), 999u);
+    EXPECT_NEAR(j.at("independent_work").get<double>(), work, 1e-9);
+  }
   std::remove(config.c_str());
   std::remove(summary.c_str());
   std::remove(o.profiles_file.c_str());

@@ -43,7 +43,8 @@ TEST(WalkScenario, PassiveWalksOneMetreWithoutFalling) {
   EXPECT_FALSE(r.summary.fell) << r.summary.fall_reason;
   EXPECT_GE(r.summary.distance_x, 0.95);
   EXPECT_LE(r.summary.com_rms, 0.03);
-  EXPECT_EQ(r.summary.passivity_violations, 0);
+  EXPECT_EQ(r.summary.consistency_violations, 0);
+  EXPECT_EQ(r.summary.independent_violations, 0);
   EXPECT_EQ(r.summary.fallbacks, 0);
 }
 
@@ -56,7 +57,8 @@ TEST(WalkScenario, StepsUpTheFiveCentimetrePlatformWithHeightsFromTheOctoMap) {
   EXPECT_FALSE(r.summary.fell) << r.summary.fall_reason;
   EXPECT_GE(r.summary.distance_x, 0.95);
   EXPECT_LE(r.summary.com_rms, 0.03);
-  EXPECT_EQ(r.summary.passivity_violations, 0);
+  EXPECT_EQ(r.summary.consistency_violations, 0);
+  EXPECT_EQ(r.summary.independent_violations, 0);
   // both soles end on the platform (5 cm up), where the octree says its top is
   ASSERT_FALSE(r.samples.left_foot.empty());
   EXPECT_NEAR(r.samples.left_foot.back().z(), 0.05, 0.005);

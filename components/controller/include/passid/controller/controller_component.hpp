@@ -87,6 +87,8 @@ class ControllerComponent : public dds::Component {
   std::mutex plan_mutex_;
   std::unique_ptr<wbc::ReferenceTimeline> pending_plan_, current_plan_;
   bool adopted_ = false;  // the supervisor of the current build holds the current plan
+  bool stepped_ = false;  // the current build has run a cycle (first_seq_ is its first)
+  std::uint64_t first_seq_ = 0;
   Eigen::VectorXd q_initial_;
   unsigned plan_id_ = 0;
 };

@@ -9,8 +9,9 @@
 
 #include "passid/dds/command_line.hpp"
 #include "passid/dds/component.hpp"
+#include "passid/passivity_monitor/consistency_check.hpp"
+#include "passid/passivity_monitor/independent_check.hpp"
 #include "passid/passivity_monitor/monitor_config.hpp"
-#include "passid/passivity_monitor/passivity_balance.hpp"
 #include "passid/passivity_monitor/report_schedule.hpp"
 #include "passid/passivity_monitor/sample_matcher.hpp"
 
@@ -23,7 +24,7 @@ struct MonitorOptions {
 };
 
 /// Reads robot_state, joint_command and tank_state; publishes passivity_report and events
-/// (ready, passivity_alarm); parameters tolerance, energy_tolerance, tank_tolerance.
+/// (ready, passivity_alarm); parameters tolerance, independent_tolerance, tank_tolerance.
 class MonitorComponent : public dds::Component {
  public:
   explicit MonitorComponent(MonitorOptions options);
@@ -38,18 +39,21 @@ class MonitorComponent : public dds::Component {
 
  private:
   struct Dds;
-  void onCycle(const CycleInput& in);  // under mutex_
-  void publishReport(const CycleResult& r);
-  void publishAlarm(const CycleResult& r);
+  void onCycle(const CycleInput& in);                      // under mutex_
+  void afterIndependent(std::uint64_t violations_before);  // under mutex_
+  void publishReport(double t, std::uint64_t seq);
+  void publishAlarm(const char* check, const char* what, double t, std::uint64_t seq, double value);
   void declareParameters();
 
   MonitorOptions options_;
   MonitorConfig config_;
   std::unique_ptr<Dds> dds_;
   std::unique_ptr<SampleMatcher> matcher_;
-  PassivityBalance balance_;
-  ReportSchedule schedule_;
-  std::mutex mutex_;  // matcher_, balance_, schedule_, the writers' samples
+  ConsistencyCheck consistency_;
+  std::unique_ptr<IndependentCheck> independent_;
+  ReportSchedule schedule_;              // reports; the consistency check's alarms
+  ReportSchedule independent_schedule_;  // the independent check's alarms
+  std::mutex mutex_;                     // matcher_, balance_, schedule_, the writers' samples
   std::atomic<bool> active_{false};
   std::atomic<double> last_t_{0.0};
   bool summarized_ = false;

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "passid/passivity_monitor/passivity_balance.hpp"
+#include "passid/passivity_monitor/consistency_check.hpp"
 
 namespace passid::passivity_monitor {
 
@@ -16,12 +16,13 @@ class ConfigError : public std::runtime_error {
 };
 
 /// Ranges shared by the YAML check and the runtime parameters.
-inline constexpr double kMaxRateTolerance = 1e3;    // W
-inline constexpr double kMaxEnergyTolerance = 1e3;  // J
-inline constexpr double kMaxTankTolerance = 1.0;    // J
+inline constexpr double kMaxRateTolerance = 1e3;         // W
+inline constexpr double kMaxIndependentTolerance = 1e3;  // J
+inline constexpr double kMaxTankTolerance = 1.0;         // J
 
 struct MonitorConfig {
-  Tolerances tolerances;   ///< monitor.tolerance, monitor.energy_tolerance, monitor.tank_tolerance
+  Tolerances
+      tolerances;  ///< monitor.tolerance, monitor.independent_tolerance, monitor.tank_tolerance
   int match_window = 256;  ///< monitor.match_window: cycles the seq ring holds [2, 65536]
 };
 

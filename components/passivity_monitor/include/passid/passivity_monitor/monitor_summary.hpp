@@ -4,12 +4,14 @@
 #include <cstdint>
 #include <string>
 
-#include "passid/passivity_monitor/passivity_balance.hpp"
+#include "passid/passivity_monitor/consistency_check.hpp"
+#include "passid/passivity_monitor/independent_check.hpp"
 
 namespace passid::passivity_monitor {
 
 struct Summary {
-  Totals totals;
+  Totals totals;  ///< the consistency check
+  IndependentTotals independent;
   Tolerances tolerances;
   std::uint64_t missing_samples = 0;  ///< seqs in the observed range that found no partner
   std::uint64_t invalid_samples = 0;  ///< matched, but nj out of range or state/command differ
@@ -18,8 +20,9 @@ struct Summary {
 };
 
 std::string summaryLine(const Summary& s);
-/// {samples, missing_samples, violations, tank_violations, worst_balance, worst_rate_excess,
-/// port_energy, final_balance, ...}; throws std::runtime_error naming the file on failure.
+/// {independent_violations, independent_margin_min, independent_work, unchecked_time,
+/// unchecked_intervals, consistency_violations, ...} (README.md); throws std::runtime_error
+/// naming the file on failure.
 void writeSummaryJson(const std::string& file, const Summary& s);
 
 }  // namespace passid::passivity_monitor

@@ -2,8 +2,6 @@
 // and a passivity_alarm Event (first violation, then at most once per second of sim time).
 #pragma once
 
-#include "passid/passivity_monitor/passivity_balance.hpp"
-
 namespace passid::passivity_monitor {
 
 class ReportSchedule {
@@ -11,25 +9,23 @@ class ReportSchedule {
   explicit ReportSchedule(double report_period = 0.01, double alarm_period = 1.0)
       : report_period_(report_period), alarm_period_(alarm_period) {}
 
-  /// A report for this cycle: the first cycle, a violating one, or report_period after the
-  /// last report (sim time).
-  bool reportDue(const CycleResult& r) {
-    const bool due = !reported_ || r.anyViolation() ||
-                     r.t - last_report_t_ >= report_period_ - 1e-9 || r.t < last_report_t_;
+  /// A report at sim time t: the first one, on a violation, or report_period after the last.
+  bool reportDue(double t, bool violation) {
+    const bool due = !reported_ || violation || t - last_report_t_ >= report_period_ - 1e-9 ||
+                     t < last_report_t_;
     if (due) {
       reported_ = true;
-      last_report_t_ = r.t;
+      last_report_t_ = t;
     }
     return due;
   }
-  /// An alarm for this cycle: a violating one, the first or alarm_period after the last alarm.
-  bool alarmDue(const CycleResult& r) {
-    if (!r.anyViolation()) return false;
-    const bool due =
-        !alarmed_ || r.t - last_alarm_t_ >= alarm_period_ - 1e-9 || r.t < last_alarm_t_;
+  /// An alarm at sim time t for a violation: the first, or alarm_period after the last alarm.
+  bool alarmDue(double t, bool violation) {
+    if (!violation) return false;
+    const bool due = !alarmed_ || t - last_alarm_t_ >= alarm_period_ - 1e-9 || t < last_alarm_t_;
     if (due) {
       alarmed_ = true;
-      last_alarm_t_ = r.t;
+      last_alarm_t_ = t;
     }
     return due;
   }

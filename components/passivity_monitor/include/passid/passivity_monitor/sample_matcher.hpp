@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "passid/passivity_monitor/passivity_balance.hpp"
+#include "passid/passivity_monitor/consistency_check.hpp"
 
 namespace passid::passivity_monitor {
 

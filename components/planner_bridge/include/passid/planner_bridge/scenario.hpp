@@ -61,7 +61,9 @@ struct ForceSensorSettings {
 
 /// Post-run analysis settings (monitor section).
 struct MonitorSettings {
-  double tolerance = 1e-6;    ///< [W] slack of the passivity check Hdot <= -v^T N^T tau
+  double tolerance = 1e-6;    ///< [W] slack of the consistency check Hdot <= -v^T N^T tau
+  /// [J] slack of the independent check W(t) <= H(0) - E_min (optional key)
+  double independent_tolerance = 1e-3;
   double fall_height = 0.8;   ///< [m] the base below this counts as a fall
   double force_settle = 2.0;  ///< [s] skipped at the start of a force plateau in the RMS
 };

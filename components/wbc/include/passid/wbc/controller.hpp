@@ -23,7 +23,20 @@ enum class ControllerMode {
 };
 enum class ContactMode {
   Cost,        ///< contact motion tasks in the cost with their weight (Table I, default)
-  Constraint,  ///< contact accelerations as equality constraints (eq. 8)
+  Constraint,  ///< contact accelerations as equality constraints (eq. 8, 41)
+};
+
+/// Test-only defects for the mutation tests of the passivity checks (tests/unit/passivity_
+/// evidence): never set from a configuration file. Each one breaks the passivity argument in
+/// a way the controller's own ledger does not see.
+struct FaultInjection {
+  double torque_scale = 1.0;           ///< the torque sent is scaled after the QP and the ledger
+  bool drop_passivity_rows = false;    ///< the QP has no passivity constraint
+  bool skip_tank_integration = false;  ///< the tank never changes
+  bool flip_storage_sign = false;      ///< S is computed with the wrong sign
+  bool active() const {
+    return torque_scale != 1.0 || drop_passivity_rows || skip_tank_integration || flip_storage_sign;
+  }
 };
 
 struct ControllerSettings {
@@ -35,12 +48,16 @@ struct ControllerSettings {
   double acceleration_regularisation = 1e-8;  ///< weight of ||a||^2
   double fallback_damping = 5.0;              ///< N.m.s/rad of the fallback torque
   bool qp_warm_start = false;  ///< seed each QP with the previous active set (slower here)
+  /// Cycles between two evaluations of min eig sym(Lambda Kp) (Sec. V-A's condition for the
+  /// paper's S; an eigen-decomposition), 0: never.
+  int storage_check_period = 100;
   qp::Settings qp;
+  FaultInjection fault;  ///< test-only (see FaultInjection)
 };
 
 enum class StepStatus {
   Ok,        ///< QP solved; tau is the QP's
-  Fallback,  ///< QP failed (status in qp_status): tau = last good torque - D qdot, clamped
+  Fallback,  ///< QP failed (status in qp_status): a passive fallback torque (README.md)
   BadState,  ///< the state had a wrong size or a non-finite value: last good torque held
 };
 const char* to_string(StepStatus status);
@@ -52,13 +69,21 @@ struct TankTelemetry {
   double energy_rate = 0.0;  ///< dE_tank applied (eq. 27, limited to [E_min, E_max])
   double alpha = 0.0, beta = 1.0, gamma = 1.0;
   double b_sigma = 0.0, b_phi = 0.0;  ///< eq. 25, 26 (W)
-  double s = 0.0, s_dot = 0.0;        ///< task potential S and its rate (eq. 18)
-  double lambda_dot_term = 0.0;       ///< 1/2 e^T Lambda_dot Kp e (finite differences)
+  /// Task potential S = 1/2 (Kp^1/2 e)^T Lambda (Kp^1/2 e) >= 0 and its rate (README.md, "The
+  /// storage"); equal to eq. 18's 1/2 e^T Lambda Kp e when Kp is one scalar.
+  double s = 0.0, s_dot = 0.0;
+  double s_paper = 0.0;          ///< eq. 18's 1/2 e^T Lambda Kp e, for comparison
+  double lambda_dot_term = 0.0;  ///< 1/2 e^T Lambda_dot Kp e (finite differences)
   double h = 0.0, h_dot = 0.0;  ///< H = beta gamma S + E_tank, Hdot = beta gamma Sdot + dE (eq. 33)
+  double storage_initial = 0.0;     ///< H before the first cycle (E_init + beta gamma S(0))
   double storage_correction = 0.0;  ///< J the tank paid (< 0) or got this cycle outside dE (README)
-  double port_power = 0.0;          ///< -v^T N^T tau of the torque sent
-  double h_ext = 0.0;               ///< H + kinetic + potential energy (eq. 35)
-  double lambda_kp_min_eig = 0.0;   ///< min eigenvalue of sym(Lambda Kp), last check
+  /// J the tank paid (< 0) or got this cycle for the energy the last torque really delivered,
+  /// tau^T (q_k - q_{k-1}), beyond what the ledger had counted (README.md, "Port energy").
+  double port_correction = 0.0;
+  double port_power = 0.0;         ///< -v^T N^T tau of the torque sent
+  double h_ext = 0.0;              ///< H + kinetic + potential energy (eq. 35)
+  double lambda_kp_min_eig = 0.0;  ///< min eigenvalue of sym(Lambda Kp), last check (Sec. V-A)
+  double dt = 0.0;                 ///< measured time since the previous state [s]
 };
 
 struct StepTimings {
@@ -106,6 +131,8 @@ class Controller {
   void activateContact(const std::string& name, const Eigen::VectorXd& q);
   void releaseContact(const std::string& name, double t, double duration);
   void setMode(ControllerMode mode) { settings_.mode = mode; }
+  /// Test-only (the mutation tests): a defect the passivity checks must catch.
+  void injectFault(const FaultInjection& fault) { settings_.fault = fault; }
   /// Sizes every workspace for the current tasks and contacts. step() does it on first use
   /// after a change of the task set; call it before the real-time loop so that no step
   /// allocates (buildControllerFromYaml* does).
@@ -124,8 +151,9 @@ class Controller {
   const qp::Problem& lastProblem() const { return problem_; }
   const qp::Result& solverResult() const { return solver_.result(); }
 
-  /// min eigenvalue of sym(Lambda Kp) at the last step's stacked tasks (the S >= 0 condition
-  /// of Sec. V-A); heavy (an eigen-decomposition): call at a low rate, not in the loop.
+  /// min eigenvalue of sym(Lambda Kp) over the rows of the last step's tasks that enter S
+  /// (not the contacts, not the AM rows): the condition Sec. V-A needs for the paper's S.
+  /// step() evaluates it every settings().storage_check_period cycles (allocation-free).
   double checkLambdaKpPositivity();
 
  private:
@@ -134,14 +162,17 @@ class Controller {
   T& adopt(std::unique_ptr<T> task);  // takes ownership of a new, active motion task
   void allocate();
   int stackTasks(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+  bool isSupport(std::size_t k) const;  // active, no force task: an unscaled contact (eq. 41)
   void contactJacobians();
   void weightedNormal(int L, Eigen::Ref<Eigen::MatrixXd> K);  // J^T W J
   void weightedTransposeProduct(int L, const Eigen::MatrixXd& Jw,
                                 const Eigen::Ref<const Eigen::MatrixXd>& X,
                                 Eigen::Ref<Eigen::MatrixXd> out) const;  // J^T W X
-  void tankStage(int L, const Eigen::VectorXd& v);
-  void buildQp(int L, const Eigen::VectorXd& v);
+  void settlePort(double t, const Eigen::VectorXd& q);
+  void tankStage(int L, const Eigen::VectorXd& v, double dt);
+  void buildQp(int L, const Eigen::VectorXd& v, double dt);
   void fallback(const Eigen::VectorXd& v);
+  void account(bool ok, const Eigen::VectorXd& v);
 
   const dynamics::Model& model_;
   ControllerSettings settings_;

@@ -15,6 +15,10 @@ struct TankParameters {
   /// alpha closes over [E_max - energy_band, E_max]; both over power_band of net flow.
   double energy_band = 0.1;  ///< J
   double power_band = 0.1;   ///< W
+  /// Energy above E_min the QP may not spend: it pays the difference between what a torque
+  /// really delivers over the plant's step and what the ledger counted for it (README.md,
+  /// "Port energy"), so that E_tank stays >= E_min.
+  double reserve = 0.01;  ///< J
 
   /// Why the parameters are unusable ("" when fine); names the field and value.
   std::string validate() const;
@@ -47,10 +51,13 @@ class EnergyTank {
     return (1.0 - c.alpha) * (c.beta * c.gamma * b_sigma - b_phi);
   }
   /// The rate actually applied over dt: rate() limited so that E + offset + rate dt stays in
-  /// [E_min, E_max] (or does not leave further if it started outside). `offset` is energy the
-  /// tank pays or receives this cycle outside the rate (the storage correction, README.md).
-  /// What the tank cannot pay is what the passivity constraint then forbids the QP to spend.
-  double admissibleRate(double rate, double dt, double offset = 0.0) const;
+  /// [E_min + spare, E_max] (or does not leave further if it started outside), `spare` being
+  /// the part of the reserve kept back. `offset` is energy the tank pays or receives this cycle
+  /// outside the rate (the storage and port corrections, README.md). The lower limit is never
+  /// above 0: an offset the tank cannot pay does not ask the robot for energy (that demand, met
+  /// within one step, is what makes a sampled controller chatter). What the tank cannot pay is
+  /// what the passivity constraint then forbids the QP to spend.
+  double admissibleRate(double rate, double dt, double offset = 0.0, double spare = 0.0) const;
   /// E += rate dt + offset.
   void integrate(double rate, double dt, double offset = 0.0) { energy_ += rate * dt + offset; }
 

@@ -1,4 +1,6 @@
-// PassivityBalance: the monitor's independent check of the storage balance (eq. 9-11, 34).
+// ConsistencyCheck: the controller's self-reported passivity rate (eq. 34) and tank bounds,
+// per matched cycle. Not the proof of passivity (see IndependentCheck): a check of the
+// controller's own figures against the torque it sent.
 #pragma once
 
 #include <cstdint>
@@ -9,14 +11,14 @@ inline constexpr int kMaxJoints = 64;  // MAX_JOINTS of idl/Common.idl
 
 /// Slack of each check (components/passivity_monitor/README.md says why these defaults).
 struct Tolerances {
-  double rate = 1e-6;    ///< W: Hdot <= -qdot^T tau + rate (eq. 34)
-  double energy = 1e-2;  ///< J: H(t) - H(t0) <= integral of -qdot^T tau + energy (eq. 9, 11)
-  double tank = 1e-9;    ///< J: E_min - tank <= E_tank <= E_max + tank
+  double rate = 1e-6;         ///< W: Hdot <= -qdot^T tau + rate (eq. 34), consistency
+  double independent = 1e-3;  ///< J: W(t) <= H(0) - E_min + independent (eq. 9, 11)
+  double tank = 1e-9;         ///< J: E_min - tank <= E_tank <= E_max + tank
 };
 
-/// The TankState fields the checks use (the controller's own figures).
+/// The TankState fields the consistency check uses (the controller's own figures).
 struct TankSample {
-  double h = 0.0;           ///< H = S + E_tank after the cycle [J]
+  double h = 0.0;           ///< H after the cycle [J]
   double energy = 0.0;      ///< E_tank after the cycle [J]
   double e_min = 0.0;       ///< [J]
   double e_max = 0.0;       ///< [J]
@@ -38,45 +40,33 @@ struct CycleInput {
 struct CycleResult {
   std::uint64_t seq = 0;
   double t = 0.0;
-  double port_power = 0.0;       ///< -qdot^T tau, recomputed [W]
-  double port_energy = 0.0;      ///< integral of port_power since the first cycle [J]
-  double storage = 0.0;          ///< H [J]
-  double storage_initial = 0.0;  ///< H of the first cycle [J]
-  double balance = 0.0;          ///< H - H0 - port_energy [J]
-  double margin = 0.0;           ///< energy tolerance - balance [J]
-  double rate_excess = 0.0;      ///< Hdot - port_power [W]
+  double port_power = 0.0;   ///< -qdot^T tau, recomputed [W]
+  double storage = 0.0;      ///< the controller's H [J]
+  double rate_excess = 0.0;  ///< Hdot - port_power [W]
   double tank_energy = 0.0;
   bool tank_in_bounds = true;
-  bool balance_violated = false;
   bool rate_violated = false;
   bool non_finite = false;  ///< a NaN/inf input: counted as a violation
-  bool violated() const { return balance_violated || rate_violated || non_finite; }
+  bool violated() const { return rate_violated || non_finite; }
   bool anyViolation() const { return violated() || !tank_in_bounds; }
 };
 
 /// Totals over the run (the summary).
 struct Totals {
   std::uint64_t samples = 0;
-  std::uint64_t violations = 0;       ///< cycles with the balance, rate or finiteness violated
+  std::uint64_t violations = 0;       ///< cycles with the rate violated or a non-finite input
   std::uint64_t rate_violations = 0;  ///< of which the rate check (eq. 34)
   std::uint64_t tank_violations = 0;  ///< cycles with E_tank out of [E_min, E_max]
-  double worst_balance = 0.0;         ///< max of balance [J]
   double worst_rate_excess = 0.0;     ///< max of Hdot - port_power [W]
   double worst_port_mismatch = 0.0;   ///< max |TankState.port_power - recomputed| [W]
-  double port_energy = 0.0;
-  double final_balance = 0.0;
 };
 
-/// Fed once per matched cycle, in seq order. The port power of the controller's port
-/// {-Nv, tau} is P = -qdot^T tau (eq. 11; N^T tau has the joint torques on the joint rows
-/// only). It is integrated by the rectangle rule with each cycle's own power over the
-/// interval since the previous cycle, P_k (t_k - t_{k-1}): the controller integrates its tank
-/// explicitly, E_{k+1} = E_k + dt dE_k with cycle k's rate, and publishes H_k = S_k + E_{k+1},
-/// so the tank part of H_k - H_0 is exactly dt sum_{j=1..k} dE_j, which eq. 34 bounds term by
-/// term by dt sum_{j=1..k} P_j. The first cycle only sets H0. Never allocates.
-class PassivityBalance {
+/// Fed once per matched cycle, in seq order: P = -qdot^T tau of the port {-Nv, tau} (eq. 11;
+/// N^T tau has the joint torques on the joint rows only), Hdot <= P + tolerance (eq. 34), and
+/// the tank within its bounds. Never allocates.
+class ConsistencyCheck {
  public:
-  explicit PassivityBalance(const Tolerances& tolerances = {}) : tol_(tolerances) {}
+  explicit ConsistencyCheck(const Tolerances& tolerances = {}) : tol_(tolerances) {}
 
   void setTolerances(const Tolerances& tolerances) { tol_ = tolerances; }
   const Tolerances& tolerances() const { return tol_; }
@@ -84,15 +74,13 @@ class PassivityBalance {
   const CycleResult& feed(const CycleInput& in);
   const CycleResult& last() const { return last_; }
   const Totals& totals() const { return totals_; }
-  void reset();
+  void reset() { *this = ConsistencyCheck(tol_); }
 
  private:
   Tolerances tol_;
   CycleResult last_;
   Totals totals_;
-  bool started_ = false;
   bool have_worst_ = false;
-  double t_prev_ = 0.0;
 };
 
 /// -qdot^T tau over nj joints [W] (eq. 11).

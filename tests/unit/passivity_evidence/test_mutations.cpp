@@ -1,0 +1,61 @@
+// Mutation tests of the passivity evidence: each defect injected into the controller (after
+// its ledger, so that its own figures do not show it) must be flagged by the monitor's
+// independent check (the energy the plant received against the declared storage) in the
+// force scenario; the unmutated passive controller never is (test_force_scenario).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <iostream>
+
+#include "passid/planner_bridge/run_inprocess.hpp"
+
+namespace passid::planner_bridge {
+namespace {
+
+RunSummary runMutant(const wbc::FaultInjection& fault, const char* name) {
+  const char* env = std::getenv("MUT_SCEN");
+  const char* mode = std::getenv("MUT_MODE");
+  const Scenario s = loadScenario(
+      std::string(PASSID_CONFIG_DIR) + "/scenarios/" + (env ? env : "force_contact.yaml"),
+      {std::string("controller.mode=") + (mode ? mode : "passive")});
+  const RunResult r = runInProcess(s, fault);
+  std::cout << name << ":\n"
+            << describe(r.summary) << "first independent violation at "
+            << r.summary.independent_first_violation << " s\n";
+  return r.summary;
+}
+
+void expectFlagged(const RunSummary& sum) {
+  EXPECT_GT(sum.independent_violations + sum.balance_violations, 0)
+      << "margin min " << sum.independent_margin_min << ", balance max " << sum.balance_max;
+}
+
+TEST(PassivityMutations, None) {
+  runMutant({}, "none");
+}
+TEST(PassivityMutations, TorqueScaledAfterTheQpIsFlagged) {
+  wbc::FaultInjection f;
+  f.torque_scale = 1.3;
+  expectFlagged(runMutant(f, "torque x 1.3"));
+}
+
+TEST(PassivityMutations, PassivityRowsRemovedIsFlagged) {
+  wbc::FaultInjection f;
+  f.drop_passivity_rows = true;
+  expectFlagged(runMutant(f, "no passivity rows"));
+}
+
+TEST(PassivityMutations, TankIntegrationSkippedIsFlagged) {
+  wbc::FaultInjection f;
+  f.skip_tank_integration = true;
+  expectFlagged(runMutant(f, "tank never integrated"));
+}
+
+TEST(PassivityMutations, StorageWithTheWrongSignIsFlagged) {
+  wbc::FaultInjection f;
+  f.flip_storage_sign = true;
+  expectFlagged(runMutant(f, "S with the wrong sign"));
+}
+
+}  // namespace
+}  // namespace passid::planner_bridge
