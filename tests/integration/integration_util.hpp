@@ -1,7 +1,8 @@
 // Helpers of the multi-process tests: shell commands, network namespaces the test creates (and
-// always deletes), and waiting for a line in a child's log file.
+// always deletes), waiting for a line in a child's log file, the passivity verdicts of a run.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -102,6 +103,22 @@ class NetnsPair {
 };
 
 /// The lines of a text file.
+/// The passivity verdicts of a run's summary.json (its monitor.json): the independent check
+/// (the plant's energy against the declared budget), the balance against the declared storage
+/// and the consistency check all at 0 violations, and the task potential S >= 0.
+template <class Json>
+void expectPassive(const Json& s) {
+  EXPECT_EQ(s["passivity_source"], "monitor.json");
+  EXPECT_EQ(s["independent_violations"].template get<long long>(), 0)
+      << "margin min " << s["independent_margin_min"];
+  EXPECT_GE(s["independent_margin_min"].template get<double>(), 0.0);
+  EXPECT_EQ(s["balance_violations"].template get<long long>(), 0)
+      << "storage - E_min min " << s["storage_floor_min"];
+  EXPECT_EQ(s["consistency_violations"].template get<long long>(), 0);
+  EXPECT_GE(s["storage_min"].template get<double>(), 0.0);
+  EXPECT_TRUE(s["lambda_kp_min_eig"].is_number());
+}
+
 inline std::vector<std::string> lines(const std::string& path) {
   std::vector<std::string> r;
   std::ifstream in(path);

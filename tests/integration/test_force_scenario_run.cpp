@@ -11,8 +11,10 @@
 #include <string>
 
 #include "child_process.hpp"
+#include "integration_util.hpp"
 
 namespace {
+using passid::itest::expectPassive;
 
 /// The service logs of one variant's run folder (for a failure message).
 std::string serviceLogs(const std::string& dir) {
@@ -53,7 +55,7 @@ TEST(ForceScenarioRun, PassiveMeetsTheAcceptanceAndClassicIsReported) {
   EXPECT_LE(passive["force_rms_30n"].get<double>(), 2.0);
   EXPECT_GE(passive["tank_min"].get<double>(), 0.1 - 1e-9);
   EXPECT_LE(passive["tank_max"].get<double>(), 5.0 + 1e-9);
-  EXPECT_EQ(passive["passivity_violations"].get<int>(), 0);
+  expectPassive(passive);
   EXPECT_GT(passive["contact_loss_detect_delay"].get<double>(), 0.0);
   EXPECT_LT(passive["contact_loss_detect_delay"].get<double>(), 0.5);
   EXPECT_TRUE(passive["commands_per_state"]["ok"].get<bool>())
@@ -79,6 +81,10 @@ TEST(ForceScenarioRun, PassiveMeetsTheAcceptanceAndClassicIsReported) {
   const auto classic = readJson(out + "/classic/summary.json");
   EXPECT_EQ(classic["mode"], "classic");
   EXPECT_TRUE(classic.contains("fell"));
+  // the classic controller is judged by the same checks against its own storage (reported)
+  for (const char* key : {"independent_violations", "independent_margin_min", "balance_violations",
+                          "consistency_violations", "storage_min", "lambda_kp_min_eig"})
+    EXPECT_TRUE(classic.contains(key)) << key;
   EXPECT_TRUE(std::filesystem::exists(out + "/summary.json"));
   std::cout << "passive: force RMS 30 N " << passive["force_rms_30n"] << " N, tank ["
             << passive["tank_min"] << ", " << passive["tank_max"] << "] J, real-time factor "

@@ -12,8 +12,10 @@
 #include <string>
 
 #include "child_process.hpp"
+#include "integration_util.hpp"
 
 namespace {
+using passid::itest::expectPassive;
 
 /// Runs `passid run <scenario>` into a fresh folder; the summary, or a failure with the logs.
 nlohmann::json runScenario(const std::string& scenario, int domain, const std::string& out) {
@@ -46,8 +48,7 @@ TEST(WalkScenarioRun, PassiveWalksOneMetreOverDds) {
   EXPECT_GE(s["distance_x"].get<double>(), 0.95);
   EXPECT_LE(s["com_rms"].get<double>(), 0.03);
   EXPECT_LE(s["feet_rms"].get<double>(), 0.03);
-  EXPECT_EQ(s["passivity_violations"].get<int>(), 0);
-  EXPECT_EQ(s["passivity_violations_source"], "monitor.json");
+  expectPassive(s);
   EXPECT_EQ(s["fallbacks"].get<int>(), 0);
   EXPECT_GE(s["beta_zero_time"].get<double>(), 0.0);
   EXPECT_GT(s["real_time_factor"].get<double>(), 0.0);
@@ -68,7 +69,7 @@ TEST(WalkScenarioRun, StepsOntoThePlatformOverDds) {
   EXPECT_FALSE(s["fell"].get<bool>());
   EXPECT_GE(s["distance_x"].get<double>(), 0.95);
   EXPECT_LE(s["com_rms"].get<double>(), 0.03);
-  EXPECT_EQ(s["passivity_violations"].get<int>(), 0);
+  expectPassive(s);
   // the base ends 5 cm higher than it started: both feet are on the platform
   std::ifstream csv(out + "/topics/robot_state.csv");
   std::string header, line, last, first;

@@ -63,6 +63,7 @@ RunResult runInProcess(const Scenario& s, const wbc::FaultInjection& fault) {
   ScenarioController built = buildScenarioController(s, model, q0, wrist_frame);
   wbc::Controller* controller = built.controller.get();
   if (fault.active()) controller->injectFault(fault);
+  if (fault.active()) controller->injectFault(fault);
   ForceContactSupervisor& supervisor = *built.supervisor;
   const SoleTracker soles(*controller, supervisor.info());
   const auto* com_task = dynamic_cast<const wbc::ComTask*>(controller->task("com"));
@@ -155,6 +156,10 @@ RunResult runInProcess(const Scenario& s, const wbc::FaultInjection& fault) {
   result.summary.independent_margin_min = it.margin_min;
   result.summary.independent_work = it.work;
   result.summary.unchecked_time = it.unchecked_time;
+  if (it.violations > 0) result.summary.independent_first_violation = independent.firstViolation().t;
+  result.summary.balance_violations = static_cast<long long>(it.balance_violations);
+  result.summary.balance_max = it.balance_max;
+  result.summary.storage_floor_min = it.storage_floor_min;
   if (it.violations > 0)
     result.summary.independent_first_violation = independent.firstViolation().t;
   result.summary.balance_violations = static_cast<long long>(it.balance_violations);
@@ -215,6 +220,9 @@ std::string describe(const RunSummary& s) {
   o << "passivity, independent: " << s.independent_violations << " violations of "
     << s.independent_checked << " states, margin min " << s.independent_margin_min
     << " J, delivered " << s.independent_work << " J, unchecked " << s.unchecked_time << " s\n"
+    << "passivity, balance against the declared storage: " << s.balance_violations
+    << " violations, max " << s.balance_max << " J, storage - E_min min " << s.storage_floor_min
+    << " J\n"
     << "passivity, balance against the declared storage: " << s.balance_violations
     << " violations, max " << s.balance_max << " J, storage - E_min min " << s.storage_floor_min
     << " J\n"

@@ -64,7 +64,6 @@ struct Controller::Stack {
   Eigen::MatrixXd J, Jw;                             // stacked J, W J (Lmax x nv)
   Eigen::VectorXd drift, e, e_dot, xd, xdd, kp, kd;  // stacked rows
   Eigen::VectorXd w, w_cost, o, wo;                  // tank weights, QP weights, task law o
-  Eigen::VectorXd sqrt_kp;               // per row: sqrt(Kp) on the rows that enter S, else 0
   std::vector<int> sel;                  // per row: selected velocity coordinate, or -1 (dense row)
   int L_dense = 0;                       // rows [0, L_dense) are dense, [L_dense, L) selection rows
   int L_contacts = 0;                    // rows [0, L_contacts) are the contacts' motion tasks
@@ -83,6 +82,7 @@ struct Controller::Stack {
   // Storage bookkeeping (README.md, "Storage of the scaled tasks"): beta gamma S of the last
   // cycle, and what the tank pays this cycle so that H moves exactly as its rate says.
   double prev_scaled_s = 0.0, prev_bg = 1.0, storage_correction = 0.0;
+  TankCoefficients valves_prev;  // the last cycle's valves (their reopening is rate limited)
   bool have_prev_storage = false;
   // Port energy (README.md, "Port energy"): the joint positions when the last torque was sent,
   // that torque as the ledger knows it, and the energy the ledger counted for it.
@@ -104,13 +104,13 @@ struct Controller::Stack {
 namespace {
 // Right-hand sides of the tank stage, one column each, solved by J^+ together (eq. 16-18):
 enum Column {
-  kSqrtKpE,      // Kp^1/2 e (task rows): S = 1/2 |J^+ Kp^1/2 e|_M^2
-  kKpE,          // Kp e (task rows): spring power xdot^T Lambda Kp e
+  kE,            // e (task rows): S = 1/2 (J^+ e)^T M (J^+ Kp e) (eq. 18)
+  kKpE,          // Kp e (task rows): S and the spring power xdot^T Lambda Kp e
+  kEdot,         // edot (task rows): Sdot's edot^T Lambda Kp e
   kKdEdot,       // Kd edot (task rows): damping power xdot^T Lambda Kd edot
-  kSqrtKpEdot,   // Kp^1/2 edot (task rows): Sdot's (Kp^1/2 edot)^T Lambda (Kp^1/2 e)
   kFeedForward,  // xddot* - Jdot v (task rows): xdot^T Lambda (xddot* - Jdot v)
-  kContactLaw,   // the contact rows' law, unscaled (contact rows): its power is in B_phi
-  kE,            // e (task rows): eq. 18's S = 1/2 (J^+ e)^T M (J^+ Kp e), for comparison
+  kTaskRate,     // xdot = J v (task rows): the balance layer's damping -D xdot (README.md)
+  kContactLaw,   // the support contacts' law, unscaled (their rows): its power is in B_phi
   kColumns
 };
 }  // namespace
@@ -239,7 +239,7 @@ void Controller::allocate() {
   auto vec = [&](Eigen::VectorXd& x) { x = Eigen::VectorXd::Zero(s.Lmax); };
   s.J = s.Jw = s.J_prev = s.Jw_prev = Eigen::MatrixXd::Zero(s.Lmax, nv);
   for (Eigen::VectorXd* x : {&s.drift, &s.e, &s.e_dot, &s.xd, &s.xdd, &s.kp, &s.kd, &s.w, &s.w_cost,
-                             &s.o, &s.wo, &s.sqrt_kp})
+                             &s.o, &s.wo})
     vec(*x);
   s.sel.assign(s.Lmax, -1);
   s.contact_row.assign(contacts_.size(), -1);
@@ -297,18 +297,13 @@ int Controller::stackTasks(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   Stack& s = *stack_;
   s.layout.clear();
   int L = 0;
-  // in_storage: the task's springs enter S (every motion task; not the contacts, README.md)
-  auto add = [&](MotionTask& task, int id, bool in_cost, bool in_storage) {
+  auto add = [&](MotionTask& task, int id, bool in_cost) {
     const int d = task.dim();
     task.compute(model_, data_, q, v,
                  MotionRows{s.J.middleRows(L, d), s.drift.segment(L, d), s.e.segment(L, d),
                             s.e_dot.segment(L, d), s.xd.segment(L, d), s.xdd.segment(L, d)});
     s.kp.segment(L, d) = task.kp();
     s.kd.segment(L, d) = task.kd();
-    if (in_storage)
-      s.sqrt_kp.segment(L, d) = task.kp().cwiseSqrt();
-    else
-      s.sqrt_kp.segment(L, d).setZero();
     s.w.segment(L, d).setConstant(task.weight());
     s.w_cost.segment(L, d).setConstant(in_cost ? task.weight() : 0.0);
     for (int k = 0; k < d; ++k) s.sel[L + k] = task.selectedCoordinate(k);
@@ -323,18 +318,18 @@ int Controller::stackTasks(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
     s.contact_row[k] = isSupport(k) ? L : -1;
     if (s.contact_row[k] >= 0)
-      add(contacts_[k]->motionTask(), static_cast<int>(tasks_.size() + k), contacts_in_cost, false);
+      add(contacts_[k]->motionTask(), static_cast<int>(tasks_.size() + k), contacts_in_cost);
   }
   s.L_contacts = L;
   for (std::size_t k = 0; k < contacts_.size(); ++k)
     if (contacts_[k]->inQp() && s.contact_row[k] < 0)
-      add(contacts_[k]->motionTask(), static_cast<int>(tasks_.size() + k), true, true);
+      add(contacts_[k]->motionTask(), static_cast<int>(tasks_.size() + k), true);
   // Dense tasks first, then the selection tasks (posture), whose rows skip the dense products.
   for (int pass = 0; pass < 2; ++pass) {
     for (std::size_t i = 0; i < tasks_.size(); ++i) {
       const bool selection = tasks_[i]->dim() > 0 && tasks_[i]->selectedCoordinate(0) >= 0;
       if (task_active_[i] && selection == (pass == 1))
-        add(*tasks_[i], static_cast<int>(i), true, true);
+        add(*tasks_[i], static_cast<int>(i), true);
     }
     if (pass == 0) s.L_dense = L;
   }
@@ -405,14 +400,15 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v, double dt) {
   // law enters the QP unscaled (eq. 41), so its power is an uncontrollable flow (B_phi).
   auto task_rows = [&](int col) { return s.X.col(col).segment(Lc, L - Lc); };
   auto contact_rows = [&](int col) { return s.X.col(col).head(Lc); };
-  s.X.col(kSqrtKpE).head(L) = s.sqrt_kp.head(L).cwiseProduct(s.e.head(L));
-  s.X.col(kSqrtKpEdot).head(L) = s.sqrt_kp.head(L).cwiseProduct(s.e_dot.head(L));
+  task_rows(kE) = s.e.segment(Lc, L - Lc);
   task_rows(kKpE) = s.kp.segment(Lc, L - Lc).cwiseProduct(s.e.segment(Lc, L - Lc));
+  task_rows(kEdot) = s.e_dot.segment(Lc, L - Lc);
   task_rows(kKdEdot) = s.kd.segment(Lc, L - Lc).cwiseProduct(s.e_dot.segment(Lc, L - Lc));
   task_rows(kFeedForward) = s.xdd.segment(Lc, L - Lc) - s.drift.segment(Lc, L - Lc);
-  task_rows(kE) = s.e.segment(Lc, L - Lc);
+  task_rows(kTaskRate) = s.e_dot.segment(Lc, L - Lc) + s.xd.segment(Lc, L - Lc);
   task_rows(kContactLaw).setZero();
-  for (int col : {kKpE, kKdEdot, kFeedForward, kE}) contact_rows(col).setZero();
+  for (int col = 0; col < kColumns; ++col)
+    if (col != kContactLaw) contact_rows(col).setZero();
   // cost mode: the contact's PD law; constraint mode: J_c a = -Jdot_c v (eq. 8)
   if (settings_.contact_mode == ContactMode::Cost)
     contact_rows(kContactLaw) = s.o.head(Lc);
@@ -422,26 +418,29 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v, double dt) {
   choleskySolveInPlace(s.llt, s.U);
   s.Mv.noalias() = M * v;
   // Bilinear forms x^T Lambda y = (J^+ x)^T M (J^+ y) (eq. 17), with J^+ xdot = v (eq. 16).
-  s.tmp.noalias() = M * s.U.col(kSqrtKpE);
-  const double sign = settings_.fault.flip_storage_sign ? -1.0 : 1.0;
-  const double s_now = sign * 0.5 * s.U.col(kSqrtKpE).dot(s.tmp);
-  const double s_rate = sign * s.U.col(kSqrtKpEdot).dot(s.tmp);  // (Kp^1/2 edot)^T L (Kp^1/2 e)
-  const double spring = s.Mv.dot(s.U.col(kKpE));                 // xdot^T Lambda Kp e
-  const double damping = s.Mv.dot(s.U.col(kKdEdot));             // xdot^T Lambda Kd edot
-  const double inertial = s.Mv.dot(s.U.col(kFeedForward));       // xdot^T Lambda (xddot* - Jdot v)
-  const double contact_power = s.Mv.dot(s.U.col(kContactLaw));   // xdot^T Lambda o_c
   s.tmp.noalias() = M * s.U.col(kKpE);
-  tm.s_paper = 0.5 * s.U.col(kE).dot(s.tmp);  // eq. 18
-  // 1/2 (Kp^1/2 e)^T Lambda_dot (Kp^1/2 e) by finite differences of Lambda over the measured
-  // time since the last state (same tasks).
+  const double s_paper = 0.5 * s.U.col(kE).dot(s.tmp);      // eq. 18
+  const double edot_kp_e = s.U.col(kEdot).dot(s.tmp);       // edot^T Lambda Kp e
+  const double spring = s.Mv.dot(s.U.col(kKpE));                   // xdot^T Lambda Kp e
+  const double damping = s.Mv.dot(s.U.col(kKdEdot));               // xdot^T Lambda Kd edot
+  const double inertial = s.Mv.dot(s.U.col(kFeedForward));         // xdot^T Lambda (xddot* - Jdot v)
+  const double task_rate_power = s.Mv.dot(s.U.col(kTaskRate));     // xdot^T Lambda xdot
+  const double contact_power = s.Mv.dot(s.U.col(kContactLaw));     // xdot^T Lambda o_c
+  // 1/2 e^T Lambda_dot Kp e by finite differences of Lambda over the measured time since the
+  // last state (same tasks): S with this cycle's errors and the last cycle's Lambda.
   double lambda_dot = 0.0;
   if (L == s.L_prev && s.layout == s.layout_prev) {
-    weightedTransposeProduct(L, s.Jw_prev, s.X.col(kSqrtKpE), s.JtWX.col(kSqrtKpE));
-    choleskySolveInPlace(s.llt_prev, s.JtWX.col(kSqrtKpE));
-    s.tmp.noalias() = s.M_prev * s.JtWX.col(kSqrtKpE);
-    const double s_prev = sign * 0.5 * s.JtWX.col(kSqrtKpE).dot(s.tmp);
-    lambda_dot = (s_now - s_prev) / dt;
+    weightedTransposeProduct(L, s.Jw_prev, s.X.leftCols<2>(), s.JtWX.leftCols<2>());
+    choleskySolveInPlace(s.llt_prev, s.JtWX.leftCols<2>());
+    s.tmp.noalias() = s.M_prev * s.JtWX.col(kKpE);
+    lambda_dot = (s_paper - 0.5 * s.JtWX.col(kE).dot(s.tmp)) / dt;
   }
+  // The storage S >= 0 (README.md, "The storage"): eq. 18's S where it is positive, else 0;
+  // the tank pays the rest through the storage correction. (The test-only defect flips it.)
+  tm.s_paper = s_paper;
+  const double sign = settings_.fault.flip_storage_sign ? -1.0 : 1.0;
+  const double s_now = sign * std::max(0.0, s_paper);
+  const double s_rate = s_paper > 0.0 ? sign * (edot_kp_e + lambda_dot) : 0.0;
   // Contact powers are linear in the forces: (J_k v)^T T_k f_k = p^T f. The force task's
   // contact counts in B_sigma (eq. 25), the others in B_phi (eq. 26).
   s.p_force.setZero();
@@ -457,16 +456,23 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v, double dt) {
   }
   tm.s = s_now;
   tm.lambda_dot_term = lambda_dot;
-  tm.s_dot = s_rate + lambda_dot;
+  tm.s_dot = s_rate;
   // eq. 25 without the force term: the tasks' power -xdot^T Lambda o_t less Sdot (README.md)
   s.b_sigma_free = damping + spring - inertial - tm.s_dot;
-  // eq. 26 without the contact forces, plus the unscaled contact law's power
-  s.b_phi_free = v.dot(data_.nle) + contact_power;
-  // The valves are set with the previous cycle's forces (the QP has not chosen this cycle's).
+  // eq. 26 without the contact forces, plus the unscaled contact law's power, less what the
+  // balance layer's damping takes: (1 - bg) D xdot^T Lambda xdot (README.md, "Balance layer").
+  const double layer = passive ? settings_.balance_damping * task_rate_power : 0.0;
+  const double b_phi_base = v.dot(data_.nle) + contact_power;
+  s.b_phi_free = b_phi_base - (1.0 - s.prev_bg) * layer;
+  // The valves are set with the previous cycle's forces and valves (the QP has not chosen this
+  // cycle's).
   tm.b_sigma = s.b_sigma_free + s.p_force.dot(s.f_prev);
   tm.b_phi = s.b_phi_free - s.p_contact.dot(s.f_prev);
   TankCoefficients c;  // classic: no tank, beta gamma = 1 (README.md, "Classic mode")
-  if (passive) c = tank_.coefficients(tm.b_sigma, tm.b_phi);
+  if (passive) {
+    c = tank_.coefficients(tm.b_sigma, tm.b_phi);
+    if (s.have_prev_storage) c = tank_.limitReopening(c, s.valves_prev, dt);
+  }
   // The QP applies the tasks scaled by beta gamma (eq. 31): the springs it applies store
   // beta gamma S. The tank pays (or receives) the change of that storage the rate beta gamma
   // Sdot does not account for: a change of beta gamma, of the task set or of a gain, and the
@@ -484,18 +490,16 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v, double dt) {
   tm.beta = c.beta;
   tm.gamma = c.gamma;
   const double bg_now = c.beta * c.gamma;
+  s.b_phi_free = b_phi_base - (1.0 - bg_now) * layer;
+  tm.b_phi = s.b_phi_free - s.p_contact.dot(s.f_prev);
   if (!s.have_prev_storage) tm.storage_initial = bg_now * s_now + tank_.energy();
   s.storage_correction = passive && s.have_prev_storage
                              ? bg_now * tm.s_dot * settings_.dt - (bg_now * s_now - s.prev_scaled_s)
                              : 0.0;
   tm.storage_correction = s.storage_correction;
   tm.port_correction = passive ? s.port_correction : 0.0;
-  const double offset = s.storage_correction + tm.port_correction;
-  const double reserve = tank_.parameters().reserve;
-  s.rate_floor = tank_.admissibleRate(-qp::kInf, settings_.dt, offset, reserve);
-  tm.energy_rate = passive ? tank_.admissibleRate(EnergyTank::rate(c, tm.b_sigma, tm.b_phi),
-                                                  settings_.dt, offset, reserve)
-                           : 0.0;
+  s.rate_floor = admissible(-qp::kInf);
+  tm.energy_rate = passive ? admissible(EnergyTank::rate(c, tm.b_sigma, tm.b_phi)) : 0.0;
   tm.h_dot = bg_now * tm.s_dot + tm.energy_rate;  // eq. 33 (re-evaluated after the QP)
 
   // Keep this cycle's matrices for the next Lambda_dot.
@@ -504,6 +508,14 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v, double dt) {
   s.M_prev = M;
   s.L_prev = L;
   s.layout_prev = s.layout;
+}
+
+double Controller::admissible(double rate) const {
+  // The tank's rate over the cycle with this cycle's corrections, above E_min + reserve; the
+  // port correction (a debt) never forces the QP to take energy from the robot (README.md).
+  const TankTelemetry& tm = out_.tank;
+  return tank_.admissibleRate(rate, settings_.dt, stack_->storage_correction + tm.port_correction,
+                              tank_.parameters().reserve, tm.port_correction);
 }
 
 void Controller::buildQp(int L, const Eigen::VectorXd& v, double dt) {
@@ -525,9 +537,15 @@ void Controller::buildQp(int L, const Eigen::VectorXd& v, double dt) {
         s.J.topRows(s.L_contacts).transpose() * s.Jw.topRows(s.L_contacts);
   // The contact rows are not scaled (eq. 41 keeps J_c a = -Jdot_c v; in cost mode the same
   // rows with their PD law): beta gamma scales the tasks only.
-  const int Lc = s.L_contacts;
+  // The tasks' law is bg o + (1 - bg) (-D xdot): below bg = 1 the balance layer's damping
+  // takes over what the tank cannot pay (README.md, "Balance layer").
+  const int Lc = s.L_contacts, Lt = L - Lc;
   s.wo.head(L) = s.w_cost.head(L).cwiseProduct(s.o.head(L));
-  s.wo.segment(Lc, L - Lc) *= scale;
+  s.wo.segment(Lc, Lt) *= scale;
+  if (passive && scale < 1.0 && settings_.balance_damping > 0.0)
+    s.wo.segment(Lc, Lt).noalias() -=
+        ((1.0 - scale) * settings_.balance_damping) *
+        s.w_cost.segment(Lc, Lt).cwiseProduct(s.e_dot.segment(Lc, Lt) + s.xd.segment(Lc, Lt));
   P.g.head(nv).noalias() = s.J.topRows(s.L_dense).transpose() * s.wo.head(s.L_dense);
   for (int r = s.L_dense; r < L; ++r) P.g[s.sel[r]] += s.wo[r];
   P.g.head(nv) *= -1.0;
@@ -741,8 +759,7 @@ void Controller::account(bool ok, const Eigen::VectorXd& v) {
     tm.b_phi = s.b_phi_free - s.p_contact.dot(out_.forces);
     if (passive) {
       const TankCoefficients c{tm.alpha, tm.beta, tm.gamma};
-      tm.energy_rate = tank_.admissibleRate(EnergyTank::rate(c, tm.b_sigma, tm.b_phi), settings_.dt,
-                                            offset, tank_.parameters().reserve);
+      tm.energy_rate = admissible(EnergyTank::rate(c, tm.b_sigma, tm.b_phi));
     }
     tm.h_dot = tm.beta * tm.gamma * tm.s_dot + tm.energy_rate;
   }
@@ -754,6 +771,7 @@ void Controller::account(bool ok, const Eigen::VectorXd& v) {
   // What the ledger counts as delivered by its torque over the next interval (settlePort).
   s.counted = qdot.dot(s.tau_ledger) * settings_.dt;
   s.prev_bg = tm.beta * tm.gamma;
+  s.valves_prev = TankCoefficients{tm.alpha, tm.beta, tm.gamma};
   s.prev_scaled_s = s.prev_bg * tm.s;
   s.have_prev_storage = true;
   tm.h = s.prev_scaled_s + tm.energy;  // the storage of the scaled tasks plus the tank

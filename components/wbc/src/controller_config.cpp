@@ -144,6 +144,9 @@ std::unique_ptr<Controller> buildControllerFromYamlNode(const dynamics::Model& m
       r.nonNegative(root, "acceleration_regularisation", s.acceleration_regularisation);
   s.fallback_damping = r.nonNegative(root, "fallback_damping", s.fallback_damping);
   s.qp_warm_start = r.flag(root, "qp_warm_start", s.qp_warm_start);
+  s.balance_damping = r.number(root, "balance_damping", s.balance_damping);
+  if (!(s.balance_damping >= 0.0 && s.balance_damping <= 100.0))
+    r.fail("balance_damping", "value " + std::to_string(s.balance_damping) + " must be in [0, 100] 1/s");
   if (const YAML::Node t = root["tank"]) {
     s.tank.e_max = r.number(t, "tank.e_max", s.tank.e_max);
     s.tank.e_min = r.number(t, "tank.e_min", s.tank.e_min);
@@ -151,6 +154,8 @@ std::unique_ptr<Controller> buildControllerFromYamlNode(const dynamics::Model& m
     s.tank.e_init = r.number(t, "tank.e_init", s.tank.e_init);
     s.tank.energy_band = r.number(t, "tank.energy_band", s.tank.energy_band);
     s.tank.power_band = r.number(t, "tank.power_band", s.tank.power_band);
+    s.tank.reserve = r.number(t, "tank.reserve", s.tank.reserve);
+    s.tank.valve_reopen_time = r.number(t, "tank.valve_reopen_time", s.tank.valve_reopen_time);
   }
   if (const std::string why = s.tank.validate(); !why.empty()) throw ConfigError(path + ": " + why);
 

@@ -16,7 +16,8 @@ std::string TankParameters::validate() const {
                                                    {"e_init", e_init},
                                                    {"energy_band", energy_band},
                                                    {"power_band", power_band},
-                                                   {"reserve", reserve}};
+                                                   {"reserve", reserve},
+                                                   {"valve_reopen_time", valve_reopen_time}};
   for (const auto& [field, value] : fields)
     if (!std::isfinite(value))
       return std::string("tank.") + field + " = " + std::to_string(value) + " must be finite";
@@ -30,6 +31,9 @@ std::string TankParameters::validate() const {
     return "tank.energy_band = " + std::to_string(energy_band) + " must be > 0";
   if (!(power_band > 0.0))
     return "tank.power_band = " + std::to_string(power_band) + " must be > 0";
+  if (!(valve_reopen_time >= 0.0 && valve_reopen_time <= 60.0))
+    return "tank.valve_reopen_time = " + std::to_string(valve_reopen_time) +
+           " must be in [0, 60] s";
   if (!(reserve >= 0.0 && reserve < e_max - e_min))
     return "tank.reserve = " + std::to_string(reserve) + " must be in [0, e_max - e_min)";
   return {};
@@ -52,11 +56,24 @@ TankCoefficients EnergyTank::coefficients(double b_sigma, double b_phi) const {
   return c;
 }
 
-double EnergyTank::admissibleRate(double rate, double dt, double offset, double spare) const {
+TankCoefficients EnergyTank::limitReopening(const TankCoefficients& c, const TankCoefficients& prev,
+                                            double dt) const {
+  if (!(p_.valve_reopen_time > 0.0)) return c;
+  const double step = dt / p_.valve_reopen_time;
+  TankCoefficients out = c;
+  out.gamma = std::min(c.gamma, prev.gamma + step);
+  out.beta = std::min(c.beta, prev.beta + step);
+  out.alpha = std::clamp(c.alpha, prev.alpha - step, prev.alpha + step);
+  return out;
+}
+
+double EnergyTank::admissibleRate(double rate, double dt, double offset, double spare,
+                                  double unforced) const {
   const double floor = std::min(energy_, p_.e_min + spare);
   const double ceiling = std::max(energy_, p_.e_max);
   const double hi = (ceiling - energy_ - offset) / dt;
-  const double lo = std::min({0.0, (floor - energy_ - offset) / dt, hi});
+  const double forced = std::max(0.0, (floor - energy_ - (offset - unforced)) / dt);
+  const double lo = std::min({(floor - energy_ - offset) / dt, forced, hi});
   return std::clamp(rate, lo, hi);
 }
 

@@ -53,6 +53,7 @@ TEST(ForceScenario, PassiveStandsTracksTheForceAndDetectsTheLoss) {
   EXPECT_EQ(sum.consistency_violations, 0) << "worst excess " << sum.worst_rate_excess << " W";
   EXPECT_EQ(sum.independent_violations, 0) << "margin min " << sum.independent_margin_min;
   EXPECT_EQ(sum.independent_checked, sum.cycles);
+  EXPECT_EQ(sum.balance_violations, 0) << "storage - E_min min " << sum.storage_floor_min;
   EXPECT_GE(sum.storage_min, 0.0);
   EXPECT_EQ(sum.fallbacks, 0);
   EXPECT_EQ(sum.bad_states, 0);

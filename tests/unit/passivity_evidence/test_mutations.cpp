@@ -4,7 +4,6 @@
 // force scenario; the unmutated passive controller never is (test_force_scenario).
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <iostream>
 
 #include "passid/planner_bridge/run_inprocess.hpp"
@@ -13,11 +12,8 @@ namespace passid::planner_bridge {
 namespace {
 
 RunSummary runMutant(const wbc::FaultInjection& fault, const char* name) {
-  const char* env = std::getenv("MUT_SCEN");
-  const char* mode = std::getenv("MUT_MODE");
-  const Scenario s = loadScenario(
-      std::string(PASSID_CONFIG_DIR) + "/scenarios/" + (env ? env : "force_contact.yaml"),
-      {std::string("controller.mode=") + (mode ? mode : "passive")});
+  const Scenario s = loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml",
+                                  {"controller.mode=passive"});
   const RunResult r = runInProcess(s, fault);
   std::cout << name << ":\n"
             << describe(r.summary) << "first independent violation at "
@@ -25,6 +21,8 @@ RunSummary runMutant(const wbc::FaultInjection& fault, const char* name) {
   return r.summary;
 }
 
+// Flagged by the monitor's checks of the plant's energy: the bound W <= H(0) - E_min, or the
+// balance of W against the declared storage (which also holds it above E_min).
 void expectFlagged(const RunSummary& sum) {
   EXPECT_GT(sum.independent_violations + sum.balance_violations, 0)
       << "margin min " << sum.independent_margin_min << ", balance max " << sum.balance_max;

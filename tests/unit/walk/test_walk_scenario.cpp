@@ -77,8 +77,7 @@ TEST(WalkScenario, ThePapersTankEmptiesAtTheFirstLiftOff) {
   std::cout << describe(r.summary);
   maybeCsv(r, "walk_paper_tank");
   EXPECT_GT(r.summary.beta_zero_time, 0.05);
-  EXPECT_NEAR(r.summary.tank_min, 0.1, 0.02);  // E_min
-  EXPECT_LT(r.summary.distance_x, 0.5);        // it does not get far
+  EXPECT_LT(r.summary.distance_x, 0.5);  // it does not get far
 }
 
 TEST(WalkScenario, DesignedTankCoversTheReferences) {

@@ -47,6 +47,9 @@ struct ControllerSettings {
   double force_regularisation = 1e-5;         ///< weight of ||f||^2 (keeps the QP strictly convex)
   double acceleration_regularisation = 1e-8;  ///< weight of ||a||^2
   double fallback_damping = 5.0;              ///< N.m.s/rad of the fallback torque
+  /// 1/s: the balance layer (README.md): the tasks' law is bg o + (1 - bg)(-D xdot), so that
+  /// what the tank cannot pay is damped instead of dropped. 0: the paper's bg o alone.
+  double balance_damping = 5.0;
   bool qp_warm_start = false;  ///< seed each QP with the previous active set (slower here)
   /// Cycles between two evaluations of min eig sym(Lambda Kp) (Sec. V-A's condition for the
   /// paper's S; an eigen-decomposition), 0: never.
@@ -69,10 +72,10 @@ struct TankTelemetry {
   double energy_rate = 0.0;  ///< dE_tank applied (eq. 27, limited to [E_min, E_max])
   double alpha = 0.0, beta = 1.0, gamma = 1.0;
   double b_sigma = 0.0, b_phi = 0.0;  ///< eq. 25, 26 (W)
-  /// Task potential S = 1/2 (Kp^1/2 e)^T Lambda (Kp^1/2 e) >= 0 and its rate (README.md, "The
-  /// storage"); equal to eq. 18's 1/2 e^T Lambda Kp e when Kp is one scalar.
+  /// The storage's task potential S = max(0, eq. 18's S) and its rate (README.md, "The
+  /// storage").
   double s = 0.0, s_dot = 0.0;
-  double s_paper = 0.0;          ///< eq. 18's 1/2 e^T Lambda Kp e, for comparison
+  double s_paper = 0.0;          ///< eq. 18's 1/2 e^T Lambda Kp e, negative when Lambda Kp is not PSD
   double lambda_dot_term = 0.0;  ///< 1/2 e^T Lambda_dot Kp e (finite differences)
   double h = 0.0, h_dot = 0.0;  ///< H = beta gamma S + E_tank, Hdot = beta gamma Sdot + dE (eq. 33)
   double storage_initial = 0.0;     ///< H before the first cycle (E_init + beta gamma S(0))
@@ -170,6 +173,7 @@ class Controller {
                                 Eigen::Ref<Eigen::MatrixXd> out) const;  // J^T W X
   void settlePort(double t, const Eigen::VectorXd& q);
   void tankStage(int L, const Eigen::VectorXd& v, double dt);
+  double admissible(double rate) const;  // EnergyTank::admissibleRate with this cycle's offsets
   void buildQp(int L, const Eigen::VectorXd& v, double dt);
   void fallback(const Eigen::VectorXd& v);
   void account(bool ok, const Eigen::VectorXd& v);

@@ -18,7 +18,11 @@ struct TankParameters {
   /// Energy above E_min the QP may not spend: it pays the difference between what a torque
   /// really delivers over the plant's step and what the ledger counted for it (README.md,
   /// "Port energy"), so that E_tank stays >= E_min.
-  double reserve = 0.01;  ///< J
+  double reserve = 0.15;  ///< J
+  /// Valve dynamics (README.md, "Valves"): gamma and beta close at once but reopen no faster
+  /// than from 0 to 1 in this time; alpha moves no faster either way. 0: the paper's valves,
+  /// which follow eq. 28-30 at every cycle.
+  double valve_reopen_time = 0.5;  ///< s
 
   /// Why the parameters are unusable ("" when fine); names the field and value.
   std::string validate() const;
@@ -46,18 +50,24 @@ class EnergyTank {
   /// gamma (eq. 28), beta (eq. 29), alpha (eq. 30) for the controllable flow B_sigma and the
   /// uncontrollable one B_phi (both in W), with smooth transitions.
   TankCoefficients coefficients(double b_sigma, double b_phi) const;
+  /// The valve dynamics applied to this cycle's coefficients `c` given the last cycle's `prev`,
+  /// over dt: gamma and beta no higher than prev + dt / valve_reopen_time, alpha within that
+  /// rate of prev. Closing a valve is always allowed at once (less energy to the robot).
+  TankCoefficients limitReopening(const TankCoefficients& c, const TankCoefficients& prev,
+                                  double dt) const;
   /// dE/dt = (1 - alpha)(beta gamma B_sigma - B_phi) (eq. 25-27 with E = s^2/2).
   static double rate(const TankCoefficients& c, double b_sigma, double b_phi) {
     return (1.0 - c.alpha) * (c.beta * c.gamma * b_sigma - b_phi);
   }
   /// The rate actually applied over dt: rate() limited so that E + offset + rate dt stays in
   /// [E_min + spare, E_max] (or does not leave further if it started outside), `spare` being
-  /// the part of the reserve kept back. `offset` is energy the tank pays or receives this cycle
-  /// outside the rate (the storage and port corrections, README.md). The lower limit is never
-  /// above 0: an offset the tank cannot pay does not ask the robot for energy (that demand, met
-  /// within one step, is what makes a sampled controller chatter). What the tank cannot pay is
-  /// what the passivity constraint then forbids the QP to spend.
-  double admissibleRate(double rate, double dt, double offset = 0.0, double spare = 0.0) const;
+  /// the reserve kept back. `offset` is energy the tank pays or receives this cycle outside the
+  /// rate (the storage and port corrections, README.md); of it, `unforced` may not make the
+  /// lower limit positive: a debt the tank cannot pay does not ask the robot for energy (that
+  /// demand, met within one step, is what makes a sampled controller chatter). What the tank
+  /// cannot pay is what the passivity constraint then forbids the QP to spend.
+  double admissibleRate(double rate, double dt, double offset = 0.0, double spare = 0.0,
+                        double unforced = 0.0) const;
   /// E += rate dt + offset.
   void integrate(double rate, double dt, double offset = 0.0) { energy_ += rate * dt + offset; }
 
