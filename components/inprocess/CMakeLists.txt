@@ -4,4 +4,5 @@ add_library(passid_inprocess
 add_library(passid::inprocess ALIAS passid_inprocess)
 target_include_directories(passid_inprocess PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(passid_inprocess PUBLIC passid::sim_bridge_core passid::control
+  passid::passivity_monitor_core
   passid::planning passid::run_analysis passid::scenario)

@@ -1,7 +1,8 @@
 # passid_passivity_monitor_core: the DDS-free checks (seq matching, storage balance, tank
 # bounds, configuration); passid_passivity_monitor: the DDS component around them.
 add_library(passid_passivity_monitor_core
-  src/passivity_balance.cpp
+  src/consistency_check.cpp
+  src/independent_check.cpp
   src/sample_matcher.cpp
   src/monitor_config.cpp
   src/monitor_summary.cpp)

@@ -10,9 +10,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "integration_util.hpp"
 #include "passid/cli/child_process.hpp"
 
 namespace {
+using passid::itest::expectPassive;
 
 /// The service logs of one variant's run folder (for a failure message).
 std::string serviceLogs(const std::string& dir) {
@@ -53,18 +55,21 @@ TEST(ForceScenarioRun, PassiveMeetsTheAcceptanceAndClassicIsReported) {
   EXPECT_LE(passive["force_rms_30n"].get<double>(), 2.0);
   EXPECT_GE(passive["tank_min"].get<double>(), 0.1 - 1e-9);
   EXPECT_LE(passive["tank_max"].get<double>(), 5.0 + 1e-9);
-  EXPECT_EQ(passive["passivity_violations"].get<int>(), 0);
+  expectPassive(passive);
   EXPECT_GT(passive["contact_loss_detect_delay"].get<double>(), 0.0);
   EXPECT_LT(passive["contact_loss_detect_delay"].get<double>(), 0.5);
   EXPECT_TRUE(passive["commands_per_state"]["ok"].get<bool>())
       << passive["commands_per_state"].dump() << "\n"
       << passive["topics"].dump(1);
-  // Every robot_state the sim wrote (seq 0..45000) was recorded or counted as lost. The 1 kHz
+  // Every robot_state the sim wrote (seq 0..45000) was recorded or counted as lost (a state the
+  // lockstep sim sent again, its command late under load, is a repeat). The 1 kHz
   // topics are best-effort: on this 2-core machine, with other scenario tests beside it, the
   // recorder and the monitor have lost one burst of ~270 samples (0.6 %) in some runs;
   // more than 1 % is a defect.
   const auto& state_topic = passive["topics"]["robot_state"];
-  EXPECT_EQ(state_topic["received"].get<int>() + state_topic["seq_gaps"].get<int>(), 45001)
+  EXPECT_EQ(state_topic["received"].get<int>() - state_topic["repeated"].get<int>() +
+                state_topic["seq_gaps"].get<int>(),
+            45001)
       << passive["topics"].dump(1);
   EXPECT_LE(passive["dropped_samples"].get<int>(), passive["samples"].get<int>() / 100)
       << passive["topics"].dump(1);
@@ -79,6 +84,10 @@ TEST(ForceScenarioRun, PassiveMeetsTheAcceptanceAndClassicIsReported) {
   const auto classic = readJson(out + "/classic/summary.json");
   EXPECT_EQ(classic["mode"], "classic");
   EXPECT_TRUE(classic.contains("fell"));
+  // the classic controller is judged by the same checks against its own storage (reported)
+  for (const char* key : {"independent_violations", "independent_margin_min", "balance_violations",
+                          "consistency_violations", "storage_min", "lambda_kp_min_eig"})
+    EXPECT_TRUE(classic.contains(key)) << key;
   EXPECT_TRUE(std::filesystem::exists(out + "/summary.json"));
   std::cout << "passive: force RMS 30 N " << passive["force_rms_30n"] << " N, tank ["
             << passive["tank_min"] << ", " << passive["tank_max"] << "] J, real-time factor "

@@ -404,8 +404,11 @@ TEST(RuntimeParameters, GainChangesRampedRejectedReportedAndPassive) {
   const std::string json = slurp(summary);
   ASSERT_FALSE(json.empty()) << "no monitor summary\n" << tail("monitor");
   std::cout << "monitor summary: " << json << "\n";
-  EXPECT_GT(jsonInt(json, "samples"), 5900);
-  EXPECT_EQ(jsonInt(json, "violations"), 0);
+  EXPECT_GT(jsonInt(json, "consistency_samples"), 5900);
+  EXPECT_EQ(jsonInt(json, "consistency_violations"), 0);
   EXPECT_EQ(jsonInt(json, "rate_violations"), 0);
+  EXPECT_GT(jsonInt(json, "independent_checked"), 5900);
+  EXPECT_EQ(jsonInt(json, "independent_violations"), 0);
+  EXPECT_EQ(jsonInt(json, "balance_violations"), 0);
   EXPECT_EQ(jsonInt(json, "tank_violations"), 0);
 }

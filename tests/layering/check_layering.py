@@ -46,6 +46,7 @@ ALLOWED = {
     "planner_bridge": {"planning", "scenario", "wbc", "dynamics", "config", "dds",
                        "wbc_messages", "msgs", "fastdds"},
     "inprocess": {"sim_bridge", "control", "planning", "run_analysis", "scenario", "wbc",
+                  "passivity_monitor",
                   "dynamics", "config"},
     "services": set(OWNER.values()) | {"msgs", "fastdds"},
 }

@@ -11,7 +11,8 @@ MonitorSection readMonitorSection(const Node& root) {
   if (n.isNull()) return m;
   if (!n.isMap()) n.fail("'" + n.dump() + "' is not a map");
   m.tolerance = n["tolerance"].inRange(0.0, kMaxRateTolerance, m.tolerance);
-  m.energy_tolerance = n["energy_tolerance"].inRange(0.0, kMaxEnergyTolerance, m.energy_tolerance);
+  m.independent_tolerance =
+      n["independent_tolerance"].inRange(0.0, kMaxIndependentTolerance, m.independent_tolerance);
   m.tank_tolerance = n["tank_tolerance"].inRange(0.0, kMaxTankTolerance, m.tank_tolerance);
   const Node w = n["match_window"];
   const double window = w.inRange(2, 65536, m.match_window);

@@ -255,6 +255,7 @@ void ControllerComponent::onState(const msg::RobotState& state) {
   port_->state = &state;
   const wbc::ControllerOutput& out = cycle_->cycle(*port_);  // the one control cycle
   if (cycle_->state().valid) last_t_ = state.t();
+  if (out.tank.first_cycle) first_seq_ = state.seq();  // a new controller's storage_initial
   cycles_.fetch_add(1);
   const double total_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
   publish(state, out);
@@ -268,16 +269,17 @@ void ControllerComponent::publish(const msg::RobotState& state, const wbc::Contr
   const wbc::Controller& controller = cycle_->controller();
   auto& k = dds_->tank_msg;
   const auto& tk = out.tank;
-  const auto& tp = controller.settings().tank;
   k.seq(state.seq());
   k.t(out.t);
   k.mode(controller.settings().mode == wbc::ControllerMode::Passive ? 0 : 1);
   k.energy(tk.energy), k.energy_rate(tk.energy_rate), k.alpha(tk.alpha), k.beta(tk.beta);
   k.gamma(tk.gamma), k.b_sigma(tk.b_sigma), k.b_phi(tk.b_phi), k.s(tk.s), k.s_dot(tk.s_dot);
   k.h(tk.h), k.h_dot(tk.h_dot), k.port_power(tk.port_power), k.h_ext(tk.h_ext);
-  k.storage_correction(tk.storage_correction);
-  k.lambda_kp_min_eig(tk.lambda_kp_min_eig), k.e_min(tp.e_min), k.e_max(tp.e_max);
-  k.p_low(tp.p_low);
+  k.storage_correction(tk.storage_correction), k.port_correction(tk.port_correction);
+  k.storage_initial(tk.storage_initial), k.first_seq(first_seq_), k.s_paper(tk.s_paper);
+  const auto& tank_now = cycle_->controller().tank().parameters();
+  k.lambda_kp_min_eig(tk.lambda_kp_min_eig), k.e_min(tank_now.e_min), k.e_max(tank_now.e_max);
+  k.p_low(tank_now.p_low);
   dds_->tank->write(k);
 
   control::CycleTelemetry& tm = telemetry_;
@@ -291,6 +293,7 @@ void ControllerComponent::publish(const msg::RobotState& state, const wbc::Contr
   s.dynamics_us(out.timings.dynamics_us), s.tank_us(out.timings.tank_us);
   s.build_us(out.timings.build_us), s.solve_us(out.timings.solve_us);
   s.fallback_used(out.status != wbc::StepStatus::Ok);
+  s.contact_residual(out.contact_residual);
   s.contact_lost(tm.contact_lost);
   s.force_task_active(tm.force_task_active);
   s.force_desired(tm.force_desired);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "passid/control/control_cycle.hpp"
+#include "passid/passivity_monitor/independent_check.hpp"
 #include "passid/planning/scenario_plan.hpp"
 #include "passid/sim_bridge/plant.hpp"
 #include "passid/sim_bridge/scenario_plant_config.hpp"
@@ -67,11 +68,13 @@ Prepared prepare(const scenario::Scenario& s, sim_bridge::Plant& plant) {
   return p;
 }
 
-run_analysis::RunResult runInProcess(const scenario::Scenario& s) {
+run_analysis::RunResult runInProcess(const scenario::Scenario& s,
+                                     const wbc::FaultInjection& fault) {
   const auto wall0 = std::chrono::steady_clock::now();
   sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
   Prepared prepared = prepare(s, plant);
   control::ControlCycle& cycle = *prepared.cycle;
+  if (fault.active()) cycle.controller().injectFault(fault);
   InProcessPort port(
       plant,
       plant.forceTorqueIndex(
@@ -85,11 +88,27 @@ run_analysis::RunResult runInProcess(const scenario::Scenario& s) {
   const auto n = static_cast<std::size_t>(std::ceil(s.duration / dt)) + 2;
   rec.reserve(n);
 
+  // The monitor's independent check, fed as the DDS monitor is: the plant's states (joint
+  // positions, the torque applied over the last step) and the controller's declared storage.
+  passivity_monitor::IndependentCheck independent(256, s.monitor.independent_tolerance);
+  std::uint64_t seq = 0;
+  auto feedState = [&] {
+    const sim_bridge::SensorReadings& sens = plant.sensors();
+    independent.addState({seq, plant.time(), static_cast<int>(sens.joint_position.size()),
+                          sens.joint_position.data(), sens.joint_torque.data(), true});
+  };
+  feedState();
+
   control::CycleTelemetry tm;
   double stop_at = s.duration;
   while (plant.time() < stop_at - 0.5 * dt) {
     const wbc::ControllerOutput& out = cycle.cycle(port);  // read, update, write (plant step)
     const control::PlantState& st = cycle.state();
+    independent.addDeclaration({seq, out.tank.h, out.tank.port_power,
+                                cycle.controller().tank().parameters().e_min,
+                                out.tank.storage_initial, 0});
+    ++seq;
+    feedState();
     cycle.telemetry(tm);
     rec.t.push_back(st.t);
     rec.force_desired.push_back(tm.force_desired);
@@ -103,6 +122,10 @@ run_analysis::RunResult runInProcess(const scenario::Scenario& s) {
     rec.port_power.push_back(out.tank.port_power);
     rec.h.push_back(out.tank.h);
     rec.h_dot.push_back(out.tank.h_dot);
+    rec.s.push_back(out.tank.s);
+    rec.s_paper.push_back(out.tank.s_paper);
+    rec.contact_residual.push_back(out.contact_residual);
+    rec.lambda_kp.push_back(out.tank.lambda_kp_min_eig);
     rec.step_time_us.push_back(out.timings.total_us);
     rec.com.push_back(tm.com);
     rec.tool_position.push_back(tm.tool_position);
@@ -135,6 +158,18 @@ run_analysis::RunResult runInProcess(const scenario::Scenario& s) {
     events.contact_loss_reason = det.reason();
   }
   result.summary = run_analysis::summarise(s, prepared.script, rec, events);
+  independent.finish();
+  const passivity_monitor::IndependentTotals& it = independent.totals();
+  run_analysis::RunSummary& r = result.summary;
+  r.independent_checked = static_cast<long long>(it.checked);
+  r.independent_violations = static_cast<long long>(it.violations);
+  r.independent_margin_min = it.margin_min;
+  r.independent_work = it.work;
+  r.unchecked_time = it.unchecked_time;
+  if (it.violations > 0) r.independent_first_violation = independent.firstViolation().t;
+  r.balance_violations = static_cast<long long>(it.balance_violations);
+  r.balance_max = it.balance_max;
+  r.storage_floor_min = it.storage_floor_min;
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return result;
 }

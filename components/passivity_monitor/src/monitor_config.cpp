@@ -12,7 +12,7 @@ MonitorConfig loadMonitorConfig(const std::string& file, const std::vector<std::
   const config::MonitorSection m = config::readMonitorSection(root);
   MonitorConfig c;
   c.tolerances.rate = m.tolerance;
-  c.tolerances.energy = m.energy_tolerance;
+  c.tolerances.independent = m.independent_tolerance;
   c.tolerances.tank = m.tank_tolerance;
   c.match_window = m.match_window;
   return c;

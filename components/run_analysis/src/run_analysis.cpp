@@ -13,7 +13,8 @@ namespace passid::run_analysis {
 
 void RunSamples::reserve(std::size_t n) {
   for (auto* v : {&t, &force_desired, &force_measured, &force_filtered, &e_tank, &alpha, &beta,
-                  &gamma, &base_height, &port_power, &h, &h_dot, &step_time_us})
+                  &gamma, &base_height, &port_power, &h, &h_dot, &step_time_us, &s, &s_paper,
+                  &lambda_kp, &contact_residual})
     v->reserve(n);
   for (auto* v : {&com, &tool_position, &base_position, &com_reference, &left_foot, &right_foot,
                   &left_foot_ref, &right_foot_ref})
@@ -107,6 +108,14 @@ RunSummary summarise(const scenario::Scenario& s, const planning::ScriptInfo& sc
     }
   };
   finiteMinMax(rec.e_tank, sum.tank_min, sum.tank_max);
+  double unused = 0.0;
+  finiteMinMax(rec.s, sum.storage_min, unused);
+  finiteMinMax(rec.s_paper, sum.storage_paper_min, unused);
+  for (std::size_t k = 0; k < rec.contact_residual.size(); ++k)
+    if (rec.status[k] == static_cast<int>(wbc::StepStatus::Ok) &&
+        std::isfinite(rec.contact_residual[k]))
+      sum.contact_residual_max = std::max(sum.contact_residual_max, rec.contact_residual[k]);
+  finiteMinMax(rec.lambda_kp, sum.lambda_kp_min_eig, unused);
   double height_max = 0.0;
   finiteMinMax(rec.base_height, sum.min_base_height, height_max);
 
@@ -128,8 +137,8 @@ RunSummary summarise(const scenario::Scenario& s, const planning::ScriptInfo& sc
     if (rec.status[k] != static_cast<int>(wbc::StepStatus::Ok)) continue;
     const double excess = rec.h_dot[k] - rec.port_power[k];
     if (!std::isfinite(excess)) continue;
-    sum.worst_passivity_excess = std::max(sum.worst_passivity_excess, excess);
-    if (excess > s.monitor.tolerance) ++sum.passivity_violations;
+    sum.worst_rate_excess = std::max(sum.worst_rate_excess, excess);
+    if (excess > s.monitor.tolerance) ++sum.consistency_violations;
   }
   if (script.walk) summariseWalk(script, rec, sum);
   std::vector<double> steps;
@@ -189,8 +198,16 @@ std::string describe(const RunSummary& s) {
                                            s.contact_loss_reason + ")"
                                      : std::string())
       << "\n";
-  o << "tank: [" << s.tank_min << ", " << s.tank_max << "] J; passivity violations "
-    << s.passivity_violations << " (worst excess " << s.worst_passivity_excess << " W)\n"
+  o << "passivity, independent: " << s.independent_violations << " violations of "
+    << s.independent_checked << " states, margin min " << s.independent_margin_min
+    << " J, delivered " << s.independent_work << " J, unchecked " << s.unchecked_time << " s\n"
+    << "passivity, balance against the declared storage: " << s.balance_violations
+    << " violations, max " << s.balance_max << " J, storage - E_min min " << s.storage_floor_min
+    << " J\n"
+    << "passivity, consistency: " << s.consistency_violations << " violations (worst excess "
+    << s.worst_rate_excess << " W); S min " << s.storage_min << " J, min eig sym(Lambda Kp) "
+    << s.lambda_kp_min_eig << "\n"
+    << "tank: [" << s.tank_min << ", " << s.tank_max << "] J\n"
     << "fallbacks " << s.fallbacks << ", bad states " << s.bad_states << "; step time median "
     << s.step_time_median_us << " us, p99 " << s.step_time_p99_us << " us\n";
   return o.str();

@@ -87,6 +87,10 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
       R::nonNegative(root["acceleration_regularisation"], s.acceleration_regularisation);
   s.fallback_damping = R::nonNegative(root["fallback_damping"], s.fallback_damping);
   s.qp_warm_start = R::flag(root["qp_warm_start"], s.qp_warm_start);
+  s.balance_damping = R::number(root["balance_damping"], s.balance_damping);
+  if (!(s.balance_damping >= 0.0 && s.balance_damping <= 100.0))
+    root["balance_damping"].fail("value " + root["balance_damping"].dump() +
+                                 " must be in [0, 100] 1/s");
   if (const Node t = root["tank"]; t.defined()) {
     s.tank.e_max = R::number(t["e_max"], s.tank.e_max);
     s.tank.e_min = R::number(t["e_min"], s.tank.e_min);
@@ -94,6 +98,8 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
     s.tank.e_init = R::number(t["e_init"], s.tank.e_init);
     s.tank.energy_band = R::number(t["energy_band"], s.tank.energy_band);
     s.tank.power_band = R::number(t["power_band"], s.tank.power_band);
+    s.tank.reserve = R::number(t["reserve"], s.tank.reserve);
+    s.tank.valve_reopen_time = R::number(t["valve_reopen_time"], s.tank.valve_reopen_time);
   }
   if (const std::string why = s.tank.validate(); !why.empty()) throw ConfigError(path + ": " + why);
 

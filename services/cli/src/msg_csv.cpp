@@ -128,7 +128,8 @@ void appendCsvRow(std::string& out, const msg::JointCommand& c, const msg::Joint
 
 std::string csvHeader(const msg::TankState&) {
   return "seq,t,mode,energy,energy_rate,alpha,beta,gamma,b_sigma,b_phi,s,s_dot,h,h_dot,"
-         "port_power,h_ext,storage_correction,lambda_kp_min_eig,e_min,e_max,p_low";
+         "port_power,h_ext,storage_correction,port_correction,storage_initial,first_seq,s_paper,"
+         "lambda_kp_min_eig,e_min,e_max,p_low";
 }
 
 void appendCsvRow(std::string& out, const msg::TankState& s, const msg::TankState&) {
@@ -137,13 +138,17 @@ void appendCsvRow(std::string& out, const msg::TankState& s, const msg::TankStat
   integer(out, s.mode());
   for (double x : {s.energy(), s.energy_rate(), s.alpha(), s.beta(), s.gamma(), s.b_sigma(),
                    s.b_phi(), s.s(), s.s_dot(), s.h(), s.h_dot(), s.port_power(), s.h_ext(),
-                   s.storage_correction(), s.lambda_kp_min_eig(), s.e_min(), s.e_max(), s.p_low()})
+                   s.storage_correction(), s.port_correction(), s.storage_initial()})
+    num(out, x);
+  integer(out, s.first_seq());
+  for (double x : {s.s_paper(), s.lambda_kp_min_eig(), s.e_min(), s.e_max(), s.p_low()})
     num(out, x);
 }
 
 std::string csvHeader(const msg::ControllerStatus&) {
   return "seq,t,step_status,qp_status,qp_iterations,dynamics_us,tank_us,build_us,solve_us,"
-         "total_us,fallback_used,contact_lost,force_task_active,force_desired,force_measured,"
+         "total_us,contact_residual,fallback_used,contact_lost,force_task_active,force_desired,"
+         "force_measured,"
          "com_x,com_y,com_z,com_ref_x,com_ref_y,com_ref_z,lf_x,lf_y,lf_z,rf_x,rf_y,rf_z,lf_ref_x,"
          "lf_ref_y,lf_ref_z,rf_ref_x,rf_ref_y,rf_ref_z,active_tasks,active_contacts";
 }
@@ -156,6 +161,7 @@ void appendCsvRow(std::string& out, const msg::ControllerStatus& s, const msg::C
   integer(out, s.qp_iterations());
   for (double x : {s.dynamics_us(), s.tank_us(), s.build_us(), s.solve_us(), s.total_us()})
     num(out, x);
+  num(out, s.contact_residual());
   integer(out, s.fallback_used());
   integer(out, s.contact_lost());
   integer(out, s.force_task_active());
@@ -180,18 +186,24 @@ void appendCsvRow(std::string& out, const msg::ControllerStatus& s, const msg::C
 }
 
 std::string csvHeader(const msg::PassivityReport&) {
-  return "t,seq,port_energy,storage,storage_initial,balance,margin,tank_energy,tank_in_bounds,"
-         "violations,tank_violations,samples";
+  return "t,seq,independent_work,independent_budget,independent_margin,independent_violations,"
+         "independent_checked,balance,balance_violations,unchecked_time,storage,rate_excess,tank_"
+         "energy,tank_in_bounds,"
+         "consistency_violations,tank_violations,samples";
 }
 
 void appendCsvRow(std::string& out, const msg::PassivityReport& r, const msg::PassivityReport&) {
   appendNumber(out, r.t());
   integer(out, r.seq());
-  for (double x : {r.port_energy(), r.storage(), r.storage_initial(), r.balance(), r.margin(),
-                   r.tank_energy()})
+  for (double x : {r.independent_work(), r.independent_budget(), r.independent_margin()})
     num(out, x);
+  integer(out, r.independent_violations());
+  integer(out, r.independent_checked());
+  num(out, r.balance());
+  integer(out, r.balance_violations());
+  for (double x : {r.unchecked_time(), r.storage(), r.rate_excess(), r.tank_energy()}) num(out, x);
   integer(out, r.tank_in_bounds());
-  integer(out, r.violations());
+  integer(out, r.consistency_violations());
   integer(out, r.tank_violations());
   integer(out, r.samples());
 }

@@ -80,7 +80,8 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
       [this](const msg::TankState& s) { tank_energy_.store(s.energy()); },
       [this](const msg::TankState& s) {
         run_.tanks.push_back({s.seq(), s.t(), s.energy(), s.alpha(), s.beta(), s.gamma(),
-                              s.port_power(), s.h(), s.h_dot(), s.mode()});
+                              s.port_power(), s.h(), s.h_dot(), s.s(), s.s_paper(),
+                              s.lambda_kp_min_eig(), s.mode()});
       },
       [](const msg::TankState& s) { return s.seq(); }));
   msg::ControllerStatus status_prototype;
@@ -90,18 +91,23 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
       p, topics::kControllerStatus, topics::kTelemetryRecorderProfile,
       csvPath(dir, topics::kControllerStatus), capacity, status_prototype, nullptr,
       [this](const msg::ControllerStatus& s) {
-        run_.statuses.push_back({s.seq(), s.t(), s.total_us(), s.force_desired(),
-                                 s.force_measured(), s.com().x(), s.com().y(), s.com().z(),
-                                 s.step_status(), s.contact_lost(), point(s.com_reference()),
-                                 point(s.left_sole()), point(s.right_sole()),
-                                 point(s.left_sole_reference()), point(s.right_sole_reference())});
+        run_.statuses.push_back(
+            {s.seq(), s.t(), s.total_us(), s.force_desired(), s.force_measured(), s.com().x(),
+             s.com().y(), s.com().z(), s.contact_residual(), s.step_status(), s.contact_lost(),
+             point(s.com_reference()), point(s.left_sole()), point(s.right_sole()),
+             point(s.left_sole_reference()), point(s.right_sole_reference())});
       },
       [](const msg::ControllerStatus& s) { return s.seq(); }));
   sinks_.push_back(std::make_unique<TopicRecorder<msg::PassivityReportPubSubType>>(
       p, topics::kPassivityReport, topics::kPassivityReport, csvPath(dir, topics::kPassivityReport),
       4096, msg::PassivityReport{}, nullptr, [this](const msg::PassivityReport& r) {
-        run_.last_report = ReportRow{r.t(),          r.balance(),         r.margin(),
-                                     r.violations(), r.tank_violations(), r.samples()};
+        run_.last_report = ReportRow{r.t(),
+                                     r.independent_margin(),
+                                     r.independent_violations(),
+                                     r.independent_checked(),
+                                     r.consistency_violations(),
+                                     r.tank_violations(),
+                                     r.samples()};
       }));
   sinks_.push_back(std::make_unique<TopicRecorder<msg::EventPubSubType>>(
       p, topics::kEvents, topics::kEvents, csvPath(dir, topics::kEvents), 1024, msg::Event{},

@@ -148,6 +148,9 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
     s.base_position().z(1.02);
     s.q()[3] = 0.5 * t;
     ASSERT_TRUE(states.write(s));
+    if (k == 200) {
+      ASSERT_TRUE(states.write(s));  // sent again, as the lockstep sim does
+    }
     c.seq(k);
     c.t(t);
     c.tau()[0] = -t;
@@ -183,7 +186,7 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   end.text("a, \"quoted\" text");
   ASSERT_TRUE(events.write(end));
   ASSERT_TRUE(waitUntil([&] { return recorder.scenarioEnded(); }, 10s));
-  EXPECT_TRUE(waitUntil([&] { return recorder.progress().states == kSamples; }, 10s));
+  EXPECT_TRUE(waitUntil([&] { return recorder.progress().states == kSamples + 1; }, 10s));
   EXPECT_NEAR(recorder.progress().sim_time, 0.001 * (kSamples - 1), 1e-12);
   EXPECT_NEAR(recorder.progress().tank_energy, 3.0 - 0.001 * (kSamples - 1), 1e-12);
   std::this_thread::sleep_for(300ms);  // the last telemetry samples in flight
@@ -199,9 +202,13 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
     ASSERT_FALSE(rows.empty());
     EXPECT_EQ(rows.size(), t.written + 1);  // header + one row per sample
     for (const auto& row : rows) EXPECT_EQ(columns(row), columns(rows[0]));
-    if (t.topic == "robot_state" || t.topic == "joint_command" || t.topic == "tank_state" ||
-        t.topic == "controller_status") {
+    if (t.topic == "robot_state") {
+      EXPECT_EQ(t.received, static_cast<std::uint64_t>(kSamples) + 1);
+      EXPECT_EQ(t.repeated, 1u);  // the re-sent state, not a new sample
+    }
+    if (t.topic == "joint_command" || t.topic == "tank_state" || t.topic == "controller_status") {
       EXPECT_EQ(t.received, static_cast<std::uint64_t>(kSamples));
+      EXPECT_EQ(t.repeated, 0u);
     }
   }
   const auto state_rows = lines(dir / "topics" / "robot_state.csv");
@@ -216,7 +223,7 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   EXPECT_EQ(lines(dir / "topics" / "passivity_report.csv").size(), 11u);
 
   // The summary of the recorded data (the analysis of planner_bridge on the force scenario).
-  EXPECT_EQ(run.states.size(), static_cast<std::size_t>(kSamples));
+  EXPECT_EQ(run.states.size(), static_cast<std::size_t>(kSamples) + 1);  // the repeat is recorded
   const pc::CommandCheck check = pc::checkCommandsPerState(run);
   EXPECT_EQ(check.states, static_cast<std::uint64_t>(kSamples - 1));
   EXPECT_EQ(check.missing, 0u);
@@ -226,10 +233,26 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   const nlohmann::json summary = pc::summaryJson(scenario, run, "", "scenario_end");
   pc::writeJsonFile((dir / "summary.json").string(), summary);
   EXPECT_TRUE(fs::exists(dir / "summary.json"));
-  for (const char* key :
-       {"fell", "fall_time", "force_rms_10n", "force_rms_30n", "contact_loss_detect_delay",
-        "tank_min", "tank_max", "passivity_violations", "step_time_median_us", "step_time_p99_us",
-        "real_time_factor", "mode", "samples", "dropped_samples", "commands_per_state", "duration"})
+  for (const char* key : {"fell",
+                          "fall_time",
+                          "force_rms_10n",
+                          "force_rms_30n",
+                          "contact_loss_detect_delay",
+                          "tank_min",
+                          "tank_max",
+                          "independent_violations",
+                          "independent_margin_min",
+                          "consistency_violations",
+                          "storage_min",
+                          "lambda_kp_min_eig",
+                          "step_time_median_us",
+                          "step_time_p99_us",
+                          "real_time_factor",
+                          "mode",
+                          "samples",
+                          "dropped_samples",
+                          "commands_per_state",
+                          "duration"})
     EXPECT_TRUE(summary.contains(key)) << key;
   EXPECT_EQ(summary["dropped_samples"], 0);
   EXPECT_EQ(summary["fell"], false);
@@ -240,7 +263,10 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   EXPECT_DOUBLE_EQ(summary["tank_max"].get<double>(), 3.0);
   EXPECT_GE(summary["step_time_median_us"].get<double>(), 100.0);
   EXPECT_LE(summary["step_time_p99_us"].get<double>(), 109.0);
-  EXPECT_EQ(summary["passivity_violations_source"], "passivity_report");
+  // no monitor.json: the verdicts come from the last report (0 of each here)
+  EXPECT_EQ(summary["passivity_source"], "passivity_report");
+  EXPECT_EQ(summary["independent_violations"], 0);
+  EXPECT_EQ(summary["consistency_violations"], 0);
   EXPECT_NEAR(summary["duration"].get<double>(), 0.001 * (kSamples - 1), 1e-9);
   EXPECT_GT(summary["real_time_factor"].get<double>(), 0.0);
   fs::remove_all(dir);

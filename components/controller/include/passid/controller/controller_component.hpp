@@ -71,6 +71,7 @@ class ControllerComponent : public dds::Component {
   control::CycleTelemetry telemetry_;
   std::mutex plan_mutex_;                  // onReferences (DDS thread) vs configure
   std::unique_ptr<wbc::Plan> first_plan_;  // received before the cycle exists
+  std::uint64_t first_seq_ = 0;            // the seq of the current controller's first cycle
 };
 
 }  // namespace passid::controller

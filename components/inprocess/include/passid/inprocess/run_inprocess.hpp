@@ -36,7 +36,10 @@ Prepared prepare(const scenario::Scenario& scenario, sim_bridge::Plant& plant);
 
 /// Runs the scenario to its duration (or until 0.5 s after a fall). The controller reads the
 /// plant's sensors: joint positions/velocities and the left wrist F/T from sensors(), the base
-/// pose and twist from the plant's ground truth (no base estimator).
-run_analysis::RunResult runInProcess(const scenario::Scenario& scenario);
+/// pose and twist from the plant's ground truth (no base estimator). The monitor's independent
+/// check (passivity_monitor::IndependentCheck) runs on the plant's states and the controller's
+/// declared storage, as the DDS monitor does. `fault` is test-only (the mutation tests).
+run_analysis::RunResult runInProcess(const scenario::Scenario& scenario,
+                                     const wbc::FaultInjection& fault = {});
 
 }  // namespace passid::inprocess

@@ -7,7 +7,7 @@
 
 #include "passid/config/error.hpp"
 #include "passid/config/monitor_section.hpp"
-#include "passid/passivity_monitor/passivity_balance.hpp"
+#include "passid/passivity_monitor/consistency_check.hpp"
 
 namespace passid::passivity_monitor {
 
@@ -16,12 +16,13 @@ namespace passid::passivity_monitor {
 using config::ConfigError;
 
 /// Ranges shared by the file's check and the runtime parameters (config/monitor_section.hpp).
-using config::kMaxEnergyTolerance;
+using config::kMaxIndependentTolerance;
 using config::kMaxRateTolerance;
 using config::kMaxTankTolerance;
 
 struct MonitorConfig {
-  Tolerances tolerances;   ///< monitor.tolerance, monitor.energy_tolerance, monitor.tank_tolerance
+  Tolerances
+      tolerances;  ///< monitor.tolerance, monitor.independent_tolerance, monitor.tank_tolerance
   int match_window = 256;  ///< monitor.match_window: cycles the seq ring holds [2, 65536]
 };
 

@@ -16,8 +16,10 @@ namespace passid::run_analysis {
 struct RunSamples {
   /// force_measured: the raw normal force at the tool tip; force_filtered: what the force
   /// task and the detector saw.
+  /// s: the task potential S (TankState.s), s_paper: eq. 18's S; lambda_kp: the last min eig
+  /// sym(Lambda Kp); contact_residual: ControllerOutput::contact_residual (NaN: not recorded).
   std::vector<double> t, force_desired, force_measured, force_filtered, e_tank, alpha, beta, gamma,
-      base_height, port_power, h, h_dot, step_time_us;
+      base_height, port_power, h, h_dot, step_time_us, s, s_paper, lambda_kp, contact_residual;
   std::vector<Eigen::Vector3d> com, tool_position;  ///< CoM and tool frame origin (world)
   /// Walk: base position, the CoM reference and the soles with their references (world).
   std::vector<Eigen::Vector3d> base_position, com_reference, left_foot, right_foot, left_foot_ref,
@@ -38,8 +40,23 @@ struct RunSummary {
   double contact_loss_detect_delay = -1.0;            ///< [s] after the block's removal
   std::string contact_loss_reason;
   double tank_min = 0.0, tank_max = 0.0;  ///< [J]
-  int passivity_violations = 0;           ///< cycles with Hdot > -v^T N^T tau + tolerance
-  double worst_passivity_excess = 0.0;    ///< [W] max(Hdot - port power)
+  /// The consistency check of the controller's own figures: cycles with status Ok and
+  /// Hdot > -v^T N^T tau + tolerance, and the worst excess [W].
+  int consistency_violations = 0;
+  double worst_rate_excess = 0.0;
+  double storage_min = 0.0;           ///< [J] smallest task potential S (>= 0 by construction)
+  double storage_paper_min = 0.0;     ///< [J] smallest eq. 18 S (negative: Lambda Kp not PSD)
+  double contact_residual_max = 0.0;  ///< max of contact_residual over the Ok cycles
+  double lambda_kp_min_eig = 0.0;     ///< smallest min eig sym(Lambda Kp) of the run's checks
+  /// The independent check (passivity_monitor::IndependentCheck) over the plant's states:
+  /// states checked, violations, smallest margin [J], delivered energy [J], unchecked time [s].
+  long long independent_checked = -1, independent_violations = -1;
+  double independent_margin_min = 0.0, independent_work = 0.0, unchecked_time = 0.0;
+  double independent_first_violation = -1.0;  ///< [s] sim time of the first violation (-1: none)
+  /// The balance of the delivered energy against the declared storage's decrease.
+  long long balance_violations = -1;
+  double balance_max = 0.0;        ///< [J] largest W(t_m) - (G(0) - G_m)
+  double storage_floor_min = 0.0;  ///< [J] smallest declared storage G_m - E_min
   int fallbacks = 0, bad_states = 0;
   double step_time_median_us = 0.0, step_time_p99_us = 0.0;
   double min_base_height = 0.0;
@@ -69,8 +86,9 @@ struct RunEvents {
 
 /// The summary of a run: force RMS on the plateaus of `script` (skipping the scenario's
 /// monitor.force_settle at each start, up to the target body's removal), contact-loss delay after
-/// the removal, tank min/max, passivity violations (cycles with status Ok and
-/// h_dot - port_power > monitor.tolerance), fallbacks, bad states, step-time median and p99, and
+/// the removal, tank min/max, the consistency check (cycles with status Ok and
+/// h_dot - port_power > monitor.tolerance), S min, the smallest min eig sym(Lambda Kp),
+/// fallbacks, bad states, step-time median and p99, and
 /// a fall when `events` says so or the base height went below monitor.fall_height. mode comes
 /// from the scenario; wall_time_s is left 0.
 RunSummary summarise(const scenario::Scenario& scenario, const planning::ScriptInfo& script,

@@ -19,12 +19,12 @@ struct StateRow {
 };
 struct TankRow {
   std::uint64_t seq;
-  double t, energy, alpha, beta, gamma, port_power, h, h_dot;
+  double t, energy, alpha, beta, gamma, port_power, h, h_dot, s, s_paper, lambda_kp_min_eig;
   int mode;
 };
 struct StatusRow {
   std::uint64_t seq;
-  double t, total_us, force_desired, force_measured, com_x, com_y, com_z;
+  double t, total_us, force_desired, force_measured, com_x, com_y, com_z, contact_residual;
   int step_status;
   bool contact_lost;
   Point3 com_reference, left_sole, right_sole, left_sole_reference, right_sole_reference;
@@ -35,15 +35,17 @@ struct EventRow {
   double value;
 };
 struct ReportRow {
-  double t, balance, margin;
-  std::uint64_t violations, tank_violations, samples;
+  double t, independent_margin;
+  std::uint64_t independent_violations, independent_checked, consistency_violations,
+      tank_violations, samples;
 };
 
-/// Per topic: samples received, dropped by the recorder's queue, and gaps in seq (samples that
-/// never reached the recorder).
+/// Per topic: samples received, dropped by the recorder's queue, gaps in seq (samples that
+/// never reached the recorder), and repeats (a seq not above the last one: a sample the lockstep
+/// sim sent again, or a stale one).
 struct TopicStats {
   std::string topic, file;
-  std::uint64_t received = 0, dropped = 0, seq_gaps = 0, written = 0;
+  std::uint64_t received = 0, dropped = 0, seq_gaps = 0, written = 0, repeated = 0;
 };
 
 struct RecordedRun {

@@ -75,6 +75,7 @@ class TopicRecorder : public TopicSink {
       if (seq_of_) {
         const std::uint64_t seq = seq_of_(s);
         if (have_seq_ && seq > last_seq_ + 1) stats_.seq_gaps += seq - last_seq_ - 1;
+        if (have_seq_ && seq <= last_seq_) ++stats_.repeated;  // re-sent (lockstep) or stale
         if (!have_seq_ || seq > last_seq_) last_seq_ = seq;
         have_seq_ = true;
       }
