@@ -60,7 +60,55 @@ void summariseWalk(const planning::ScriptInfo& script, const RunSamples& rec, Ru
   sum.beta_zero_time = zero;
 }
 
+/// The valves, the CoM's height and the recovery after `event` (README.md).
+void summariseRecovery(const RunSamples& rec, double event, RunSummary& sum) {
+  const int turns = turningPoints(rec.gamma, 0.1) + turningPoints(rec.beta, 0.1) +
+                    turningPoints(rec.alpha, 0.1);
+  const double duration = rec.size() > 1 ? rec.t.back() - rec.t.front() : 0.0;
+  sum.valve_reversals_per_s = duration > 0.0 ? turns / duration : 0.0;
+  for (double b : rec.beta)
+    if (std::isfinite(b)) sum.beta_min = std::min(sum.beta_min, b);
+  for (std::size_t k = 0; k < std::min(rec.com.size(), rec.com_reference.size()); ++k) {
+    const double dz = std::abs(rec.com[k].z() - rec.com_reference[k].z());
+    if (std::isfinite(dz)) sum.com_drop_max = std::max(sum.com_drop_max, dz);
+  }
+  if (!(event >= 0.0)) return;
+  // the last sample after the event that is not recovered: recovered from the next one on
+  std::size_t first_good = rec.size();
+  for (std::size_t k = rec.size(); k-- > 0 && rec.t[k] >= event;) {
+    const bool good = rec.beta[k] >= 0.9 && k < rec.com.size() && k < rec.com_reference.size() &&
+                      (rec.com[k] - rec.com_reference[k]).norm() <= 0.01;
+    if (!good) break;
+    first_good = k;
+  }
+  if (first_good < rec.size()) sum.recovery_time = std::max(0.0, rec.t[first_good] - event);
+}
+
 }  // namespace
+
+int turningPoints(const std::vector<double>& x, double swing) {
+  int turns = 0, direction = 0;  // +1 rising, -1 falling, 0 not yet known
+  double extreme = std::nan(""), start = std::nan("");
+  for (double v : x) {
+    if (!std::isfinite(v)) continue;
+    if (!std::isfinite(start)) {
+      start = extreme = v;
+      continue;
+    }
+    if (direction == 0) {
+      if (std::abs(v - start) >= swing) direction = v > start ? 1 : -1, extreme = v;
+      continue;
+    }
+    if ((direction > 0 && v > extreme) || (direction < 0 && v < extreme)) {
+      extreme = v;
+    } else if (std::abs(v - extreme) >= swing) {
+      ++turns;  // the extreme was a turning point
+      direction = -direction;
+      extreme = v;
+    }
+  }
+  return turns;
+}
 
 RunSummary summarise(const scenario::Scenario& s, const planning::ScriptInfo& script,
                      const RunSamples& rec, const RunEvents& events) {
@@ -141,6 +189,8 @@ RunSummary summarise(const scenario::Scenario& s, const planning::ScriptInfo& sc
     if (excess > s.monitor.tolerance) ++sum.consistency_violations;
   }
   if (script.walk) summariseWalk(script, rec, sum);
+  // the draining task ends: the force task removed at the loss's detection, the walk completed
+  summariseRecovery(rec, script.walk ? script.walk_plan.t_end : events.contact_loss_time, sum);
   std::vector<double> steps;
   steps.reserve(rec.step_time_us.size());
   for (double x : rec.step_time_us)
@@ -207,7 +257,9 @@ std::string describe(const RunSummary& s) {
     << "passivity, consistency: " << s.consistency_violations << " violations (worst excess "
     << s.worst_rate_excess << " W); S min " << s.storage_min << " J, min eig sym(Lambda Kp) "
     << s.lambda_kp_min_eig << "\n"
-    << "tank: [" << s.tank_min << ", " << s.tank_max << "] J\n"
+    << "tank: [" << s.tank_min << ", " << s.tank_max << "] J; valves: "
+    << s.valve_reversals_per_s << " reversals/s, beta min " << s.beta_min << "; recovery "
+    << s.recovery_time << " s, CoM height error max " << s.com_drop_max << " m\n"
     << "fallbacks " << s.fallbacks << ", bad states " << s.bad_states << "; step time median "
     << s.step_time_median_us << " us, p99 " << s.step_time_p99_us << " us\n";
   return o.str();

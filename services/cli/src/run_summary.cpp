@@ -251,6 +251,10 @@ json summaryJson(const scenario::Scenario& s, const RecordedRun& run,
   j["storage_min"] = analysed ? numberOrNull(sum.storage_min) : json(nullptr);
   j["lambda_kp_min_eig"] = analysed ? numberOrNull(sum.lambda_kp_min_eig) : json(nullptr);
   j["storage_paper_min"] = analysed ? numberOrNull(sum.storage_paper_min) : json(nullptr);
+  j["valve_reversals_per_s"] = analysed ? json(sum.valve_reversals_per_s) : json(nullptr);
+  j["beta_min"] = analysed ? json(sum.beta_min) : json(nullptr);
+  j["recovery_time"] = analysed ? timeOrNull(sum.recovery_time) : json(nullptr);
+  j["com_drop_max"] = analysed ? json(sum.com_drop_max) : json(nullptr);
   j["contact_residual_max"] = analysed ? numberOrNull(sum.contact_residual_max) : json(nullptr);
   j["monitor"] = monitor;
   j["fallbacks"] = sum.fallbacks;
@@ -308,6 +312,9 @@ std::string describeSummary(const json& j) {
     << "  storage S min " << num(j["storage_min"], 4) << " J, min eig sym(Lambda Kp) "
     << num(j["lambda_kp_min_eig"], 4) << "; tank [" << num(j["tank_min"]) << ", "
     << num(j["tank_max"]) << "] J\n"
+    << "  valves " << num(j["valve_reversals_per_s"], 2) << " reversals/s, beta min "
+    << num(j["beta_min"]) << "; recovery " << num(j["recovery_time"], 2)
+    << " s, CoM height error max " << num(j["com_drop_max"], 4) << " m\n"
     << "  step time median " << num(j["step_time_median_us"], 1) << " us, p99 "
     << num(j["step_time_p99_us"], 1) << " us\n"
     << "  samples " << j["samples"].get<std::uint64_t>() << ", dropped "

@@ -57,6 +57,15 @@ struct RunSummary {
   long long balance_violations = -1;
   double balance_max = 0.0;        ///< [J] largest W(t_m) - (G(0) - G_m)
   double storage_floor_min = 0.0;  ///< [J] smallest declared storage G_m - E_min
+  /// The valves (README.md): turning points of gamma, beta and alpha, each counted after a
+  /// swing of at least 0.1 since the previous one of the same coefficient, summed over the
+  /// three, per second of the run; the smallest beta.
+  double valve_reversals_per_s = 0.0, beta_min = 1.0;
+  /// [s] from the end of the draining task (the contact loss's detection; a walk's end) until
+  /// beta >= 0.9 and |CoM - reference| <= 1 cm hold to the end of the run (-1: never, or no
+  /// such event).
+  double recovery_time = -1.0;
+  double com_drop_max = 0.0;  ///< [m] largest |CoM height - its reference|
   int fallbacks = 0, bad_states = 0;
   double step_time_median_us = 0.0, step_time_p99_us = 0.0;
   double min_base_height = 0.0;
@@ -93,6 +102,10 @@ struct RunEvents {
 /// from the scenario; wall_time_s is left 0.
 RunSummary summarise(const scenario::Scenario& scenario, const planning::ScriptInfo& script,
                      const RunSamples& samples, const RunEvents& events = {});
+
+/// Turning points of x, each counted once x has moved at least `swing` back from the extreme
+/// reached since the previous turning point (hysteresis counting; NaN samples are skipped).
+int turningPoints(const std::vector<double>& x, double swing);
 
 /// Writes the samples as CSV (one header line, one row per cycle).
 void writeCsv(const std::string& path, const RunSamples& samples);
