@@ -16,6 +16,7 @@ controller:
   config: ../controller/talos.yaml   # Tables I/II; the keys below override it
   mode: passive                      # passive | classic
   tank: {e_init: 5.0, e_max: 5.0, e_min: 0.1, p_low: -1.0}   # Sec. VI-B
+  pacing: {enabled: false, time_constant: 0.05}   # true: the plan waits for the tank (README.md)
 
 planner:
   posture_task: posture

@@ -186,6 +186,8 @@ void ControlCycle::telemetry(CycleTelemetry& out) const {
   out.force_raw = sup.rawContactWrench()[2];
   out.force_task_active = controller_->forceTaskActive(sup.settings().force_task);
   out.contact_lost = sup.detector().lost();
+  out.plan_time = sup.planTime();
+  out.plan_rate = sup.planRate();
   out.com = controller_->data().com;
   out.com_reference = com_task_
                           ? com_task_->referencePosition()

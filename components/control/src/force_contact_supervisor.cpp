@@ -1,6 +1,8 @@
 // Plan supervision: measurement transform, timeline, loss detection and response.
 #include "passid/control/force_contact_supervisor.hpp"
 
+#include <algorithm>
+
 #include "passid/dynamics/kinematics.hpp"
 
 namespace passid::control {
@@ -30,6 +32,7 @@ SupervisorSettings SupervisorSettings::fromScenario(const scenario::Scenario& s,
   out.contact_loss = s.contact_loss;
   out.response = s.response;
   out.filter_time_constant = s.force_sensor.filter_time_constant;
+  out.pacing = s.pacing;
   return out;
 }
 
@@ -83,8 +86,27 @@ std::string ForceContactSupervisor::adopt(const wbc::ReferenceTimeline& plan) {
 
 void ForceContactSupervisor::update(double t, const Eigen::VectorXd& q, const Eigen::VectorXd&,
                                     const dynamics::Vector6& wrist_wrench) {
+  // The plan's time runs at the rate the tank lets the tasks act (beta gamma of the last step,
+  // first-order filtered): a plan the tank cannot pay waits for it.
+  if (!have_t_) {
+    plan_time_ = t;
+    plan_rate_ = 1.0;
+    have_t_ = true;
+  } else {
+    const double dt = std::max(0.0, t - last_t_);
+    double target = 1.0;
+    if (settings_.pacing.enabled) {
+      const wbc::TankTelemetry& tk = controller_.output().tank;
+      target = std::clamp(tk.beta * tk.gamma, 0.0, 1.0);
+    }
+    plan_rate_ += std::min(1.0, dt / settings_.pacing.time_constant) * (target - plan_rate_);
+    plan_time_ += plan_rate_ * dt;
+  }
+  last_t_ = t;
+  const double tp = plan_time_;
+  const wbc::Pace pace{plan_rate_, t};
   if (force_task_ == nullptr) {  // nothing to measure or detect
-    applier_.apply(controller_, timeline_, t, q);
+    applier_.apply(controller_, timeline_, tp, q, pace);
     return;
   }
   const dynamics::Model& model = controller_.model();
@@ -100,11 +122,11 @@ void ForceContactSupervisor::update(double t, const Eigen::VectorXd& q, const Ei
   }
   force_task_->setMeasurement(contact_wrench_);
 
-  const wbc::TaskSegment* seg = timeline_.find(settings_.force_task, t);
+  const wbc::TaskSegment* seg = timeline_.find(settings_.force_task, tp);
   wbc::SegmentSample sample;
   desired_normal_ = 0.0;
   if (seg) {
-    wbc::evaluate(*seg, t, sample);
+    wbc::evaluate(*seg, tp, sample);
     desired_normal_ = sample.x[2];
   }
   const bool force_active = !responded_ && contact_->state() == wbc::Contact::State::Active &&
@@ -114,20 +136,20 @@ void ForceContactSupervisor::update(double t, const Eigen::VectorXd& q, const Ei
   if (lost && !responded_) {
     responded_ = true;
     timeline_.add(
-        wbc::TimelineEvent{t, wbc::TimelineEvent::DeactivateForceTask, settings_.force_task, 0.0});
-    timeline_.add(wbc::TimelineEvent{t, wbc::TimelineEvent::RemoveContact, settings_.contact,
+        wbc::TimelineEvent{tp, wbc::TimelineEvent::DeactivateForceTask, settings_.force_task, 0.0});
+    timeline_.add(wbc::TimelineEvent{tp, wbc::TimelineEvent::RemoveContact, settings_.contact,
                                      settings_.response.release_duration});
     if (settings_.response.hold_hand) {
       Eigen::Matrix<double, 6, 1> hold;
       hold << tool_.p, Eigen::Vector3d::Zero();
-      wbc::TaskSegment s = wbc::constant(settings_.hand_task, t, hold);
+      wbc::TaskSegment s = wbc::constant(settings_.hand_task, tp, hold);
       s.base_rotation = Eigen::Quaterniond(tool_.R);
       timeline_.add(s);
       timeline_.add(
-          wbc::TimelineEvent{t, wbc::TimelineEvent::ActivateTask, settings_.hand_task, 0.0});
+          wbc::TimelineEvent{tp, wbc::TimelineEvent::ActivateTask, settings_.hand_task, 0.0});
     }
   }
-  applier_.apply(controller_, timeline_, t, q);
+  applier_.apply(controller_, timeline_, tp, q, pace);
   if (!controller_.forceTaskActive(settings_.force_task)) desired_normal_ = 0.0;
 }
 

@@ -294,6 +294,8 @@ void ControllerComponent::publish(const msg::RobotState& state, const wbc::Contr
   s.build_us(out.timings.build_us), s.solve_us(out.timings.solve_us);
   s.fallback_used(out.status != wbc::StepStatus::Ok);
   s.contact_residual(out.contact_residual);
+  s.plan_time(tm.plan_time);
+  s.plan_rate(tm.plan_rate);
   s.contact_lost(tm.contact_lost);
   s.force_task_active(tm.force_task_active);
   s.force_desired(tm.force_desired);

@@ -125,6 +125,7 @@ run_analysis::RunResult runInProcess(const scenario::Scenario& s,
     rec.s.push_back(out.tank.s);
     rec.s_paper.push_back(out.tank.s_paper);
     rec.contact_residual.push_back(out.contact_residual);
+    rec.plan_time.push_back(tm.plan_time);
     rec.lambda_kp.push_back(out.tank.lambda_kp_min_eig);
     rec.step_time_us.push_back(out.timings.total_us);
     rec.com.push_back(tm.com);

@@ -24,6 +24,11 @@ void RunSamples::reserve(std::size_t n) {
 
 namespace {
 
+/// The plan's time of sample k (the controller's when it was not recorded).
+double planTime(const RunSamples& rec, std::size_t k) {
+  return k < rec.plan_time.size() && std::isfinite(rec.plan_time[k]) ? rec.plan_time[k] : rec.t[k];
+}
+
 /// RMS of |a - b| over the samples where both are finite; -1 when there are none.
 double rmsDistance(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b,
                    double& acc, int& count) {
@@ -62,8 +67,8 @@ void summariseWalk(const planning::ScriptInfo& script, const RunSamples& rec, Ru
 
 /// The valves, the CoM's height and the recovery after `event` (README.md).
 void summariseRecovery(const RunSamples& rec, double event, RunSummary& sum) {
-  const int turns = turningPoints(rec.gamma, 0.1) + turningPoints(rec.beta, 0.1) +
-                    turningPoints(rec.alpha, 0.1);
+  const int turns =
+      turningPoints(rec.gamma, 0.1) + turningPoints(rec.beta, 0.1) + turningPoints(rec.alpha, 0.1);
   const double duration = rec.size() > 1 ? rec.t.back() - rec.t.front() : 0.0;
   sum.valve_reversals_per_s = duration > 0.0 ? turns / duration : 0.0;
   for (double b : rec.beta)
@@ -126,9 +131,10 @@ RunSummary summarise(const scenario::Scenario& s, const planning::ScriptInfo& sc
     int count = 0;
     for (const planning::ForcePlateau& p : script.plateaus) {
       if (std::abs(p.force - level) > 1e-9) continue;
-      const double a = p.t_start + s.monitor.force_settle, b = std::min(p.t_end, removal);
+      // the plateau in the plan's time, up to the removal in the controller's
+      const double a = p.t_start + s.monitor.force_settle;
       for (std::size_t k = 0; k < rec.size(); ++k)
-        if (rec.t[k] >= a && rec.t[k] < b) {
+        if (planTime(rec, k) >= a && planTime(rec, k) < p.t_end && rec.t[k] < removal) {
           const double e = rec.force_measured[k] - rec.force_desired[k];
           if (!std::isfinite(e)) continue;
           acc += e * e;
@@ -190,7 +196,14 @@ RunSummary summarise(const scenario::Scenario& s, const planning::ScriptInfo& sc
   }
   if (script.walk) summariseWalk(script, rec, sum);
   // the draining task ends: the force task removed at the loss's detection, the walk completed
-  summariseRecovery(rec, script.walk ? script.walk_plan.t_end : events.contact_loss_time, sum);
+  // (its plan's end, reached in the plan's time)
+  double end = events.contact_loss_time;
+  if (script.walk) {
+    end = -1.0;
+    for (std::size_t k = 0; k < rec.size() && end < 0.0; ++k)
+      if (planTime(rec, k) >= script.walk_plan.t_end) end = rec.t[k];
+  }
+  summariseRecovery(rec, end, sum);
   std::vector<double> steps;
   steps.reserve(rec.step_time_us.size());
   for (double x : rec.step_time_us)
@@ -257,9 +270,9 @@ std::string describe(const RunSummary& s) {
     << "passivity, consistency: " << s.consistency_violations << " violations (worst excess "
     << s.worst_rate_excess << " W); S min " << s.storage_min << " J, min eig sym(Lambda Kp) "
     << s.lambda_kp_min_eig << "\n"
-    << "tank: [" << s.tank_min << ", " << s.tank_max << "] J; valves: "
-    << s.valve_reversals_per_s << " reversals/s, beta min " << s.beta_min << "; recovery "
-    << s.recovery_time << " s, CoM height error max " << s.com_drop_max << " m\n"
+    << "tank: [" << s.tank_min << ", " << s.tank_max << "] J; valves: " << s.valve_reversals_per_s
+    << " reversals/s, beta min " << s.beta_min << "; recovery " << s.recovery_time
+    << " s, CoM height error max " << s.com_drop_max << " m\n"
     << "fallbacks " << s.fallbacks << ", bad states " << s.bad_states << "; step time median "
     << s.step_time_median_us << " us, p99 " << s.step_time_p99_us << " us\n";
   return o.str();

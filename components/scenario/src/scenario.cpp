@@ -220,7 +220,8 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   const Node base = Node::loadFile(s.controller_source);
   Node over = Node::emptyMap(s.file);
   for (const std::string& k : ctl.keys())
-    if (k != "config" && k != "contact_loss" && k != "response" && k != "force_sensor")
+    if (k != "config" && k != "contact_loss" && k != "response" && k != "force_sensor" &&
+        k != "pacing")
       over.set(k, ctl[k]);
   s.controller = Node::merged(base, over);
   s.mode = s.controller["mode"].text("passive");
@@ -246,6 +247,12 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     const Node ftc = need(need(ctl, "force_sensor"), "filter_time_constant");
     s.force_sensor.filter_time_constant = ftc.number();
     if (s.force_sensor.filter_time_constant < 0.0) ftc.fail("must be >= 0");
+  }
+
+  if (const Node pace = ctl["pacing"]; pace.defined()) {
+    pace.onlyKeys({"enabled", "time_constant"});
+    s.pacing.enabled = pace["enabled"].flag(s.pacing.enabled);
+    s.pacing.time_constant = pace["time_constant"].inRange(1e-3, 10.0, s.pacing.time_constant);
   }
 
   s.planner = need(root, "planner");

@@ -301,7 +301,8 @@ void ReferenceApplier::reset() {
 }
 
 void ReferenceApplier::apply(Controller& controller, const ReferenceTimeline& timeline, double t,
-                             const Eigen::VectorXd& q) {
+                             const Eigen::VectorXd& q, const Pace& pace) {
+  const double real_t = std::isnan(pace.real_t) ? t : pace.real_t;
   if (timeline.revision() != revision_) {
     reset();
     revision_ = timeline.revision();
@@ -317,7 +318,7 @@ void ReferenceApplier::apply(Controller& controller, const ReferenceTimeline& ti
         controller.activateContact(e.name, q);
         break;
       case TimelineEvent::RemoveContact:
-        controller.releaseContact(e.name, t, e.duration);
+        controller.releaseContact(e.name, real_t, e.duration);
         break;
       case TimelineEvent::ActivateTask:
         controller.setTaskActive(e.name, true);
@@ -337,6 +338,11 @@ void ReferenceApplier::apply(Controller& controller, const ReferenceTimeline& ti
     const TaskSegment* seg = timeline.find(b.name, t);
     if (!seg) continue;
     wbc::evaluate(*seg, t, sample_);
+    if (pace.rate != 1.0)  // the plan's time runs at `rate` (Pace)
+      for (int i = 0; i < sample_.dim; ++i) {
+        sample_.xd[static_cast<std::size_t>(i)] *= pace.rate;
+        sample_.xdd[static_cast<std::size_t>(i)] *= pace.rate * pace.rate;
+      }
     const auto& x = sample_.x;
     const auto& xd = sample_.xd;
     const auto& xdd = sample_.xdd;

@@ -106,6 +106,8 @@ json toJson(const msg::ControllerStatus& s) {
           {"total_us", s.total_us()},
           {"fallback_used", s.fallback_used()},
           {"contact_residual", s.contact_residual()},
+          {"plan_time", s.plan_time()},
+          {"plan_rate", s.plan_rate()},
           {"contact_lost", s.contact_lost()},
           {"force_task_active", s.force_task_active()},
           {"force_desired", s.force_desired()},

@@ -91,11 +91,12 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
       p, topics::kControllerStatus, topics::kTelemetryRecorderProfile,
       csvPath(dir, topics::kControllerStatus), capacity, status_prototype, nullptr,
       [this](const msg::ControllerStatus& s) {
-        run_.statuses.push_back(
-            {s.seq(), s.t(), s.total_us(), s.force_desired(), s.force_measured(), s.com().x(),
-             s.com().y(), s.com().z(), s.contact_residual(), s.step_status(), s.contact_lost(),
-             point(s.com_reference()), point(s.left_sole()), point(s.right_sole()),
-             point(s.left_sole_reference()), point(s.right_sole_reference())});
+        run_.statuses.push_back({s.seq(), s.t(), s.total_us(), s.force_desired(),
+                                 s.force_measured(), s.com().x(), s.com().y(), s.com().z(),
+                                 s.contact_residual(), s.plan_time(), s.step_status(),
+                                 s.contact_lost(), point(s.com_reference()), point(s.left_sole()),
+                                 point(s.right_sole()), point(s.left_sole_reference()),
+                                 point(s.right_sole_reference())});
       },
       [](const msg::ControllerStatus& s) { return s.seq(); }));
   sinks_.push_back(std::make_unique<TopicRecorder<msg::PassivityReportPubSubType>>(

@@ -62,7 +62,7 @@ run_analysis::RunSamples toRunSamples(const scenario::Scenario& s, const Recorde
   const std::size_t n = run.statuses.size();  // (RunSamples::reserve lives with the plant)
   for (auto* v : {&r.t, &r.force_desired, &r.force_measured, &r.e_tank, &r.alpha, &r.beta, &r.gamma,
                   &r.base_height, &r.port_power, &r.h, &r.h_dot, &r.step_time_us, &r.s, &r.s_paper,
-                  &r.lambda_kp, &r.contact_residual})
+                  &r.lambda_kp, &r.contact_residual, &r.plan_time})
     v->reserve(n);
   for (const StatusRow& c : run.statuses) {
     const auto st = state_at.find(c.seq);
@@ -83,6 +83,7 @@ run_analysis::RunSamples toRunSamples(const scenario::Scenario& s, const Recorde
     r.lambda_kp.push_back(tank ? tank->lambda_kp_min_eig : kNaN);
     r.s_paper.push_back(tank ? tank->s_paper : kNaN);
     r.contact_residual.push_back(c.contact_residual);
+    r.plan_time.push_back(c.plan_time);
     r.step_time_us.push_back(c.total_us);
     r.com.emplace_back(c.com_x, c.com_y, c.com_z);
     auto v = [](const Point3& p) { return Eigen::Vector3d(p.x, p.y, p.z); };

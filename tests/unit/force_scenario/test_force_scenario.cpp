@@ -60,6 +60,7 @@ TEST(ForceScenario, PassiveStandsTracksTheForceAndDetectsTheLoss) {
   ASSERT_GE(sum.contact_loss_time, 0.0) << "the contact loss was never detected";
   EXPECT_GT(sum.contact_loss_detect_delay, 0.0);
   EXPECT_LT(sum.contact_loss_detect_delay, 1.0);
+  EXPECT_LE(sum.valve_reversals_per_s, 2.0);  // no chatter after the removal
 }
 
 // The paper's robot falls without the tank and the passivity constraint. Here: recorded and

@@ -12,9 +12,9 @@ namespace passid::inprocess {
 namespace {
 
 run_analysis::RunResult run(const char* mode) {
-  const scenario::Scenario s = scenario::loadScenario(
-      std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact_paper.yaml",
-      {std::string("controller.mode=") + mode});
+  const scenario::Scenario s =
+      scenario::loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact_paper.yaml",
+                             {std::string("controller.mode=") + mode});
   run_analysis::RunResult r = runInProcess(s);
   std::cout << mode << ", the paper's timing:\n" << run_analysis::describe(r.summary);
   return r;
@@ -29,6 +29,8 @@ TEST(PaperTiming, PassiveStaysUpAndPassive) {
   EXPECT_EQ(s.independent_violations, 0) << "margin min " << s.independent_margin_min;
   EXPECT_EQ(s.balance_violations, 0) << "storage - E_min min " << s.storage_floor_min;
   EXPECT_GE(s.storage_min, 0.0);
+  // The valves reopen no faster than tank.valve_reopen_time: no chatter (Fig. 5's oscillation).
+  EXPECT_LE(s.valve_reversals_per_s, 2.0);
 }
 
 TEST(PaperTiming, ClassicIsReported) {

@@ -39,6 +39,7 @@ struct CycleTelemetry {
   double force_measured = 0.0;  ///< [N] the contact's normal force as the force task saw it
   double force_raw = 0.0;       ///< [N] the same before the filter
   bool force_task_active = false, contact_lost = false;
+  double plan_time = 0.0, plan_rate = 1.0;              ///< the plan's time and its rate (pacing)
   Eigen::Vector3d com, com_reference, tool_position;    ///< world; NaN reference without "com"
   std::array<Eigen::Vector3d, 2> sole, sole_reference;  ///< left, right (world; NaN: none)
 };

@@ -31,6 +31,7 @@ struct SupervisorSettings {
   wbc::ContactLossParameters contact_loss;
   scenario::LossResponse response;
   double filter_time_constant = 0.02;  ///< [s] first-order low-pass of the contact wrench
+  scenario::PlanPacing pacing;         ///< the plan's time against the controller's
 
   static SupervisorSettings fromScenario(const scenario::Scenario& scenario,
                                          const std::string& wrist_frame);
@@ -50,10 +51,12 @@ class ForceContactSupervisor {
   std::string adopt(const wbc::ReferenceTimeline& plan);
 
   /// One cycle at time t with the robot state (q, v) and the wrist F/T reading (sensor frame,
-  /// environment on the robot): sets the force task's measurement, runs the detector; on a
-  /// loss appends the response to the timeline (force task off, contact released over
-  /// response.release_duration, hand task on at the current hand placement); applies the
-  /// timeline at t. The wrench is low-pass filtered (filter_time_constant) first.
+  /// environment on the robot): advances the plan's time (pacing: at the rate of the tank's
+  /// beta gamma of the last step, low-passed), sets the force task's measurement, runs the
+  /// detector (in the controller's time); on a loss appends the response to the timeline (force
+  /// task off, contact released over response.release_duration, hand task on at the current
+  /// hand placement); applies the timeline at the plan's time. The wrench is low-pass filtered
+  /// (filter_time_constant) first.
   void update(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
               const dynamics::Vector6& wrist_wrench);
 
@@ -66,6 +69,9 @@ class ForceContactSupervisor {
   /// The same before the filter.
   const dynamics::Vector6& rawContactWrench() const { return raw_wrench_; }
   double desiredNormalForce() const { return desired_normal_; }
+  /// The plan's time at the last update and the rate it runs at (1 without pacing).
+  double planTime() const { return plan_time_; }
+  double planRate() const { return plan_rate_; }
   /// World placement of the tool frame at the last update.
   const dynamics::SE3& toolPlacement() const { return tool_; }
 
@@ -85,6 +91,8 @@ class ForceContactSupervisor {
   bool first_ = true;
   double desired_normal_ = 0.0;
   dynamics::SE3 tool_;
+  double plan_time_ = 0.0, plan_rate_ = 1.0, last_t_ = 0.0;
+  bool have_t_ = false;
 };
 
 }  // namespace passid::control

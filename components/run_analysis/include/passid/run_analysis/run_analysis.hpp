@@ -19,7 +19,8 @@ struct RunSamples {
   /// s: the task potential S (TankState.s), s_paper: eq. 18's S; lambda_kp: the last min eig
   /// sym(Lambda Kp); contact_residual: ControllerOutput::contact_residual (NaN: not recorded).
   std::vector<double> t, force_desired, force_measured, force_filtered, e_tank, alpha, beta, gamma,
-      base_height, port_power, h, h_dot, step_time_us, s, s_paper, lambda_kp, contact_residual;
+      base_height, port_power, h, h_dot, step_time_us, s, s_paper, lambda_kp, contact_residual,
+      plan_time;  ///< the plan's time (pacing; NaN: not recorded, the controller's time is used)
   std::vector<Eigen::Vector3d> com, tool_position;  ///< CoM and tool frame origin (world)
   /// Walk: base position, the CoM reference and the soles with their references (world).
   std::vector<Eigen::Vector3d> base_position, com_reference, left_foot, right_foot, left_foot_ref,

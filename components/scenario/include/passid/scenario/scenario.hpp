@@ -37,6 +37,15 @@ struct LossResponse {
   bool hold_hand = true;          ///< re-activate the hand motion task where the hand is
 };
 
+/// The plan's time against the controller's (controller.pacing): when enabled, the plan runs at
+/// the rate beta gamma of the tank (low-passed), so that a plan the tank cannot pay waits for it
+/// instead of running away from the robot (components/control/README.md). Off by default: the
+/// paper's plan runs in the controller's time.
+struct PlanPacing {
+  bool enabled = false;
+  double time_constant = 0.05;  ///< [s] of the rate's first-order filter
+};
+
 /// Processing of the wrist F/T reading before the force task and the detector see it.
 struct ForceSensorSettings {
   /// [s] first-order low-pass of the contact wrench (0 = raw). The PI+ law of eq. 6 with
@@ -68,6 +77,7 @@ struct Scenario {
   wbc::ContactLossParameters contact_loss;
   LossResponse response;
   ForceSensorSettings force_sensor;
+  PlanPacing pacing;
   // planner
   config::Node planner;              ///< the planner section (its timeline, terrain: planning)
   ScriptNames script;                ///< its names

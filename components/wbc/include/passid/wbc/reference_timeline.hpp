@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,15 @@ class ReferenceTimeline {
   unsigned revision_ = 0;
 };
 
+/// How fast the plan's time runs against the controller's: references are read at plan time
+/// t, their velocities scaled by `rate` and their accelerations by rate^2 (the d rate/dt term
+/// is left out); a contact release starts at the controller's time `real_t` (NaN: t) and ramps
+/// over its duration in that time.
+struct Pace {
+  double rate = 1.0;
+  double real_t = std::numeric_limits<double>::quiet_NaN();
+};
+
 /// Applies a timeline to a controller every cycle: sets each task's reference for time t and
 /// fires the events whose time has come, each once. Names are resolved at configure(); apply()
 /// allocates nothing.
@@ -122,7 +132,7 @@ class ReferenceApplier {
   void configure(Controller& controller, const ReferenceTimeline& timeline);
   /// Fires due events (AddContact at q), then writes every bound task's reference at t.
   void apply(Controller& controller, const ReferenceTimeline& timeline, double t,
-             const Eigen::VectorXd& q);
+             const Eigen::VectorXd& q, const Pace& pace = {});
   /// Forget which events fired.
   void reset();
   /// Events fired so far.

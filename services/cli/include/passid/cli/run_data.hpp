@@ -24,7 +24,8 @@ struct TankRow {
 };
 struct StatusRow {
   std::uint64_t seq;
-  double t, total_us, force_desired, force_measured, com_x, com_y, com_z, contact_residual;
+  double t, total_us, force_desired, force_measured, com_x, com_y, com_z, contact_residual,
+      plan_time;
   int step_status;
   bool contact_lost;
   Point3 com_reference, left_sole, right_sole, left_sole_reference, right_sole_reference;

@@ -1,0 +1,59 @@
+// When the tank runs dry (issue: valves without chattering, balance that survives beta = 0,
+// recovery): the force scenario at both timings and the walk with the paper's own tank, on the
+// Bullet plant in one process, read from the run's summary (valve reversals, beta, recovery,
+// CoM height) and the monitor's checks of the plant's energy.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <iostream>
+
+#include "passid/inprocess/run_inprocess.hpp"
+
+namespace passid::inprocess {
+namespace {
+
+run_analysis::RunResult run(const std::string& file, const std::vector<std::string>& sets = {}) {
+  const scenario::Scenario s =
+      scenario::loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/" + file, sets);
+  run_analysis::RunResult r = runInProcess(s);
+  std::cout << file << ":\n" << run_analysis::describe(r.summary);
+  if (const char* prefix = std::getenv("PASSID_SCENARIO_CSV"))
+    run_analysis::writeCsv(std::string(prefix) + "_" + s.name + ".csv", r.samples);
+  return r;
+}
+
+void expectPassive(const run_analysis::RunSummary& s) {
+  EXPECT_EQ(s.independent_violations, 0) << "margin min " << s.independent_margin_min;
+  EXPECT_EQ(s.balance_violations, 0) << "storage - E_min min " << s.storage_floor_min;
+}
+
+// The paper's Sec. VII problem, measured: with its own tank (5 J, P_low -1 W) the first lift-off
+// empties the tank, beta gamma falls to about 0 while the plan runs on, and TALOS falls (at
+// 4.3 s). With the plan paced by beta gamma (controller.pacing) the plan waits for the tank: the
+// robot stands, passive by the monitor's independent check, while the plan's time lags. The
+// walk itself is not reached this way (the tank does not refill while the plan waits; issue
+// "When the tank runs dry"), so the run is cut at 8 s.
+TEST(TankDegradation, PacingHoldsThePlanWhileThePapersTankIsDry) {
+  const run_analysis::RunResult unpaced =
+      run("walk_20cm_paper_tank.yaml", {"duration=8", "controller.pacing.enabled=false"});
+  EXPECT_TRUE(unpaced.summary.fell) << "the paper's tank no longer stalls the swing: see the "
+                                       "walk acceptance of the tank-degradation issue";
+  EXPECT_LT(unpaced.summary.fall_time, 6.0);
+  ASSERT_FALSE(unpaced.samples.plan_time.empty());
+  EXPECT_DOUBLE_EQ(unpaced.samples.plan_time.back(), unpaced.samples.t.back());
+
+  const run_analysis::RunResult paced =
+      run("walk_20cm_paper_tank.yaml",
+          {"duration=8", "controller.pacing.enabled=true", "controller.pacing.time_constant=0.05"});
+  const run_analysis::RunSummary& s = paced.summary;
+  EXPECT_FALSE(s.fell) << s.fall_reason << " at " << s.fall_time;
+  expectPassive(s);
+  ASSERT_FALSE(paced.samples.plan_time.empty());
+  const double lag = paced.samples.t.back() - paced.samples.plan_time.back();
+  std::cout << "plan time " << paced.samples.plan_time.back() << " s at " << paced.samples.t.back()
+            << " s; beta at 0 for " << s.beta_zero_time << " s\n";
+  EXPECT_GT(lag, 3.0) << "the plan did not wait for the tank";
+}
+
+}  // namespace
+}  // namespace passid::inprocess
