@@ -7,6 +7,7 @@ dt: 0.001                # s, control period
 force_regularisation: 1.0e-5         # weight of ||f||^2, keeps the QP strictly convex
 acceleration_regularisation: 1.0e-8  # weight of ||a||^2
 fallback_damping: 5.0                # N.m.s/rad, damping of the fallback torque
+balance_damping: 100.0  # 1/s, D of the balance layer: (1 - beta gamma)(-D xdot) (README.md)
 qp_warm_start: false     # cold solves measured faster on the controller's QPs (BM_QpRecorded)
 
 tank:

@@ -88,9 +88,10 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
   s.fallback_damping = R::nonNegative(root["fallback_damping"], s.fallback_damping);
   s.qp_warm_start = R::flag(root["qp_warm_start"], s.qp_warm_start);
   s.balance_damping = R::number(root["balance_damping"], s.balance_damping);
-  if (!(s.balance_damping >= 0.0 && s.balance_damping <= 100.0))
-    root["balance_damping"].fail("value " + root["balance_damping"].dump() +
-                                 " must be in [0, 100] 1/s");
+  // D dt <= 0.5: the sampled decay xdot_{k+1} = (1 - D dt) xdot_k stays monotone and well damped.
+  if (!(s.balance_damping >= 0.0 && s.balance_damping * s.dt <= 0.5))
+    root["balance_damping"].fail("value " + root["balance_damping"].dump() + " must be in [0, " +
+                                 std::to_string(0.5 / s.dt) + "] 1/s (D dt <= 0.5)");
   if (const Node t = root["tank"]; t.defined()) {
     s.tank.e_max = R::number(t["e_max"], s.tank.e_max);
     s.tank.e_min = R::number(t["e_min"], s.tank.e_min);

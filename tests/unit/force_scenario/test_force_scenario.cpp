@@ -61,6 +61,8 @@ TEST(ForceScenario, PassiveStandsTracksTheForceAndDetectsTheLoss) {
   EXPECT_GT(sum.contact_loss_detect_delay, 0.0);
   EXPECT_LT(sum.contact_loss_detect_delay, 1.0);
   EXPECT_LE(sum.valve_reversals_per_s, 2.0);  // no chatter after the removal
+  EXPECT_GE(sum.recovery_time, 0.0);
+  EXPECT_LE(sum.recovery_time, 3.0);
 }
 
 // The paper's robot falls without the tank and the passivity constraint. Here: recorded and

@@ -31,6 +31,10 @@ TEST(PaperTiming, PassiveStaysUpAndPassive) {
   EXPECT_GE(s.storage_min, 0.0);
   // The valves reopen no faster than tank.valve_reopen_time: no chatter (Fig. 5's oscillation).
   EXPECT_LE(s.valve_reversals_per_s, 2.0);
+  // The balance layer holds TALOS while the force task pushes into nothing, and it comes back.
+  EXPECT_LE(s.com_drop_max, 0.03);
+  EXPECT_GE(s.recovery_time, 0.0) << "never back within 1 cm with beta >= 0.9";
+  EXPECT_LE(s.recovery_time, 3.0);
 }
 
 TEST(PaperTiming, ClassicIsReported) {

@@ -51,7 +51,7 @@ struct ControllerSettings {
   double fallback_damping = 5.0;              ///< N.m.s/rad of the fallback torque
   /// 1/s: the balance layer (README.md): the tasks' law is bg o + (1 - bg)(-D xdot), so that
   /// what the tank cannot pay is damped instead of dropped. 0: the paper's bg o alone.
-  double balance_damping = 5.0;
+  double balance_damping = 100.0;
   bool qp_warm_start = false;  ///< seed each QP with the previous active set (slower here)
   /// Cycles between two evaluations of min eig sym(Lambda Kp) (Sec. V-A's condition for the
   /// paper's S; an eigen-decomposition), 0: never.
