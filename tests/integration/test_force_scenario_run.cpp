@@ -1,5 +1,6 @@
-// Issue #7: `passid run --compare` of the force-contact scenario, both variants in lockstep over
-// DDS with the Bullet plant; asserts the passive acceptance and reports the real-time factor.
+// `passid run --compare` of the force-contact scenario, both variants in lockstep over DDS with
+// the Bullet plant: the default timing (the passive acceptance, the real-time factor) and the
+// paper's timing (the loss acted on 2 s late: passive, held and recovered; classic flagged).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -92,4 +93,38 @@ TEST(ForceScenarioRun, PassiveMeetsTheAcceptanceAndClassicIsReported) {
   std::cout << "passive: force RMS 30 N " << passive["force_rms_30n"] << " N, tank ["
             << passive["tank_min"] << ", " << passive["tank_max"] << "] J, real-time factor "
             << passive["real_time_factor"] << "; classic: fell " << classic["fell"] << "\n";
+}
+
+TEST(ForceScenarioRun, PapersTimingPassiveRecoversClassicIsFlagged) {
+  const std::string out = ::testing::TempDir() + "/passid_force_paper_run";
+  std::filesystem::remove_all(out);
+  const std::string cmd = std::string(PASSID_SERVICES_DIR) + "/passid run " + PASSID_CONFIG_DIR +
+                          "/scenarios/force_contact_paper.yaml --compare --quiet --domain 201 "
+                          "--out " +
+                          out + " > " + out + ".log 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << cmd;
+  ASSERT_EQ(WEXITSTATUS(status), 0)
+      << "see " << out << ".log\n"
+      << passid::cli::fileTail(out + ".log", 12) << "\n"
+      << serviceLogs(out + "/passive") << serviceLogs(out + "/classic");
+
+  const auto passive = readJson(out + "/passive/summary.json");
+  EXPECT_FALSE(passive["fell"].get<bool>());
+  EXPECT_GT(passive["contact_loss_detect_delay"].get<double>(), 1.5);  // the paper's late response
+  EXPECT_EQ(passive["independent_violations"].get<int>(), 0);
+  EXPECT_EQ(passive["balance_violations"].get<int>(), 0);
+  EXPECT_LE(passive["valve_reversals_per_s"].get<double>(), 2.0);
+  EXPECT_LE(passive["com_drop_max"].get<double>(), 0.03);
+  ASSERT_FALSE(passive["recovery_time"].is_null()) << "never back at its references";
+  EXPECT_LE(passive["recovery_time"].get<double>(), 3.0);
+
+  // The classic controller delivers more than any storage it could declare: the monitor's
+  // independent check, fed by the plant's states, flags it.
+  const auto classic = readJson(out + "/classic/summary.json");
+  EXPECT_GT(classic["independent_violations"].get<int>(), 0);
+  std::cout << "paper's timing, passive: CoM drop " << passive["com_drop_max"] << " m, recovery "
+            << passive["recovery_time"] << " s, reversals " << passive["valve_reversals_per_s"]
+            << "/s; classic: independent violations " << classic["independent_violations"]
+            << ", fell " << classic["fell"] << "\n";
 }

@@ -1,7 +1,10 @@
 // Mutation tests of the passivity evidence: each defect injected into the controller (after
 // its ledger, so that its own figures do not show it) must be flagged by the monitor's
 // independent check (the energy the plant received against the declared storage) in the
-// force scenario; the unmutated passive controller never is (test_force_scenario).
+// force scenario; the unmutated passive controller never is (test_force_scenario). A wrong S
+// shows only where the storage matters against the tank's floor: in the paper's timing, whose
+// late response drains the tank while the springs hold energy (the default timing now keeps
+// beta at 1 and the tank above 2 J, where S's sign changes nothing the plant receives).
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -11,10 +14,10 @@
 namespace passid::inprocess {
 namespace {
 
-run_analysis::RunSummary runMutant(const wbc::FaultInjection& fault, const char* name) {
-  const scenario::Scenario s =
-      scenario::loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml",
-                             {"controller.mode=passive"});
+run_analysis::RunSummary runMutant(const wbc::FaultInjection& fault, const char* name,
+                                   const char* file = "force_contact.yaml") {
+  const scenario::Scenario s = scenario::loadScenario(
+      std::string(PASSID_CONFIG_DIR) + "/scenarios/" + file, {"controller.mode=passive"});
   const run_analysis::RunResult r = runInProcess(s, fault);
   std::cout << name << ":\n"
             << run_analysis::describe(r.summary) << "first independent violation at "
@@ -53,7 +56,7 @@ TEST(PassivityMutations, TankIntegrationSkippedIsFlagged) {
 TEST(PassivityMutations, StorageWithTheWrongSignIsFlagged) {
   wbc::FaultInjection f;
   f.flip_storage_sign = true;
-  expectFlagged(runMutant(f, "S with the wrong sign"));
+  expectFlagged(runMutant(f, "S with the wrong sign", "force_contact_paper.yaml"));
 }
 
 }  // namespace
