@@ -44,9 +44,9 @@ TEST(TankDegradation, PacingHoldsThePlanWhileThePapersTankIsDry) {
   ASSERT_FALSE(unpaced.samples.plan_time.empty());
   EXPECT_DOUBLE_EQ(unpaced.samples.plan_time.back(), unpaced.samples.t.back());
 
-  const run_analysis::RunResult paced = run(
-      "walk_20cm_paper_tank.yaml",
-      {"duration=5", "controller.pacing.enabled=true", "controller.pacing.time_constant=0.05"});
+  const run_analysis::RunResult paced =
+      run("walk_20cm_paper_tank.yaml",
+          {"duration=5", "controller.pacing.enabled=true", "controller.pacing.time_constant=0.05"});
   const run_analysis::RunSummary& s = paced.summary;
   EXPECT_FALSE(s.fell) << s.fall_reason << " at " << s.fall_time;
   expectPassive(s);
@@ -55,6 +55,30 @@ TEST(TankDegradation, PacingHoldsThePlanWhileThePapersTankIsDry) {
   std::cout << "plan time " << paced.samples.plan_time.back() << " s at " << paced.samples.t.back()
             << " s; beta at 0 for " << s.beta_zero_time << " s\n";
   EXPECT_GT(lag, 1.0) << "the plan did not wait for the tank";
+}
+
+// The paper's own valves and tasks (tank.valve_reopen_time 0: the valves follow every cycle;
+// balance_damping 0: the tasks scaled by beta gamma alone) on the default force run: still
+// passive by the independent check, but the removal drains the tank (beta drops), which the
+// balance layer and the valve dynamics of the default configuration prevent (beta stays at 1).
+TEST(TankDegradation, ThePapersValvesWithoutTheBalanceLayerDrainTheTank) {
+  scenario::Scenario sc =
+      scenario::loadScenario(std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml");
+  sc.controller.set("balance_damping", 0.0);
+  config::Node tank = sc.controller["tank"];
+  tank.set("valve_reopen_time", 0.0);
+  sc.controller.set("tank", tank);
+  const run_analysis::RunSummary s = runInProcess(sc).summary;
+  std::cout << "the paper's valves, no balance layer:\n" << run_analysis::describe(s);
+  EXPECT_FALSE(s.fell) << s.fall_reason << " at " << s.fall_time;
+  expectPassive(s);
+  EXPECT_LT(s.beta_min, 0.5) << "the modes changed nothing";
+
+  const run_analysis::RunSummary d =
+      run("force_contact.yaml").summary;  // the default: D = 100 1/s, valves reopen in 0.5 s
+  expectPassive(d);
+  EXPECT_GT(d.beta_min, 0.9);
+  EXPECT_LT(d.valve_reversals_per_s, s.valve_reversals_per_s);
 }
 
 }  // namespace

@@ -262,6 +262,16 @@ TEST_F(YamlVariants, TankEmaxNotAboveEmin) {
   expectError(variant("e_max: 5.0", "e_max: .inf"), {"tank.e_max", ".inf"});
 }
 
+TEST_F(YamlVariants, BalanceDampingOutOfRange) {
+  // D dt <= 0.5 (components/wbc/README.md, "Balance layer"): 500 1/s at dt = 1 ms
+  expectError(variant("balance_damping: 100.0", "balance_damping: 600.0"),
+              {"balance_damping", "600"});
+  expectError(variant("balance_damping: 100.0", "balance_damping: -1.0"),
+              {"balance_damping", "-1"});
+  expectError(variant("balance_damping: 100.0", "balance_damping: .nan"),
+              {"balance_damping", "nan"});
+}
+
 TEST_F(YamlVariants, ForceTaskOnUnknownContact) {
   expectError(variant("contact: hand", "contact: right_hand"),
               {"force_tasks[0].contact", "'right_hand'"});
