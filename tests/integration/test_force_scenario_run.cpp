@@ -34,20 +34,28 @@ nlohmann::json readJson(const std::string& path) {
   return j;
 }
 
+/// Runs `passid run <scenario> --compare` on `domain` into TempDir()/<name>; true when it ended
+/// well (a failure is recorded with the run's and the services' logs).
+bool runCompare(const std::string& scenario, int domain, const std::string& name,
+                std::string& out) {
+  out = ::testing::TempDir() + "/" + name;
+  std::filesystem::remove_all(out);
+  const std::string cmd = std::string(PASSID_SERVICES_DIR) + "/passid run " + PASSID_CONFIG_DIR +
+                          "/scenarios/" + scenario + " --compare --quiet --domain " +
+                          std::to_string(domain) + " --out " + out + " > " + out + ".log 2>&1";
+  const int status = std::system(cmd.c_str());
+  const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  EXPECT_TRUE(ok) << cmd << "\nsee " << out << ".log\n"
+                  << passid::cli::fileTail(out + ".log", 12) << "\n"
+                  << serviceLogs(out + "/passive") << serviceLogs(out + "/classic");
+  return ok;
+}
+
 }  // namespace
 
 TEST(ForceScenarioRun, PassiveMeetsTheAcceptanceAndClassicIsReported) {
-  const std::string out = ::testing::TempDir() + "/passid_force_scenario_run";
-  std::filesystem::remove_all(out);
-  const std::string cmd = std::string(PASSID_SERVICES_DIR) + "/passid run " + PASSID_CONFIG_DIR +
-                          "/scenarios/force_contact.yaml --compare --quiet --domain 200 --out " +
-                          out + " > " + out + ".log 2>&1";
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status)) << cmd;
-  ASSERT_EQ(WEXITSTATUS(status), 0)
-      << "see " << out << ".log\n"
-      << passid::cli::fileTail(out + ".log", 12) << "\n"
-      << serviceLogs(out + "/passive") << serviceLogs(out + "/classic");
+  std::string out;
+  ASSERT_TRUE(runCompare("force_contact.yaml", 200, "passid_force_scenario_run", out));
 
   const auto passive = readJson(out + "/passive/summary.json");
   EXPECT_EQ(passive["mode"], "passive");
@@ -96,18 +104,8 @@ TEST(ForceScenarioRun, PassiveMeetsTheAcceptanceAndClassicIsReported) {
 }
 
 TEST(ForceScenarioRun, PapersTimingPassiveRecoversClassicIsFlagged) {
-  const std::string out = ::testing::TempDir() + "/passid_force_paper_run";
-  std::filesystem::remove_all(out);
-  const std::string cmd = std::string(PASSID_SERVICES_DIR) + "/passid run " + PASSID_CONFIG_DIR +
-                          "/scenarios/force_contact_paper.yaml --compare --quiet --domain 201 "
-                          "--out " +
-                          out + " > " + out + ".log 2>&1";
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status)) << cmd;
-  ASSERT_EQ(WEXITSTATUS(status), 0)
-      << "see " << out << ".log\n"
-      << passid::cli::fileTail(out + ".log", 12) << "\n"
-      << serviceLogs(out + "/passive") << serviceLogs(out + "/classic");
+  std::string out;
+  ASSERT_TRUE(runCompare("force_contact_paper.yaml", 201, "passid_force_paper_run", out));
 
   const auto passive = readJson(out + "/passive/summary.json");
   EXPECT_FALSE(passive["fell"].get<bool>());

@@ -2,6 +2,7 @@
 #include "passid/control/force_contact_supervisor.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "passid/dynamics/kinematics.hpp"
 
@@ -87,18 +88,14 @@ std::string ForceContactSupervisor::adopt(const wbc::ReferenceTimeline& plan) {
 void ForceContactSupervisor::update(double t, const Eigen::VectorXd& q, const Eigen::VectorXd&,
                                     const dynamics::Vector6& wrist_wrench) {
   // The plan's time runs at the rate the tank lets the tasks act (beta gamma of the last step,
-  // first-order filtered): a plan the tank cannot pay waits for it.
-  if (!have_t_) {
+  // first-order filtered): a plan the tank cannot pay waits for it. Without pacing it is t.
+  if (!settings_.pacing.enabled || std::isnan(last_t_)) {
     plan_time_ = t;
     plan_rate_ = 1.0;
-    have_t_ = true;
   } else {
     const double dt = std::max(0.0, t - last_t_);
-    double target = 1.0;
-    if (settings_.pacing.enabled) {
-      const wbc::TankTelemetry& tk = controller_.output().tank;
-      target = std::clamp(tk.beta * tk.gamma, 0.0, 1.0);
-    }
+    const wbc::TankTelemetry& tk = controller_.output().tank;
+    const double target = std::clamp(tk.beta * tk.gamma, 0.0, 1.0);
     plan_rate_ += std::min(1.0, dt / settings_.pacing.time_constant) * (target - plan_rate_);
     plan_time_ += plan_rate_ * dt;
   }

@@ -147,9 +147,8 @@ void appendCsvRow(std::string& out, const msg::TankState& s, const msg::TankStat
 
 std::string csvHeader(const msg::ControllerStatus&) {
   return "seq,t,step_status,qp_status,qp_iterations,dynamics_us,tank_us,build_us,solve_us,"
-         "total_us,contact_residual,plan_time,plan_rate,fallback_used,contact_lost,force_task_"
-         "active,force_desired,"
-         "force_measured,"
+         "total_us,contact_residual,plan_time,plan_rate,fallback_used,contact_lost,"
+         "force_task_active,force_desired,force_measured,"
          "com_x,com_y,com_z,com_ref_x,com_ref_y,com_ref_z,lf_x,lf_y,lf_z,rf_x,rf_y,rf_z,lf_ref_x,"
          "lf_ref_y,lf_ref_z,rf_ref_x,rf_ref_y,rf_ref_z,active_tasks,active_contacts";
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 
 #include "passid/dynamics/data.hpp"
@@ -91,8 +92,8 @@ class ForceContactSupervisor {
   bool first_ = true;
   double desired_normal_ = 0.0;
   dynamics::SE3 tool_;
-  double plan_time_ = 0.0, plan_rate_ = 1.0, last_t_ = 0.0;
-  bool have_t_ = false;
+  double plan_time_ = 0.0, plan_rate_ = 1.0;
+  double last_t_ = std::numeric_limits<double>::quiet_NaN();  ///< NaN: no update yet
 };
 
 }  // namespace passid::control
