@@ -5,6 +5,7 @@ add_library(passid_planning
   src/zmp_preview.cpp
   src/walk_plan.cpp
   src/walk_timeline.cpp
+  src/walk_posture.cpp
   src/tank_design.cpp
   src/terrain_map.cpp
   src/scenario_plan.cpp)

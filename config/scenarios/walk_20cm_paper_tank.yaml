@@ -41,6 +41,7 @@ planner:
     contacts: {left: left_foot, right: right_foot}
     foot_tasks: {left: left_foot_motion, right: right_foot_motion}
     com_task: com
+    posture: plan              # plan: the posture follows the walk (IK) | initial: q0 held (the paper)
     tank_design: {enabled: false}   # the paper's tank above, not one designed from the plan
     limits: {max_step_length: 0.45, max_step_height: 0.15, min_step_width: 0.10, max_com_offset: 0.4}
 

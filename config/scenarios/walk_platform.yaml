@@ -51,6 +51,7 @@ planner:
     contacts: {left: left_foot, right: right_foot}
     foot_tasks: {left: left_foot_motion, right: right_foot_motion}
     com_task: com
+    posture: plan              # plan: the posture follows the walk (IK) | initial: q0 held (the paper)
     # The tank from the reference trajectories (components/planner_bridge/README.md, "The
     # tank of the walk"): off = the paper's 5 J / -1 W above, with which the robot falls.
     tank_design: {enabled: true, energy_margin: 3.0, power_margin: 2.0}

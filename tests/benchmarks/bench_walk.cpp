@@ -8,6 +8,7 @@
 
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/inprocess/run_inprocess.hpp"
+#include "passid/planning/walk_posture.hpp"
 #include "passid/planning/walk_timeline.hpp"
 #include "passid/run_analysis/run_analysis.hpp"
 #include "passid/sim_bridge/plant.hpp"
@@ -36,6 +37,27 @@ void BM_WalkPlan(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_WalkPlan)->Unit(benchmark::kMillisecond);
+
+/// BM_WalkPosture: the posture reference that follows walk_20cm (planner.walk.posture: plan):
+/// whole-body IK at every com_segment knot and its two neighbours, the posture pieces.
+void BM_WalkPosture(benchmark::State& st) {
+  const scenario::Scenario s = scenario::loadScenario(kWalk);
+  sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
+  const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
+  const Eigen::VectorXd q0 = plant.q();
+  const planning::WalkSettings w = planning::parseWalkSettings(s);
+  const planning::WalkPlan plan =
+      planning::planScenarioWalk(s, w, model, q0, planning::flatGround());
+  const planning::SoleFrames frames = planning::soleFrames(s, w, model);
+  wbc::ReferenceTimeline walk;
+  planning::appendWalkTimeline(w, plan, walk);
+  for (auto _ : st) {
+    wbc::ReferenceTimeline timeline = walk;
+    planning::appendWalkPosture(w, plan, model, q0, frames, "posture", timeline);
+    benchmark::DoNotOptimize(timeline.segments().data());
+  }
+}
+BENCHMARK(BM_WalkPosture)->Unit(benchmark::kMillisecond);
 
 /// BM_WalkControllerStep: one control cycle (plan applied, controller step: state in -> torque out)
 /// while walk_20cm walks on the Bullet plant (the plant's step is not counted); 2.5 s of walking

@@ -24,6 +24,7 @@
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/planner_bridge/walk_plan_messages.hpp"
 #include "passid/planning/scenario_plan.hpp"
+#include "passid/planning/walk_posture.hpp"
 #include "passid/planning/walk_timeline.hpp"
 #include "passid/wbc_messages/reference_messages.hpp"
 #include "passid_msgs/EventsPubSubTypes.h"
@@ -57,6 +58,8 @@ struct PlannerComponent::Walk {
   /// may have left left0/right0, which an external walk's first steps start from.
   double feet_leave_at = std::numeric_limits<double>::infinity();
   std::unique_ptr<dynamics::Model> model;  ///< for the tank design of an external walk
+  Eigen::VectorXd q0;                      ///< the description's initial_q (its posture)
+  planning::SoleFrames frames;
 };
 
 namespace {
@@ -146,6 +149,8 @@ void PlannerComponent::configure() {
     walk_->right0 = dynamics::framePlacement(model, data, frames.right);
     walk_->feet_leave_at = firstFootRelease(walk_->settings, timeline);
     walk_->model = std::make_unique<dynamics::Model>(model);
+    walk_->q0 = q0;
+    walk_->frames = frames;
   }
   publishPlan(wbc_messages::toMessages(timeline, planned.plan.id, true, planned.plan.tank));
   std::cerr << "passid-planner: plan of " << timeline.segments().size() << " segments and "
@@ -300,8 +305,13 @@ void PlannerComponent::handleWalkPlan(const msg::WalkPlanRequest& request, doubl
   wbc::ReferenceTimeline timeline;  // the capacity of the controller's
   try {
     planning::appendWalkTimeline(w, plan, timeline);
+    if (w.posture_follows_plan)  // the posture follows it, as the scenario's own walk's
+      planning::appendWalkPosture(w, plan, *walk_->model, walk_->q0, walk_->frames,
+                                  scenario_.script.posture_task, timeline);
   } catch (const std::length_error& e) {
     return reject(std::string("too long for the controller's timeline (") + e.what() + ")");
+  } catch (const std::invalid_argument& e) {
+    return reject(e.what());
   }
   const unsigned id = next_plan_id_++;
   // its own tank design when the scenario designs the walk's tank, else none: the controller

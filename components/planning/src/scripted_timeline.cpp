@@ -7,6 +7,7 @@
 #include "passid/dynamics/configuration.hpp"
 #include "passid/dynamics/data.hpp"
 #include "passid/dynamics/kinematics.hpp"
+#include "passid/planning/walk_posture.hpp"
 #include "passid/planning/walk_timeline.hpp"
 
 namespace passid::planning {
@@ -91,6 +92,14 @@ ScriptInfo buildScriptedTimeline(const scenario::Scenario& s, const dynamics::Mo
     info.walk_plan =
         planScenarioWalk(s, info.walk_settings, model, q0, scenarioSupport(s, info.walk_settings));
     appendWalkTimeline(info.walk_settings, info.walk_plan, timeline);
+    if (info.walk_settings.posture_follows_plan) {
+      try {
+        appendWalkPosture(info.walk_settings, info.walk_plan, model, q0,
+                          soleFrames(s, info.walk_settings, model), info.posture_task, timeline);
+      } catch (const std::invalid_argument& e) {
+        throw scenario::ScenarioError(s.file + ": planner.walk." + e.what());
+      }
+    }
     return info;
   }
   info.tool_frame = s.script.tool_frame;

@@ -121,6 +121,11 @@ WalkSettings readWalkSettings(const Node& node) {
     cn.rejectUnknown();
   }
   n.text("com_task", w.com_task);
+  std::string posture = "plan";
+  n.text("posture", posture);
+  if (posture != "plan" && posture != "initial")
+    n.fail("posture", "'" + posture + "' is not plan or initial");
+  w.posture_follows_plan = posture == "plan";
   if (const Node t = n.child("tank_design"); t.defined()) {
     WalkNode tn(t);
     tn.flag("enabled", w.tank_design.enabled);

@@ -57,13 +57,17 @@ void Contact::release(double t, double duration) {
   // Ramp from the current bound, so a repeated release never raises it again.
   release_from_ = max_now_;
   state_ = State::Releasing;
-  release_t0_ = t;
+  release_t_last_ = t;
+  release_progress_ = 0.0;
+  release_rate_ = 1.0;
   release_duration_ = duration;
 }
 
 bool Contact::update(double t) {
   if (state_ != State::Releasing) return false;
-  const double s = (t - release_t0_) / release_duration_;
+  release_progress_ += release_rate_ * std::max(0.0, t - release_t_last_) / release_duration_;
+  release_t_last_ = std::max(release_t_last_, t);
+  const double s = release_progress_;
   if (s >= 1.0) {
     state_ = State::Inactive;
     max_now_ = 0.0;

@@ -334,6 +334,13 @@ void ReferenceApplier::apply(Controller& controller, const ReferenceTimeline& ti
         break;
     }
   }
+  // A release's ramp runs in the plan's time: at the plan's rate while its window lasts.
+  for (std::size_t i = 0; i < events.size() && i < fired_.size(); ++i) {
+    const TimelineEvent& e = events[i];
+    if (!fired_[i] || e.kind != TimelineEvent::RemoveContact || t > e.t + e.duration) continue;
+    if (Contact* c = controller.contact(e.name); c && c->state() == Contact::State::Releasing)
+      c->setReleaseRate(pace.rate);
+  }
   for (const Binding& b : bindings_) {
     const TaskSegment* seg = timeline.find(b.name, t);
     if (!seg) continue;

@@ -153,6 +153,44 @@ TEST(ReferenceApplier, SetsReferencesFiresEventsOnceAndRejectsUnknownNames) {
   EXPECT_THROW(ap.configure(*c, bad_event), std::invalid_argument);
 }
 
+TEST(ReferenceApplier, APacedPlansReleaseRampsInThePlansTime) {
+  // A release of 0.2 s (plan time) with the plan at half rate lasts 0.4 s of the controller's
+  // time; a stopped plan holds the bound.
+  const dynamics::Model& m = talos();
+  const Eigen::VectorXd q = standing(m);
+  for (double rate : {1.0, 0.5, 0.0}) {
+    SCOPED_TRACE(rate);
+    auto c = wbc::buildControllerFromYaml(
+        m, std::string(PASSID_CONFIG_DIR) + "/controller/talos.yaml", q);
+    wbc::ReferenceTimeline tl;
+    tl.add(wbc::TimelineEvent{0.0, wbc::TimelineEvent::RemoveContact, "left_foot", 0.2});
+    wbc::ReferenceApplier ap;
+    ap.configure(*c, tl);
+    wbc::Contact& foot = *c->contact("left_foot");
+    const double full = foot.maxNormalForce();
+    ASSERT_GT(full, 0.0);
+    const double dt = 1e-3;
+    double plan_t = 0.0, bound_at_0_1 = -1.0;
+    for (int k = 0; k <= 400; ++k) {  // 0.4 s of the controller's time
+      const double t = k * dt;
+      ap.apply(*c, tl, plan_t, q, wbc::Pace{rate, t});
+      foot.update(t);  // what Controller::step does first
+      if (k == 100) bound_at_0_1 = foot.maxNormalForce();
+      plan_t += rate * dt;
+    }
+    if (rate == 1.0) {
+      EXPECT_NEAR(bound_at_0_1, 0.5 * full, 1e-6 * full);
+      EXPECT_EQ(foot.state(), wbc::Contact::State::Inactive);
+    } else if (rate == 0.5) {
+      EXPECT_NEAR(bound_at_0_1, 0.75 * full, 1e-3 * full);
+      EXPECT_LT(foot.maxNormalForce(), 0.01 * full);  // about done at 0.4 s
+    } else {
+      EXPECT_DOUBLE_EQ(foot.maxNormalForce(), full);  // held
+      EXPECT_EQ(foot.state(), wbc::Contact::State::Releasing);
+    }
+  }
+}
+
 TEST(ContactLossDetector, DebouncedLowForceOrTravelThroughTheSurface) {
   wbc::ContactLossParameters p;
   p.min_desired_force = 5.0;

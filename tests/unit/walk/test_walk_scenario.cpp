@@ -66,11 +66,35 @@ TEST(WalkScenario, StepsUpTheFiveCentimetrePlatformWithHeightsFromTheOctoMap) {
   EXPECT_NEAR(r.samples.left_foot_ref.back().z(), 0.05, 1e-9);
 }
 
+TEST(WalkScenario, ThePostureThatFollowsThePlanKeepsTheCoMAtItsHeight) {
+  // The first step and a half. With the posture held at half-sitting (the paper's), the swing
+  // leg's lift fights the posture task and the CoM rises ~8 mm above its reference; the
+  // posture that follows the walk (planner.walk.posture: plan) keeps it within a few mm.
+  double drop[2] = {0.0, 0.0}, rms[2] = {0.0, 0.0};
+  int i = 0;
+  for (const char* mode : {"plan", "initial"}) {
+    auto over = extraOverrides();
+    over.push_back(std::string("planner.walk.posture=") + mode);
+    over.push_back("duration=4.6");
+    const run_analysis::RunResult r = runInProcess(scenario::loadScenario(kWalk, over));
+    std::cout << mode << ": " << run_analysis::describe(r.summary);
+    EXPECT_FALSE(r.summary.fell) << mode;
+    EXPECT_EQ(r.summary.independent_violations, 0) << mode;
+    drop[i] = r.summary.com_drop_max;
+    rms[i++] = r.summary.com_rms;
+  }
+  EXPECT_LT(drop[0], 0.005);
+  EXPECT_GT(drop[1], 0.007);
+  EXPECT_LT(rms[0], 0.6 * rms[1]);
+}
+
 TEST(WalkScenario, ThePapersTankEmptiesAtTheFirstLiftOff) {
   // Sec. VI-B: "during the quasi-static swing the energy tank is emptied and beta decreases to
-  // 0". With E_max 5 J and P_low -1 W the tank cannot pay the first swing.
+  // 0". With E_max 5 J and P_low -1 W and the paper's posture (half-sitting held) the tank
+  // cannot pay the first swing.
   auto over = extraOverrides();
   over.push_back("planner.walk.tank_design.enabled=false");
+  over.push_back("planner.walk.posture=initial");
   over.push_back("duration=6.0");
   const scenario::Scenario s = scenario::loadScenario(kWalk, over);
   const run_analysis::RunResult r = runInProcess(s);

@@ -57,6 +57,10 @@ struct WalkSettings {
   double min_step_width = 0.10;   ///< [m] lateral distance between the feet
   double max_com_offset = 0.40;   ///< [m] CoM to the feet's midpoint, horizontal
   TankDesignSettings tank_design;
+  /// planner.walk.posture: true ("plan"), the posture reference follows the walk (whole-body
+  /// IK of the CoM and soles, planning/walk_posture.hpp); false ("initial"), it holds q0's
+  /// joints (the paper's half-sitting regularisation).
+  bool posture_follows_plan = true;
 };
 
 }  // namespace passid::scenario

@@ -50,6 +50,9 @@ class Contact {
   /// Starts ramping the maximum normal force linearly from its current value to 0 over
   /// `duration` from time t (a repeated release continues from the current bound).
   void release(double t, double duration);
+  /// The ramp advances at `rate` x the time passed (a paced plan's rate, wbc::Pace; release()
+  /// sets 1: the controller's time). 0 holds the bound.
+  void setReleaseRate(double rate) { release_rate_ = rate; }
   /// Advances the ramp; returns true when the release ended at this call (contact now inactive).
   bool update(double t);
   /// Current bounds of the total normal force.
@@ -68,7 +71,8 @@ class Contact {
   Eigen::MatrixXd T_;
   SE3Task task_;
   State state_ = State::Inactive;
-  double max_now_ = 0.0, release_from_ = 0.0, release_t0_ = 0.0, release_duration_ = 0.0;
+  double max_now_ = 0.0, release_from_ = 0.0, release_duration_ = 0.0;
+  double release_progress_ = 0.0, release_t_last_ = 0.0, release_rate_ = 1.0;
 };
 
 }  // namespace passid::wbc
