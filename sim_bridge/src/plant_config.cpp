@@ -88,10 +88,11 @@ BoxConfig readBox(const Node& node) {
   return b;
 }
 
-PlantConfig loadPlantConfig(const std::string& path) {
+PlantConfig loadPlantConfig(const std::string& path, const std::vector<std::string>& overrides) {
   if (!fs::is_regular_file(path))
     throw ConfigError("plant configuration file '" + path + "' does not exist");
-  const Node root = Node::loadFile(path);
+  Node root = Node::loadFile(path);
+  config::applySets(root, overrides);
   PlantConfig c;
   c.source = path;
   section(root, {"robot", "simulation", "solver", "contact", "joints", "world", "sensors",

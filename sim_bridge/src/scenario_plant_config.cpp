@@ -6,7 +6,7 @@
 namespace passid::sim_bridge {
 
 PlantConfig scenarioPlantConfig(const scenario::Scenario& s) {
-  PlantConfig config = loadPlantConfig(s.sim_config);
+  PlantConfig config = loadPlantConfig(s.sim_config, s.sim_overrides);
   if (std::filesystem::weakly_canonical(config.robot_yaml) != s.robot_yaml)
     throw scenario::ScenarioError(s.file + ": robot: '" + s.robot_yaml + "' is not the robot of " +
                                   s.sim_config + " ('" + config.robot_yaml + "')");

@@ -340,9 +340,23 @@ void applySets(Node& root, const std::vector<std::string>& sets, const SetRules&
       const std::string here = walked.empty() ? p : walked + "." + p;
       if (p.empty()) throw ConfigError(where + ": empty key");
       if (cur.IsSequence()) {
-        if (!isIndex(p))
-          throw ConfigError(where + ": " + walked + " is a list, '" + p + "' is not an index");
-        const std::size_t idx = std::stoul(p);
+        // an entry by index, or by its `name` (lists of named maps: tasks, contacts, bodies)
+        std::size_t idx = cur.size();
+        if (isIndex(p)) {
+          idx = std::stoul(p);
+        } else {
+          std::string names;
+          for (std::size_t k = 0; k < cur.size() && idx == cur.size(); ++k) {
+            const YAML::Node entry = cur[k];
+            if (entry.IsMap() && entry["name"] && entry["name"].IsScalar()) {
+              if (entry["name"].Scalar() == p) idx = k;
+              names += (names.empty() ? "" : ", ") + entry["name"].Scalar();
+            }
+          }
+          if (idx == cur.size())
+            throw ConfigError(where + ": " + walked + " is a list with no entry named '" + p + "'" +
+                              (names.empty() ? "" : " (names: " + names + ")"));
+        }
         if (idx >= cur.size())
           throw ConfigError(where + ": " + walked + " has " + std::to_string(cur.size()) +
                             " entries, no index " + p);

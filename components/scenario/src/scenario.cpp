@@ -1,6 +1,7 @@
 // Scenario file: overrides, relative paths, the controller merge and the typed sections.
 #include "passid/scenario/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -194,7 +195,29 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   s.dir = fs::path(s.file).parent_path().string();
   Node root = Node::loadFile(s.file);
   if (!root.isMap()) throw ScenarioError(s.file + ": the scenario is not a map");
-  config::applySets(root, overrides);
+  // An override of `controller.` or `sim.` that the scenario's own section cannot take (a key
+  // or a list entry it does not have) reaches the file the section references: the controller
+  // file (applied after the merge below) or the plant file (sim_bridge applies it on loading).
+  // The keys only a scenario has (controller.config, .contact_loss, .response, .force_sensor,
+  // .pacing; sim.config, sim.bodies) stay the scenario's.
+  std::vector<std::string> controller_sets;
+  for (const std::string& o : overrides) {
+    const bool ctl = o.rfind("controller.", 0) == 0, sim = o.rfind("sim.", 0) == 0;
+    const std::string rest = o.substr(ctl ? 11 : sim ? 4 : 0);
+    const std::string first = rest.substr(0, std::min(rest.find('.'), rest.find('=')));
+    static const std::set<std::string> own_ctl = {"config", "contact_loss", "response",
+                                                  "force_sensor", "pacing"};
+    static const std::set<std::string> own_sim = {"config", "bodies"};
+    if ((!ctl && !sim) || (ctl ? own_ctl : own_sim).count(first)) {
+      config::applySets(root, {o});
+      continue;
+    }
+    try {
+      config::applySets(root, {o});
+    } catch (const config::ConfigError&) {
+      (ctl ? controller_sets : s.sim_overrides).push_back(rest);
+    }
+  }
   s.root = root;
 
   s.name = need(root, "name").text();
@@ -229,6 +252,15 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
         k != "pacing")
       over.set(k, ctl[k]);
   s.controller = Node::merged(base, over);
+  for (const std::string& o : controller_sets) {
+    try {
+      config::applySets(s.controller, {o});
+    } catch (const config::ConfigError& e) {
+      throw ScenarioError(
+          s.file + ": override 'controller." + o +
+          "': not in the scenario's controller section, nor in its file: " + e.what());
+    }
+  }
   s.mode = s.controller["mode"].text("passive");
   if (s.mode != "passive" && s.mode != "classic")
     ctl["mode"].fail("'" + s.mode + "' is not passive or classic");

@@ -16,6 +16,7 @@
 #include "passid/cli/run_summary.hpp"
 #include "passid/dds/shutdown_signal.hpp"
 #include "passid/scenario/scenario.hpp"
+#include "passid/sim_bridge/scenario_plant_config.hpp"
 
 namespace passid::cli {
 namespace fs = std::filesystem;
@@ -43,7 +44,9 @@ struct ChildGroup {
 scenario::Scenario validate(const std::string& path, const std::vector<std::string>& sets) {
   if (!fs::exists(path)) throw scenario::ScenarioError(path + ": no such scenario file");
   try {
-    return scenario::loadScenario(path, sets);
+    scenario::Scenario s = scenario::loadScenario(path, sets);
+    sim_bridge::scenarioPlantConfig(s);  // the plant file with its overrides, before any service
+    return s;
   } catch (const scenario::ScenarioError& e) {
     const std::string what = e.what();
     throw scenario::ScenarioError(what.find(path) == std::string::npos ? path + ": " + what : what);

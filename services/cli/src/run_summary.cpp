@@ -24,7 +24,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double groundHeight(const scenario::Scenario& s) {
   try {
-    return sim_bridge::loadPlantConfig(s.sim_config).ground.height;
+    return sim_bridge::loadPlantConfig(s.sim_config, s.sim_overrides).ground.height;
   } catch (const std::exception&) {
     return 0.0;
   }
@@ -41,7 +41,7 @@ json numberOrNull(double x) {
 }  // namespace
 
 planning::ScriptInfo scenarioScript(const scenario::Scenario& s) {
-  const sim_bridge::PlantConfig plant = sim_bridge::loadPlantConfig(s.sim_config);
+  const sim_bridge::PlantConfig plant = sim_bridge::loadPlantConfig(s.sim_config, s.sim_overrides);
   const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.urdf);
   // q0: the robot's half-sitting (the hand moves are solved from there, as the planner does)
   Eigen::VectorXd q0 = dynamics::neutralConfiguration(model);

@@ -135,6 +135,12 @@ TEST(PassidRun, MalformedScenarioOrOverrideExitsTwo) {
   EXPECT_NE(r.output.find("no_such_section"), std::string::npos) << r.output;
   r = runCli({"run", scenario, "--set", "duration", "--quiet"});
   EXPECT_EQ(r.code, 2) << r.output;
+  // a key of the plant file it references: checked before any service starts
+  r = runCli({"run", scenario, "--set", "sim.world.grund.friction=0.6", "--quiet"});
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("talos_plant.yaml"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("world.grund"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find(") -> "), std::string::npos) << r.output;  // no run started
 }
 
 TEST(PassidParam, SetIsAcceptedOrRejectedByTheComponent) {

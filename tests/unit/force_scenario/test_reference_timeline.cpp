@@ -270,6 +270,31 @@ TEST(Scenario, LoadsWithOverridesAndMergesTheControllerSection) {
   EXPECT_NE(message({"planner.timeline.1.do=dance"}).find("no error"), std::string::npos);
 }
 
+TEST(Scenario, OverridesReachTheControllerFileAndNameListEntriesByName) {
+  // controller.tasks is not in the scenario: the override reaches the referenced controller
+  // file (merged), the task picked by its name; the controller built from it has the weight.
+  using scenario::loadScenario;
+  const auto s = loadScenario(
+      scenarioFile(), {"controller.tasks.posture.weight=0.25",
+                       "controller.contacts.left_foot.mu=0.5", "controller.balance_damping=50"});
+  const dynamics::Model& m = talos();
+  auto c = wbc::buildControllerFromConfig(m, s.controller, standing(m));
+  EXPECT_DOUBLE_EQ(c->task("posture")->weight(), 0.25);
+  EXPECT_DOUBLE_EQ(c->task("com")->weight(), 50.0);  // the others as talos.yaml has them
+  EXPECT_DOUBLE_EQ(c->settings().balance_damping, 50.0);
+  EXPECT_DOUBLE_EQ(s.controller["contacts"][0]["mu"].number(), 0.5);
+  // an unknown entry is named with the names there are, in the controller file
+  try {
+    loadScenario(scenarioFile(), {"controller.tasks.postur.weight=1"});
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("controller/talos.yaml"), std::string::npos) << w;
+    EXPECT_NE(w.find("no entry named 'postur'"), std::string::npos) << w;
+    EXPECT_NE(w.find("posture"), std::string::npos) << w;
+  }
+}
+
 TEST(Scenario, WrenchAtTheToolTipAndTheScriptedTimeline) {
   // A pure force along the sensor's x, applied 0.2 m below it, seen at a frame there.
   dynamics::SE3 sensor, tip;

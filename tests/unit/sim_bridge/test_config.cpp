@@ -6,6 +6,9 @@
 #include <sstream>
 #include <string>
 
+#include "passid/scenario/scenario.hpp"
+#include "passid/sim_bridge/plant.hpp"
+#include "passid/sim_bridge/scenario_plant_config.hpp"
 #include "plant_test_support.hpp"
 
 namespace passid::sim_bridge {
@@ -130,6 +133,33 @@ TEST(SimPlantConfig, BadValuesAndKeysAreNamed) {
   const std::string size =
       variant("  bodies: []", "  bodies:\n    - {name: a, size: [1, 0, 1]}", "size");
   expectError([&] { loadPlantConfig(size); }, {size, "world.bodies[0].size"});
+}
+
+}  // namespace
+}  // namespace passid::sim_bridge
+
+namespace passid::sim_bridge {
+namespace {
+
+TEST(PlantConfig, ScenarioOverridesReachThePlantFile) {
+  // sim.world and sim.solver are not keys of the scenario's sim section: they reach the plant
+  // file it references (config/sim/talos_plant.yaml), with that file's errors.
+  const std::string file = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
+  const scenario::Scenario s = scenario::loadScenario(
+      file, {"sim.world.ground.friction=0.6", "sim.solver.iterations=20", "sim.bodies.0.mass=3"});
+  const PlantConfig c = scenarioPlantConfig(s);
+  EXPECT_DOUBLE_EQ(c.ground.friction, 0.6);
+  EXPECT_EQ(c.solver.iterations, 20);
+  ASSERT_FALSE(c.boxes.empty());
+  EXPECT_DOUBLE_EQ(c.boxes[0].mass, 3.0);  // sim.bodies is the scenario's own
+  EXPECT_DOUBLE_EQ(scenarioPlantConfig(scenario::loadScenario(file)).ground.friction, 0.8);
+  Plant plant(c);  // a plant built from it steps
+  plant.step(Eigen::VectorXd::Zero(plant.q().size() - 7));
+  expectError([&] { scenarioPlantConfig(scenario::loadScenario(file, {"sim.world.grund.x=1"})); },
+              {"talos_plant.yaml", "override 'world.grund.x=1'", "no key 'world.grund'"});
+  expectError(
+      [&] { scenarioPlantConfig(scenario::loadScenario(file, {"sim.solver.iterations=-3"})); },
+      {"talos_plant.yaml", "solver.iterations"});
 }
 
 }  // namespace

@@ -111,8 +111,10 @@ struct PlantConfig {
   std::vector<std::string> sole_frames;
 };
 
-/// Reads the plant's YAML (e.g. config/sim/talos_plant.yaml) and the robot's YAML it names.
-PlantConfig loadPlantConfig(const std::string& path);
+/// Reads the plant's YAML (e.g. config/sim/talos_plant.yaml) and the robot's YAML it names, with
+/// `overrides` (key.path=value relative to the file's root, config::applySets) applied first.
+PlantConfig loadPlantConfig(const std::string& path,
+                            const std::vector<std::string>& overrides = {});
 /// Checks values that need no model (sizes, masses, times, solver figures); raises ConfigError.
 void validate(const PlantConfig& config);
 /// Reads one box (world.bodies, a scenario's sim.bodies); errors name the node's file and field.

@@ -94,7 +94,8 @@ class Node {
   std::shared_ptr<Impl> impl_;
 };
 
-/// One `--set key.path=value` override (value parsed as YAML; list entries by index).
+/// One `--set key.path=value` override (value parsed as YAML; list entries by index, or by the
+/// `name` of a list of named maps: tasks.posture.weight).
 struct SetRules {
   /// Only keys under this top-level section apply ("" = all); the others belong to other
   /// components and are skipped unread.

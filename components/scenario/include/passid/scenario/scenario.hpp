@@ -69,6 +69,9 @@ struct Scenario {
   // sim
   std::string sim_config;   ///< absolute plant configuration
   config::Node sim_bodies;  ///< sim.bodies (a list), for the plant's world (sim_bridge reads it)
+  /// Overrides of keys of the plant file (`sim.<key>...` that the scenario's sim section does not
+  /// have), relative to that file's root; sim_bridge applies them when it loads it.
+  std::vector<std::string> sim_overrides;
   std::vector<ScenarioBody> bodies;
   // controller
   std::string controller_source;  ///< absolute path of controller.config
