@@ -25,7 +25,8 @@ add_library(passid_sim_bridge_core
   src/plant.cpp
   src/plant_colliders.cpp
   src/plant_world.cpp
-  src/plant_sensors.cpp)
+  src/plant_sensors.cpp
+  src/actuator_model.cpp)
 add_library(passid::sim_bridge_core ALIAS passid_sim_bridge_core)
 target_include_directories(passid_sim_bridge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(passid_sim_bridge_core SYSTEM PUBLIC ${passid_bullet_include_dir})

@@ -3,6 +3,7 @@
 
 mode: passive            # passive (tank + passivity constraint, eq. 41) | classic (eq. 8)
 contact_mode: cost       # cost: contacts as weighted motion tasks (Table I) | constraint (eq. 8)
+port_torque: measured    # what the port settlement books as delivered: measured (joint torque sensors) | commanded
 dt: 0.001                # s, control period
 force_regularisation: 1.0e-5         # weight of ||f||^2, keeps the QP strictly convex
 acceleration_regularisation: 1.0e-8  # weight of ||a||^2

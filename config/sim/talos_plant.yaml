@@ -24,6 +24,15 @@ joints:
   overrides: {}                      # joint name -> {damping, friction}
   position_limits: true              # mechanical stops at the URDF position limits
 
+actuators:                           # how a command reaches the joint: ideal here (talos_plant_hw.yaml)
+  delay_steps: 0                     # whole plant steps between a command and its application
+  time_constant: 0.0                 # s, first-order lag of the produced torque (0: at once)
+
+encoders:                            # what the joint sensors report: exact here
+  counts_per_revolution: 0           # 0: exact positions; else multiples of 2 pi / counts
+  velocity: exact                    # exact (the plant's) | differentiated (of the measured positions)
+  velocity_cutoff: 0.0               # Hz, first-order low-pass of the difference (0: none)
+
 world:
   ground: {enabled: true, height: 0.0, friction: 0.8, restitution: 0.0}
   bodies: []                         # boxes: {name, size, position, quaternion_xyzw, mass, friction, add_at, remove_at}

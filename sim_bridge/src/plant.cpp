@@ -40,6 +40,9 @@ Plant::Plant(PlantConfig config)
   readings_.joint_position = Eigen::VectorXd::Zero(nj);
   readings_.joint_velocity = Eigen::VectorXd::Zero(nj);
   readings_.joint_torque = Eigen::VectorXd::Zero(nj);
+  actuators_ = std::make_unique<ActuatorModel>(nj, config_.actuators, config_.time_step);
+  encoders_ = std::make_unique<EncoderModel>(nj, config_.encoders, config_.time_step);
+  command_ = sensed_q_ = sensed_v_ = Eigen::VectorXd::Zero(nj);
   checkNames();
   bt_ = std::make_unique<Bullet>();
   buildWorld();
@@ -178,9 +181,12 @@ void Plant::step(const Eigen::Ref<const Eigen::VectorXd>& tau) {
                                 " entries, the robot has " + std::to_string(model_.nj) + " joints");
   updateWorldSchedule();
   btMultiBody& mb = robot_->multiBody();
+  // The command through the actuators (delay, lag; README.md), then the motors' torque limit.
+  for (int j = 0; j < model_.nj; ++j) command_[j] = std::isfinite(tau[j]) ? tau[j] : 0.0;
+  const Eigen::VectorXd& produced = actuators_->step(command_);
   for (int j = 0; j < model_.nj; ++j) {
     const double limit = model_.effort_limit[j];
-    const double t = std::isfinite(tau[j]) ? std::clamp(tau[j], -limit, limit) : 0.0;
+    const double t = std::clamp(produced[j], -limit, limit);
     const double damping = -damping_[j] * mb.getJointVel(j);
     tau_applied_[j] = t;
     friction_torque_[j] = damping;
@@ -222,6 +228,7 @@ void Plant::setState(const Eigen::Ref<const Eigen::VectorXd>& q,
   total_contact_.setZero();
   tau_applied_.setZero();
   friction_torque_.setZero();
+  actuators_->reset();
   readSensors(true);
 }
 

@@ -95,8 +95,8 @@ PlantConfig loadPlantConfig(const std::string& path, const std::vector<std::stri
   config::applySets(root, overrides);
   PlantConfig c;
   c.source = path;
-  section(root, {"robot", "simulation", "solver", "contact", "joints", "world", "sensors",
-                 "fall_detection"});
+  section(root, {"robot", "simulation", "solver", "contact", "joints", "actuators", "encoders",
+                 "world", "sensors", "fall_detection"});
 
   const Node robot = root["robot"];
   section(robot, {"model"});
@@ -159,6 +159,22 @@ PlantConfig loadPlantConfig(const std::string& path, const std::vector<std::stri
     for (const Node& b : bodies.items()) c.boxes.push_back(readBox(b));
   }
 
+  const Node act = root["actuators"];
+  section(act, {"delay_steps", "time_constant"});
+  c.actuators.delay_steps = act["delay_steps"].integer(c.actuators.delay_steps);
+  c.actuators.time_constant = act["time_constant"].nonNegative(c.actuators.time_constant);
+  const Node enc = root["encoders"];
+  section(enc, {"counts_per_revolution", "velocity", "velocity_cutoff"});
+  c.encoders.counts_per_revolution =
+      enc["counts_per_revolution"].nonNegative(c.encoders.counts_per_revolution);
+  if (const Node vel = enc["velocity"]; vel.defined()) {
+    const std::string how = vel.text();
+    if (how != "exact" && how != "differentiated")
+      vel.fail("'" + how + "' is not exact or differentiated");
+    c.encoders.differentiated_velocity = how == "differentiated";
+  }
+  c.encoders.velocity_cutoff = enc["velocity_cutoff"].nonNegative(c.encoders.velocity_cutoff);
+
   const Node sensors = root["sensors"];
   section(sensors, {"imu_frame", "force_torque", "noise"});
   if (sensors["imu_frame"].defined()) c.imu_frame = sensors["imu_frame"].text();
@@ -219,6 +235,19 @@ void validate(const PlantConfig& c) {
   if (!(c.solver.warm_starting_factor >= 0.0 && c.solver.warm_starting_factor <= 1.0))
     fail("solver.warm_starting_factor",
          "value " + num(c.solver.warm_starting_factor) + " must be in [0, 1]");
+  if (c.actuators.delay_steps < 0 || c.actuators.delay_steps > 100)
+    fail("actuators.delay_steps",
+         "value " + std::to_string(c.actuators.delay_steps) + " must be in [0, 100] steps");
+  if (!(c.actuators.time_constant >= 0.0 && c.actuators.time_constant <= 1.0))
+    fail("actuators.time_constant",
+         "value " + num(c.actuators.time_constant) + " must be in [0, 1] s");
+  if (!std::isfinite(c.encoders.counts_per_revolution) || c.encoders.counts_per_revolution < 0.0)
+    fail("encoders.counts_per_revolution",
+         "value " + num(c.encoders.counts_per_revolution) + " must be >= 0 (0: exact)");
+  if (!(c.encoders.velocity_cutoff >= 0.0 && c.encoders.velocity_cutoff < 0.5 / c.time_step))
+    fail("encoders.velocity_cutoff", "value " + num(c.encoders.velocity_cutoff) +
+                                         " must be in [0, " + num(0.5 / c.time_step) +
+                                         ") Hz (below the plant's Nyquist rate)");
   std::set<std::string> names;
   for (std::size_t i = 0; i < c.boxes.size(); ++i) {
     const BoxConfig& b = c.boxes[i];

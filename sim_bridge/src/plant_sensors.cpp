@@ -66,10 +66,13 @@ void Plant::readSensors(bool first) {
   dynamics::forwardKinematics(model_, data_, q_, v_);
   readings_.time = time_;
   for (int j = 0; j < nj; ++j) {
-    readings_.joint_position[j] = q_[7 + j] + rng.sample(nc.joint_position);
-    readings_.joint_velocity[j] = v_[6 + j] + rng.sample(nc.joint_velocity);
+    sensed_q_[j] = q_[7 + j] + rng.sample(nc.joint_position);
+    sensed_v_[j] = v_[6 + j] + rng.sample(nc.joint_velocity);
     readings_.joint_torque[j] = tau_applied_[j] + rng.sample(nc.joint_torque);
   }
+  // the encoders: resolution, and the velocity from the measured positions when so configured
+  if (first) encoders_->reset(sensed_q_);
+  encoders_->measure(sensed_q_, sensed_v_, readings_.joint_position, readings_.joint_velocity);
   for (std::size_t i = 0; i < ft_frames_.size(); ++i) {
     const dynamics::SE3 oMf = dynamics::framePlacement(model_, data_, ft_frames_[i]);
     const Eigen::Vector3d f = ft_world_[i].head<3>();

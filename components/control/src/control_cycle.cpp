@@ -41,6 +41,7 @@ ControlCycle::ControlCycle(const scenario::Scenario& scenario, const RobotDescri
     contact_names_.push_back(c["name"].text());
   state_.q = Eigen::VectorXd::Zero(m.nq);
   state_.v = Eigen::VectorXd::Zero(m.nv);
+  state_.tau_measured = Eigen::VectorXd::Zero(m.nj);
   ramps_.settings = settings_.ramps;
   events_.reserve(8);
 }
@@ -161,6 +162,7 @@ const wbc::ControllerOutput& ControlCycle::update(PlantState& s) {
     ramps_.advance(s.t);  // gain ramps: this cycle's gains, before the step
     supervisor_->update(s.t, s.q, s.v, s.wrist_wrench);
   }
+  if (s.has_torque) controller_->setMeasuredTorque(s.tau_measured);
   const wbc::ControllerOutput& out = controller_->step(s.t, s.q, s.v);
   ++cycles_;
   if (ramps_.anyFinished())

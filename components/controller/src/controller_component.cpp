@@ -53,6 +53,9 @@ class ControllerComponent::Port : public control::PlantPort {
     s.t = state->t();
     s.valid = wbc_messages::stateToVectors(*state, nj_, s.q, s.v).empty();
     s.wrist_wrench = wbc_messages::wrench(*state, wrist_);
+    s.has_torque = s.tau_measured.size() == nj_;
+    for (int i = 0; i < nj_ && s.has_torque; ++i)
+      s.tau_measured[i] = state->tau()[static_cast<std::size_t>(i)];
   }
   void write(const wbc::ControllerOutput& out) override {
     auto& c = dds_.command_msg;

@@ -23,6 +23,8 @@ class InProcessPort : public control::PlantPort {
     s.t = plant_.time();
     readControllerState(plant_, s.q, s.v);
     s.wrist_wrench = plant_.sensors().force_torque[static_cast<std::size_t>(wrist_)];
+    s.tau_measured = plant_.sensors().joint_torque;
+    s.has_torque = true;
     s.valid = true;
   }
   void write(const wbc::ControllerOutput& out) override { plant_.step(out.tau); }

@@ -86,9 +86,9 @@ struct Controller::Stack {
   bool have_prev_storage = false;
   // Port energy (README.md, "Port energy"): the joint positions when the last torque was sent,
   // that torque as the ledger knows it, and the energy the ledger counted for it.
-  Eigen::VectorXd q_sent;
+  Eigen::VectorXd q_sent, tau_measured;
   double counted = 0.0, port_correction = 0.0, t_prev = 0.0;
-  bool have_port = false, have_t = false;
+  bool have_port = false, have_t = false, have_measured = false;
   // The check of sym(Lambda Kp) (Sec. V-A): J^+ of the rows entering S, Lambda Kp, its solver.
   Eigen::MatrixXd Jp, MJp, sym;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig;
@@ -264,7 +264,8 @@ void Controller::allocate() {
   for (auto& c : contacts_) max_forces = std::max(max_forces, c->numForces());
   s.Tw = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, max_forces);
   s.f_prev = s.p_force = s.p_contact = Eigen::VectorXd::Zero(nf_);
-  s.tau_last = s.tau_ws = s.tau_ledger = s.q_sent = Eigen::VectorXd::Zero(model_.nj);
+  s.tau_last = s.tau_ws = s.tau_ledger = s.q_sent = s.tau_measured =
+      Eigen::VectorXd::Zero(model_.nj);
   s.twist.assign(contacts_.size(), Vector6::Zero());
 
   const int n = nv + nf_;
@@ -373,14 +374,27 @@ void Controller::contactJacobians() {
   }
 }
 
+void Controller::setMeasuredTorque(const Eigen::Ref<const Eigen::VectorXd>& tau) {
+  if (!allocated_) allocate();
+  Stack& s = *stack_;
+  s.have_measured = tau.size() == model_.nj && tau.allFinite();
+  if (s.have_measured) s.tau_measured = tau;
+}
+
 void Controller::settlePort(double t, const Eigen::VectorXd& q) {
   Stack& s = *stack_;
   const int nj = model_.nj;
   // The torque sent last acted from the state it answered to this one (a zero-order hold, over
   // one plant step or more when states were skipped): it delivered exactly tau^T (q_k - q_j)
-  // (eq. 11 integrated). The ledger counted qdot_j^T tau dt for it; the tank settles the rest.
+  // (eq. 11 integrated), tau the torque the plant applied: its joint torque sensors' when they
+  // are read (the actuators delay and filter the command), else the command. The ledger
+  // counted qdot_j^T tau dt for it; the tank settles the rest.
+  const bool measured = settings_.port_torque == PortTorque::Measured && s.have_measured;
   s.port_correction = 0.0;
-  if (s.have_port) s.port_correction = s.counted - s.tau_ledger.dot(q.tail(nj) - s.q_sent);
+  if (s.have_port)
+    s.port_correction =
+        s.counted - (measured ? s.tau_measured : s.tau_ledger).dot(q.tail(nj) - s.q_sent);
+  s.have_measured = false;  // one reading per state
   out_.tank.dt = s.have_t && t > s.t_prev ? t - s.t_prev : settings_.dt;
   s.t_prev = t;
   s.have_t = true;

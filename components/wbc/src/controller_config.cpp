@@ -80,6 +80,13 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
     s.contact_mode = ContactMode::Constraint;
   else
     root["contact_mode"].fail("'" + cmode + "' is not cost or constraint");
+  const std::string ptorque = R::text(root["port_torque"], "measured");
+  if (ptorque == "measured")
+    s.port_torque = PortTorque::Measured;
+  else if (ptorque == "commanded")
+    s.port_torque = PortTorque::Commanded;
+  else
+    root["port_torque"].fail("'" + ptorque + "' is not measured or commanded");
   s.dt = R::number(root["dt"], s.dt);
   if (!(s.dt > 0.0)) root["dt"].fail("value " + root["dt"].dump() + " must be > 0");
   s.force_regularisation = R::nonNegative(root["force_regularisation"], s.force_regularisation);

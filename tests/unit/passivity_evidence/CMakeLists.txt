@@ -7,3 +7,4 @@ passid_add_test(test_storage_and_fallback SOURCES test_storage_and_fallback.cpp
 passid_add_test(test_contact_modes SOURCES test_contact_modes.cpp LIBS passid::inprocess)
 passid_add_test(test_paper_timing SOURCES test_paper_timing.cpp LIBS passid::inprocess)
 passid_add_test(test_tank_degradation SOURCES test_tank_degradation.cpp LIBS passid::inprocess)
+passid_add_test(test_port_torque SOURCES test_port_torque.cpp LIBS passid::inprocess)

@@ -151,6 +151,9 @@ class Plant {
   std::function<void(const FallEvent&)> fall_callback_;
   struct Noise;
   std::unique_ptr<Noise> noise_;
+  std::unique_ptr<ActuatorModel> actuators_;
+  std::unique_ptr<EncoderModel> encoders_;
+  Eigen::VectorXd command_, sensed_q_, sensed_v_;  // sanitised command; noisy joint readings
 };
 
 }  // namespace passid::sim_bridge

@@ -12,6 +12,7 @@
 
 #include "passid/config/error.hpp"
 #include "passid/config/node.hpp"
+#include "passid/sim_bridge/actuator_model.hpp"
 
 namespace passid::sim_bridge {
 
@@ -97,6 +98,8 @@ struct PlantConfig {
   ContactConfig contact;
   JointFriction joint_default{0.05, 0.0};
   bool joint_position_limits = true;  ///< mechanical stops at the URDF limits (constraints)
+  ActuatorConfig actuators;           ///< command delay and torque lag (ideal by default)
+  EncoderConfig encoders;             ///< position resolution, velocity source (exact by default)
   std::map<std::string, JointFriction> joint_overrides;
   GroundConfig ground;
   std::vector<BoxConfig> boxes;

@@ -14,6 +14,11 @@ struct PlantState {
   double t = 0.0;        ///< [s] the plant's (simulation) clock
   Eigen::VectorXd q, v;  ///< nq, nv: base pose/twist and joint positions/velocities
   dynamics::Vector6 wrist_wrench = dynamics::Vector6::Zero();  ///< hand F/T, sensor frame
+  /// nj (sized by the cycle): the joint torque sensors, the torque applied over the plant's last
+  /// step, valid when `has_torque` is set by the port; without it the controller books its
+  /// commands as delivered.
+  Eigen::VectorXd tau_measured;
+  bool has_torque = false;
   bool valid = true;  ///< false: the port got no usable state (the cycle holds the last torque)
 };
 

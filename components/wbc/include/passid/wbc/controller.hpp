@@ -21,6 +21,11 @@ enum class ControllerMode {
   Passive,  ///< tank-scaled task references and the passivity constraint (eq. 41)
   Classic,  ///< plain TSID (eq. 8): no scaling, no passivity constraint; tank only reported
 };
+/// Which torque the port settlement books as delivered (README.md, "Port energy").
+enum class PortTorque {
+  Measured,  ///< the joint torque sensors' (what the plant applied; the commanded one without them)
+  Commanded,  ///< the torque the controller sent
+};
 enum class ContactMode {
   Cost,        ///< contact motion tasks in the cost with their weight (Table I, default)
   Constraint,  ///< contact accelerations as equality constraints (eq. 8, 41)
@@ -44,6 +49,7 @@ struct FaultInjection {
 struct ControllerSettings {
   ControllerMode mode = ControllerMode::Passive;
   ContactMode contact_mode = ContactMode::Cost;
+  PortTorque port_torque = PortTorque::Measured;
   double dt = 1e-3;
   TankParameters tank;
   double force_regularisation = 1e-5;         ///< weight of ||f||^2 (keeps the QP strictly convex)
@@ -152,6 +158,10 @@ class Controller {
   EnergyTank& tank() { return tank_; }
 
   // ---- The control step (allocation-free in steady state) ----
+  /// The joint torque sensors of the state the next step() answers (nj; the torque the plant
+  /// applied over its last step). With port_torque Measured the settlement books it as what the
+  /// last torque delivered; without a call (or a wrong size, a NaN) the commanded torque is.
+  void setMeasuredTorque(const Eigen::Ref<const Eigen::VectorXd>& tau);
   const ControllerOutput& step(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v);
   const ControllerOutput& output() const { return out_; }
   const dynamics::Data& data() const { return data_; }
