@@ -60,6 +60,21 @@ class WalkIk {
                                   " joints; whole-body IK of the walk needs 6 per leg");
   }
 
+  /// "" or the first leg joint of q beyond its limits, with its value and limits.
+  std::string beyondLimits(const Eigen::VectorXd& q) const {
+    for (std::size_t c = 3; c < cols_.size(); ++c) {
+      const int j = cols_[c] - 6;
+      const double x = q[7 + j], lo = model_.lower_position[j], hi = model_.upper_position[j];
+      if (x < lo - 1e-9 || x > hi + 1e-9) {
+        std::ostringstream m;
+        m << model_.joint_names[j] << " at " << x << " rad, beyond its limits [" << lo << ", " << hi
+          << "]";
+        return m.str();
+      }
+    }
+    return {};
+  }
+
   double solve(const Targets& target, Eigen::VectorXd& q) {
     Eigen::VectorXd zero = Eigen::VectorXd::Zero(model_.nv), step(model_.nv), next(model_.nq);
     dynamics::Matrix6X J6(6, model_.nv);
@@ -134,6 +149,11 @@ void appendWalkPosture(const WalkSettings& w, const WalkPlan& plan, const dynami
       }
     };
     check(ik.solve(targets(kk), q), kk);
+    if (const std::string why = ik.beyondLimits(q); !why.empty()) {
+      std::ostringstream m;
+      m << "posture: the plan at t = " << static_cast<double>(kk) * h << " s needs " << why;
+      throw std::invalid_argument(m.str());
+    }
     x = q.tail(nj);
     if (kk > 0 && kk < last) {
       qm = q;

@@ -3,6 +3,7 @@
 // named.
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <stdexcept>
 #include <string>
 
@@ -126,6 +127,25 @@ TEST(WalkPosture, ACoMOutOfTheLegsReachIsNamedWithItsTime) {
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("posture: the legs do not reach the plan at t = 2"), std::string::npos) << m;
+  }
+}
+
+TEST(WalkPosture, ALegJointBeyondItsLimitsIsNamedWithItsTime) {
+  // a 40 cm swing apex: the legs reach it, but only past a joint's limits
+  Walk k = plannedWalk("walk_20cm.yaml");
+  k.w.step_height = 0.4;
+  k.plan = planScenarioWalk(k.s, k.w, k.model, k.q0, scenarioSupport(k.s, k.w));
+  wbc::ReferenceTimeline tl;
+  appendWalkTimeline(k.w, k.plan, tl);
+  try {
+    appendWalkPosture(k.w, k.plan, k.model, k.q0, k.frames, "posture", tl);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    std::cout << m << "\n";
+    EXPECT_NE(m.find("posture: the plan at t = "), std::string::npos) << m;
+    EXPECT_NE(m.find("_joint at "), std::string::npos) << m;
+    EXPECT_NE(m.find("beyond its limits ["), std::string::npos) << m;
   }
 }
 

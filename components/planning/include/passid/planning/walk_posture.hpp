@@ -18,7 +18,8 @@ namespace passid::planning {
 /// legs (Newton on the 15 x 15 system CoM + both soles); velocity and acceleration by central
 /// differences over plan.dt; quintic Hermite pieces between the knots (C2). Call after
 /// appendWalkTimeline (it reads the references it wrote). Throws std::invalid_argument naming
-/// the time and residual when the plan is out of the legs' reach.
+/// the time and residual when the plan is out of the legs' reach, or the time, the joint, its
+/// value and limits when a knot needs a leg joint beyond its limits.
 void appendWalkPosture(const WalkSettings& settings, const WalkPlan& plan,
                        const dynamics::Model& model, const Eigen::VectorXd& q0,
                        const SoleFrames& frames, const std::string& posture_task,
