@@ -167,12 +167,7 @@ PlantConfig loadPlantConfig(const std::string& path, const std::vector<std::stri
   section(enc, {"counts_per_revolution", "velocity", "velocity_cutoff"});
   c.encoders.counts_per_revolution =
       enc["counts_per_revolution"].nonNegative(c.encoders.counts_per_revolution);
-  if (const Node vel = enc["velocity"]; vel.defined()) {
-    const std::string how = vel.text();
-    if (how != "exact" && how != "differentiated")
-      vel.fail("'" + how + "' is not exact or differentiated");
-    c.encoders.differentiated_velocity = how == "differentiated";
-  }
+  c.encoders.differentiated_velocity = enc["velocity"].choice({"exact", "differentiated"}, 0) == 1;
   c.encoders.velocity_cutoff = enc["velocity_cutoff"].nonNegative(c.encoders.velocity_cutoff);
 
   const Node sensors = root["sensors"];

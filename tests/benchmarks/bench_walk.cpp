@@ -20,19 +20,24 @@ using namespace passid;
 
 const std::string kWalk = std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_20cm.yaml";
 
+/// walk_20cm's scenario, the robot model and its initial configuration on the plant.
+struct Walk20 {
+  scenario::Scenario s = scenario::loadScenario(kWalk);
+  sim_bridge::Plant plant{sim_bridge::scenarioPlantConfig(s)};
+  dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
+  Eigen::VectorXd q0 = plant.q();
+  planning::WalkSettings w = planning::parseWalkSettings(s);
+};
+
 /// BM_WalkPlan: footsteps, the ZMP preview CoM (Riccati gains included) and the timeline of
 /// walk_20cm (11 steps, 21 s), as the planner and the controller build it at start.
 void BM_WalkPlan(benchmark::State& st) {
-  const scenario::Scenario s = scenario::loadScenario(kWalk);
-  sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
-  const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
-  const Eigen::VectorXd q0 = plant.q();
-  const planning::WalkSettings w = planning::parseWalkSettings(s);
+  const Walk20 k;
   for (auto _ : st) {
     wbc::ReferenceTimeline timeline;
     const planning::WalkPlan plan =
-        planning::planScenarioWalk(s, w, model, q0, planning::flatGround());
-    planning::appendWalkTimeline(w, plan, timeline);
+        planning::planScenarioWalk(k.s, k.w, k.model, k.q0, planning::flatGround());
+    planning::appendWalkTimeline(k.w, plan, timeline);
     benchmark::DoNotOptimize(timeline.segments().data());
   }
 }
@@ -41,19 +46,15 @@ BENCHMARK(BM_WalkPlan)->Unit(benchmark::kMillisecond);
 /// BM_WalkPosture: the posture reference that follows walk_20cm (planner.walk.posture: plan):
 /// whole-body IK at every com_segment knot and its two neighbours, the posture pieces.
 void BM_WalkPosture(benchmark::State& st) {
-  const scenario::Scenario s = scenario::loadScenario(kWalk);
-  sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
-  const dynamics::Model model = dynamics::buildModelFromUrdfFile(plant.config().urdf);
-  const Eigen::VectorXd q0 = plant.q();
-  const planning::WalkSettings w = planning::parseWalkSettings(s);
+  const Walk20 k;
   const planning::WalkPlan plan =
-      planning::planScenarioWalk(s, w, model, q0, planning::flatGround());
-  const planning::SoleFrames frames = planning::soleFrames(s, w, model);
+      planning::planScenarioWalk(k.s, k.w, k.model, k.q0, planning::flatGround());
+  const planning::SoleFrames frames = planning::soleFrames(k.s, k.w, k.model);
   wbc::ReferenceTimeline walk;
-  planning::appendWalkTimeline(w, plan, walk);
+  planning::appendWalkTimeline(k.w, plan, walk);
   for (auto _ : st) {
     wbc::ReferenceTimeline timeline = walk;
-    planning::appendWalkPosture(w, plan, model, q0, frames, "posture", timeline);
+    planning::appendWalkPosture(k.w, plan, k.model, k.q0, frames, "posture", timeline);
     benchmark::DoNotOptimize(timeline.segments().data());
   }
 }

@@ -218,9 +218,7 @@ TEST(ExternalWalkPlan, ValidatedBeforeUse) {
     }
   }
   // the samples appendWalkTimeline uses: up to one CoM piece after t_end (the rest is at rest)
-  const long every = std::lround(settings.com_segment / plan.dt);
-  const auto samples = static_cast<std::size_t>(std::ceil(plan.t_end / plan.dt)) +
-                       static_cast<std::size_t>(every) + 1;
+  const std::size_t samples = planning::comKnots(settings, plan).last + 1;
   ASSERT_LE(samples, pb::kMaxComSamples);
   const pm::WalkPlanRequest valid = pb::walkPlanToMessage(plan, 7, samples);
   ASSERT_GE(valid.steps().size(), 4u);

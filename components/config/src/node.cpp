@@ -261,6 +261,17 @@ bool Node::flag() const {
   fail("'" + dump() + "' is not true or false");
 }
 
+std::size_t Node::choice(const std::vector<std::string>& words, std::size_t fallback) const {
+  if (isNull()) return fallback;
+  const std::string word = text();
+  for (std::size_t i = 0; i < words.size(); ++i)
+    if (words[i] == word) return i;
+  std::string known;
+  for (std::size_t i = 0; i < words.size(); ++i)
+    known += (i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + words[i];
+  fail("'" + word + "' is not " + known);
+}
+
 bool Node::flag(bool fallback) const {
   return isNull() ? fallback : flag();
 }

@@ -1,7 +1,6 @@
 // appendWalkPosture: the configuration of every knot of the walk by Newton's method on CoM + soles.
 #include "passid/planning/walk_posture.hpp"
 
-#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -29,16 +28,9 @@ dynamics::SE3 soleReference(const wbc::ReferenceTimeline& timeline, const std::s
                             double t) {
   wbc::SegmentSample s;
   const wbc::TaskSegment* seg = timeline.find(task, t);
-  if (!seg || !timeline.evaluate(task, t, s))
-    throw std::invalid_argument("posture: the timeline has no reference of '" + task + "'");
-  const Eigen::Vector3d r(s.x[3], s.x[4], s.x[5]);
-  dynamics::SE3 X;
-  const double angle = r.norm();
-  const Eigen::Matrix3d turn = angle > 0.0 ? Eigen::AngleAxisd(angle, r / angle).toRotationMatrix()
-                                           : Eigen::Matrix3d::Identity();
-  X.R = seg->base_rotation.toRotationMatrix() * turn;
-  X.p = Eigen::Vector3d(s.x[0], s.x[1], s.x[2]);
-  return X;
+  if (!seg) throw std::invalid_argument("posture: the timeline has no reference of '" + task + "'");
+  wbc::evaluate(*seg, t, s);
+  return wbc::se3Placement(*seg, s);
 }
 
 /// Newton's method from q (updated in place) on the base position and `joints` (velocity
@@ -129,10 +121,7 @@ void appendWalkPosture(const WalkSettings& w, const WalkPlan& plan, const dynami
       x.sole[side] = soleReference(timeline, *task[side], static_cast<double>(k) * plan.dt);
     return x;
   };
-  // the knots of the CoM's pieces (walk_timeline.cpp), the same span
-  const auto every = static_cast<std::size_t>(std::lround(w.com_segment / plan.dt));
-  const std::size_t last = std::min(
-      plan.com.size() - 1, static_cast<std::size_t>(std::ceil(plan.t_end / plan.dt)) + every);
+  const auto [every, last] = comKnots(w, plan);  // the CoM's knots, the same span
   const int nj = model.nj;
   Eigen::VectorXd q = q0, qm(model.nq), qp(model.nq);
   Eigen::VectorXd x_prev(nj), v_prev(nj), a_prev(nj), x(nj), v(nj), a(nj);

@@ -81,12 +81,18 @@ WalkPlan planScenarioWalk(const scenario::Scenario& s, const WalkSettings& w,
   return plan;
 }
 
+ComKnots comKnots(const WalkSettings& w, const WalkPlan& plan) {
+  ComKnots k;
+  k.every = static_cast<std::size_t>(std::lround(w.com_segment / plan.dt));
+  k.last = std::min(plan.com.size() - 1,
+                    static_cast<std::size_t>(std::ceil(plan.t_end / plan.dt)) + k.every);
+  return k;
+}
+
 void appendWalkTimeline(const WalkSettings& w, const WalkPlan& plan,
                         wbc::ReferenceTimeline& timeline) {
   // CoM: Hermite pieces through the samples, exact at the knots (C2).
-  const auto every = static_cast<std::size_t>(std::lround(w.com_segment / plan.dt));
-  const std::size_t last = std::min(
-      plan.com.size() - 1, static_cast<std::size_t>(std::ceil(plan.t_end / plan.dt)) + every);
+  const auto [every, last] = comKnots(w, plan);
   for (std::size_t k = 0; k < last; k += every) {
     const std::size_t e = std::min(last, k + every);
     timeline.add(wbc::hermiteQuintic(

@@ -122,11 +122,7 @@ WalkSettings readWalkSettings(const Node& node) {
     cn.rejectUnknown();
   }
   n.text("com_task", w.com_task);
-  std::string posture = "plan";
-  n.text("posture", posture);
-  if (posture != "plan" && posture != "initial")
-    n.fail("posture", "'" + posture + "' is not plan or initial");
-  w.posture_follows_plan = posture == "plan";
+  w.posture_follows_plan = n.child("posture").choice({"plan", "initial"}, 0) == 0;
   if (const Node t = n.child("tank_design"); t.defined()) {
     WalkNode tn(t);
     tn.flag("enabled", w.tank_design.enabled);
@@ -188,6 +184,14 @@ const ScenarioBody& Scenario::body(const std::string& body_name) const {
                       ")");
 }
 
+namespace {
+/// The keys of the controller and sim sections that are the scenario's own: never merged into
+/// the controller file, never passed on to the referenced files by an override.
+const std::set<std::string> kScenarioControllerKeys = {"config", "contact_loss", "response",
+                                                       "force_sensor", "pacing"};
+const std::set<std::string> kScenarioSimKeys = {"config", "bodies"};
+}  // namespace
+
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   Scenario s;
   if (!fs::exists(path)) throw ScenarioError(path + ": no such scenario file");
@@ -205,10 +209,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     const bool ctl = o.rfind("controller.", 0) == 0, sim = o.rfind("sim.", 0) == 0;
     const std::string rest = o.substr(ctl ? 11 : sim ? 4 : 0);
     const std::string first = rest.substr(0, std::min(rest.find('.'), rest.find('=')));
-    static const std::set<std::string> own_ctl = {"config", "contact_loss", "response",
-                                                  "force_sensor", "pacing"};
-    static const std::set<std::string> own_sim = {"config", "bodies"};
-    if ((!ctl && !sim) || (ctl ? own_ctl : own_sim).count(first)) {
+    if ((!ctl && !sim) || (ctl ? kScenarioControllerKeys : kScenarioSimKeys).count(first)) {
       config::applySets(root, {o});
       continue;
     }
@@ -248,9 +249,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   const Node base = Node::loadFile(s.controller_source);
   Node over = Node::emptyMap(s.file);
   for (const std::string& k : ctl.keys())
-    if (k != "config" && k != "contact_loss" && k != "response" && k != "force_sensor" &&
-        k != "pacing")
-      over.set(k, ctl[k]);
+    if (!kScenarioControllerKeys.count(k)) over.set(k, ctl[k]);
   s.controller = Node::merged(base, over);
   for (const std::string& o : controller_sets) {
     try {

@@ -66,27 +66,10 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
   using R = Reader;
 
   ControllerSettings s;
-  const std::string mode = R::text(root["mode"], "passive");
-  if (mode == "passive")
-    s.mode = ControllerMode::Passive;
-  else if (mode == "classic")
-    s.mode = ControllerMode::Classic;
-  else
-    root["mode"].fail("'" + mode + "' is not passive or classic");
-  const std::string cmode = R::text(root["contact_mode"], "cost");
-  if (cmode == "cost")
-    s.contact_mode = ContactMode::Cost;
-  else if (cmode == "constraint")
-    s.contact_mode = ContactMode::Constraint;
-  else
-    root["contact_mode"].fail("'" + cmode + "' is not cost or constraint");
-  const std::string ptorque = R::text(root["port_torque"], "measured");
-  if (ptorque == "measured")
-    s.port_torque = PortTorque::Measured;
-  else if (ptorque == "commanded")
-    s.port_torque = PortTorque::Commanded;
-  else
-    root["port_torque"].fail("'" + ptorque + "' is not measured or commanded");
+  // the words in the order of the enums
+  s.mode = static_cast<ControllerMode>(root["mode"].choice({"passive", "classic"}, 0));
+  s.contact_mode = static_cast<ContactMode>(root["contact_mode"].choice({"cost", "constraint"}, 0));
+  s.port_torque = static_cast<PortTorque>(root["port_torque"].choice({"measured", "commanded"}, 0));
   s.dt = R::number(root["dt"], s.dt);
   if (!(s.dt > 0.0)) root["dt"].fail("value " + root["dt"].dump() + " must be > 0");
   s.force_regularisation = R::nonNegative(root["force_regularisation"], s.force_regularisation);

@@ -48,6 +48,14 @@ Eigen::Matrix3d rightJacobianSO3(const Eigen::Vector3d& r) {
 
 }  // namespace
 
+dynamics::SE3 se3Placement(const TaskSegment& seg, const SegmentSample& sample) {
+  const auto& x = sample.x;
+  dynamics::SE3 placement;
+  placement.R = seg.base_rotation.toRotationMatrix() * expSO3(Eigen::Vector3d(x[3], x[4], x[5]));
+  placement.p = dynamics::Vector3(x[0], x[1], x[2]);
+  return placement;
+}
+
 void evaluate(const TaskSegment& seg, double t, SegmentSample& out) {
   const double len = seg.t_end - seg.t_start;
   // left-closed: at a knot between two pieces the next piece's start velocity is used
@@ -364,9 +372,7 @@ void ReferenceApplier::apply(Controller& controller, const ReferenceTimeline& ti
         // the Jr_dot rdot term (second order in rdot), R Jr(r) rddot.
         const Eigen::Vector3d r(x[3], x[4], x[5]), rd(xd[3], xd[4], xd[5]),
             rdd(xdd[3], xdd[4], xdd[5]);
-        dynamics::SE3 placement;
-        placement.R = seg->base_rotation.toRotationMatrix() * expSO3(r);
-        placement.p = dynamics::Vector3(x[0], x[1], x[2]);
+        const dynamics::SE3 placement = se3Placement(*seg, sample_);
         const Eigen::Matrix3d RJ = placement.R * rightJacobianSO3(r);
         dynamics::Vector6 vel, acc;
         vel << xd[0], xd[1], xd[2], RJ * rd;

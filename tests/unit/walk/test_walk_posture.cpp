@@ -3,7 +3,6 @@
 // named.
 #include <gtest/gtest.h>
 
-#include <iostream>
 #include <stdexcept>
 #include <string>
 
@@ -68,18 +67,24 @@ Relative ofPlan(const Walk& k, const wbc::ReferenceTimeline& tl, double t) {
   auto sole = [&](const std::string& task) {
     wbc::SegmentSample x;
     EXPECT_TRUE(tl.evaluate(task, t, x));
-    const Eigen::Vector3d r(x.x[3], x.x[4], x.x[5]);
-    dynamics::SE3 X;
-    X.p << x.x[0], x.x[1], x.x[2];
-    X.R = tl.find(task, t)->base_rotation.toRotationMatrix() *
-          (r.norm() > 0 ? Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix()
-                        : Eigen::Matrix3d::Identity());
-    return X;
+    return wbc::se3Placement(*tl.find(task, t), x);
   };
   wbc::SegmentSample c;
   EXPECT_TRUE(tl.evaluate(k.w.com_task, t, c));
   const dynamics::SE3 l = sole(k.w.left_task), r = sole(k.w.right_task);
   return {r.p - l.p, Eigen::Vector3d(c.x[0], c.x[1], c.x[2]) - l.p, l.R.transpose() * r.R};
+}
+
+/// The error appendWalkPosture gives on k's plan ("no error" when there is none).
+std::string postureError(const Walk& k) {
+  wbc::ReferenceTimeline tl;
+  appendWalkTimeline(k.w, k.plan, tl);
+  try {
+    appendWalkPosture(k.w, k.plan, k.model, k.q0, k.frames, "posture", tl);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 TEST(WalkPosture, TheReferencePlacesTheSolesAndTheCoMWhereThePlanDoes) {
@@ -119,15 +124,8 @@ TEST(WalkPosture, TheReferencePlacesTheSolesAndTheCoMWhereThePlanDoes) {
 TEST(WalkPosture, ACoMOutOfTheLegsReachIsNamedWithItsTime) {
   Walk k = plannedWalk("walk_20cm.yaml");
   for (std::size_t i = 400; i < k.plan.com.size(); ++i) k.plan.com[i].z() += 0.3;  // from 2 s
-  wbc::ReferenceTimeline tl;
-  appendWalkTimeline(k.w, k.plan, tl);
-  try {
-    appendWalkPosture(k.w, k.plan, k.model, k.q0, k.frames, "posture", tl);
-    FAIL() << "no error";
-  } catch (const std::invalid_argument& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("posture: the legs do not reach the plan at t = 2"), std::string::npos) << m;
-  }
+  const std::string m = postureError(k);
+  EXPECT_NE(m.find("posture: the legs do not reach the plan at t = 2"), std::string::npos) << m;
 }
 
 TEST(WalkPosture, ALegJointBeyondItsLimitsIsNamedWithItsTime) {
@@ -135,18 +133,10 @@ TEST(WalkPosture, ALegJointBeyondItsLimitsIsNamedWithItsTime) {
   Walk k = plannedWalk("walk_20cm.yaml");
   k.w.step_height = 0.4;
   k.plan = planScenarioWalk(k.s, k.w, k.model, k.q0, scenarioSupport(k.s, k.w));
-  wbc::ReferenceTimeline tl;
-  appendWalkTimeline(k.w, k.plan, tl);
-  try {
-    appendWalkPosture(k.w, k.plan, k.model, k.q0, k.frames, "posture", tl);
-    FAIL() << "no error";
-  } catch (const std::invalid_argument& e) {
-    const std::string m = e.what();
-    std::cout << m << "\n";
-    EXPECT_NE(m.find("posture: the plan at t = "), std::string::npos) << m;
-    EXPECT_NE(m.find("_joint at "), std::string::npos) << m;
-    EXPECT_NE(m.find("beyond its limits ["), std::string::npos) << m;
-  }
+  const std::string m = postureError(k);
+  EXPECT_NE(m.find("posture: the plan at t = "), std::string::npos) << m;
+  EXPECT_NE(m.find("_joint at "), std::string::npos) << m;
+  EXPECT_NE(m.find("beyond its limits ["), std::string::npos) << m;
 }
 
 TEST(WalkPosture, AnUnknownPostureModeIsNamed) {

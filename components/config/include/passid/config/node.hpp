@@ -67,6 +67,8 @@ class Node {
   int integer(int fallback) const;            ///< "'x' is not an integer"
   std::string text() const;                   ///< a scalar: "missing", "'x' is not a single word"
   std::string text(const std::string& fallback) const;
+  /// The index of this word in `words` (absent or null: fallback): "'x' is not a, b or c".
+  std::size_t choice(const std::vector<std::string>& words, std::size_t fallback) const;
   bool flag() const;  ///< "'x' is not true or false"
   bool flag(bool fallback) const;
   std::vector<double> numbers(std::size_t n) const;  ///< a list of n finite numbers

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 
 #include "passid/dynamics/model.hpp"
 #include "passid/planning/walk_plan.hpp"
@@ -22,6 +23,13 @@ WalkSettings parseWalkSettings(const scenario::Scenario& scenario);
 /// and the foot task deactivated.
 void appendWalkTimeline(const WalkSettings& settings, const WalkPlan& plan,
                         wbc::ReferenceTimeline& timeline);
+
+/// The plan's samples at the knots of the CoM's pieces: every `every` samples (com_segment /
+/// dt) up to `last`, one piece past t_end (the CoM is at rest from there) or the last sample.
+struct ComKnots {
+  std::size_t every = 1, last = 0;
+};
+ComKnots comKnots(const WalkSettings& settings, const WalkPlan& plan);
 
 /// The sole frames of the two foot contacts (from the controller section's contacts).
 struct SoleFrames {

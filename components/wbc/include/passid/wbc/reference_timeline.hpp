@@ -38,6 +38,9 @@ struct SegmentSample {
 
 /// Evaluates a segment at time t (clamped window, see TaskSegment).
 void evaluate(const TaskSegment& seg, double t, SegmentSample& out);
+/// The world placement an SE(3) task's sample stands for: p = x[0..2], R = base_rotation exp(r),
+/// r = x[3..5].
+dynamics::SE3 se3Placement(const TaskSegment& seg, const SegmentSample& sample);
 
 /// Minimum-jerk quintic from `start` to `goal` over [t0, t1] (zero velocity and acceleration at
 /// both ends): x = x0 + (x1 - x0)(10 u^3 - 15 u^4 + 6 u^5), u = s / (t1 - t0).
