@@ -68,6 +68,7 @@ add_subdirectory(components/dynamics)          # passid::dynamics
 add_subdirectory(components/qp)                # passid::qp
 add_subdirectory(components/wbc)               # passid::wbc
 add_subdirectory(components/scenario)          # passid::scenario
+add_subdirectory(components/estimation)        # passid::estimation
 add_subdirectory(components/planning)          # passid::planning
 add_subdirectory(components/control)           # passid::control
 add_subdirectory(components/run_analysis)      # passid::run_analysis, passid::quantile

@@ -7,4 +7,5 @@ add_library(passid_control
   src/control_cycle.cpp)
 add_library(passid::control ALIAS passid_control)
 target_include_directories(passid_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(passid_control PUBLIC passid::wbc passid::scenario passid::dynamics)
+target_link_libraries(passid_control PUBLIC passid::wbc passid::scenario passid::dynamics
+  passid::estimation)

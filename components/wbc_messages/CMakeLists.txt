@@ -5,4 +5,4 @@ add_library(passid_wbc_messages
   src/reference_messages.cpp)
 add_library(passid::wbc_messages ALIAS passid_wbc_messages)
 target_include_directories(passid_wbc_messages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(passid_wbc_messages PUBLIC passid::wbc passid::msgs)
+target_link_libraries(passid_wbc_messages PUBLIC passid::wbc passid::estimation passid::msgs)

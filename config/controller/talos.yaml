@@ -4,6 +4,7 @@
 mode: passive            # passive (tank + passivity constraint, eq. 41) | classic (eq. 8)
 contact_mode: cost       # cost: contacts as weighted motion tasks (Table I) | constraint (eq. 8)
 port_torque: measured    # what the port settlement books as delivered: measured (joint torque sensors) | commanded
+state_source: estimator  # the floating base: estimator (IMU, encoders, feet F/T; components/estimation) | ground_truth (the plant's)
 dt: 0.001                # s, control period
 force_regularisation: 1.0e-5         # weight of ||f||^2, keeps the QP strictly convex
 acceleration_regularisation: 1.0e-8  # weight of ||a||^2
@@ -103,3 +104,15 @@ force_tasks:
     windup_limit: 20.0         # N (or N.m): |ki * integral| per component
     mask: [0, 0, 1, 0, 0, 0]   # the normal force only (the paper pushes along z)
     active: false
+
+# The base estimator (state_source: estimator; components/estimation/README.md).
+estimator:
+  imu_frame: imu_link
+  feet:                  # the F/T sensor (robot_description's name) and the sole frame of each foot
+    - {sensor: left_ankle, frame: left_sole_link}
+    - {sensor: right_ankle, frame: right_sole_link}
+  contact_force_on: 60.0    # N, a foot touches down above it...
+  contact_force_off: 30.0   # N, ...and lifts off below it (hysteresis)
+  anchor_settle_time: 0.1   # s, a touched-down sole's anchor is refined meanwhile
+  velocity_crossover: 5.0   # Hz: legs below, accelerometer above
+  position_crossover: 1.0   # Hz

@@ -9,7 +9,7 @@ endfunction()
 passid_add_benchmark(bench_dynamics passid::dynamics)
 passid_add_benchmark(bench_qp passid::qp)
 passid_add_benchmark(bench_sim passid::sim_bridge_core passid::dynamics)
-passid_add_benchmark(bench_controller passid::wbc)
+passid_add_benchmark(bench_controller passid::wbc passid::estimation)
 target_include_directories(bench_controller PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/wbc)
 passid_add_benchmark(bench_walk passid::inprocess)
 add_executable(bench_dds bench_dds.cpp)  # its own main: it is also the echo process

@@ -76,8 +76,7 @@ void BM_WalkControllerStep(benchmark::State& st) {
     for (int k = 0; k < 4500; ++k) {
       const double t = plant.time();
       state.t = t;
-      inprocess::readControllerState(plant, state.q, state.v);
-      state.wrist_wrench.setZero();
+      inprocess::readPlantState(plant, state);
       const auto a = std::chrono::steady_clock::now();
       const wbc::ControllerOutput& out = cycle.update(state);
       const auto b = std::chrono::steady_clock::now();

@@ -15,7 +15,7 @@ OWNER = {
     "run_analysis": "run_analysis", "dds": "dds", "wbc_messages": "wbc_messages",
     "passivity_monitor": "passivity_monitor", "sim_bridge": "sim_bridge",
     "controller": "controller", "planner_bridge": "planner_bridge", "inprocess": "inprocess",
-    "cli": "services",
+    "cli": "services", "estimation": "estimation",
 }
 # third-party headers that only some folders may include
 EXTERNAL = [
@@ -34,30 +34,36 @@ ALLOWED = {
     "wbc": {"dynamics", "qp", "config"},
     "scenario": {"config", "wbc"},
     "planning": {"scenario", "wbc", "dynamics", "config", "octomap"},
-    "control": {"wbc", "scenario", "dynamics", "config"},
+    "estimation": {"dynamics", "config"},
+    "control": {"wbc", "scenario", "dynamics", "config", "estimation"},
     "run_analysis": {"scenario", "planning", "wbc", "dynamics", "config"},
     "dds": {"config", "msgs", "fastdds"},
-    "wbc_messages": {"wbc", "dynamics", "msgs"},
+    "wbc_messages": {"wbc", "dynamics", "estimation", "msgs"},
     "passivity_monitor": {"dds", "config", "msgs", "fastdds"},
     "sim_bridge": {"dynamics", "scenario", "config", "dds", "wbc_messages", "run_analysis",
                    "msgs", "bullet", "fastdds"},
     "controller": {"control", "wbc", "dynamics", "scenario", "config", "dds", "wbc_messages",
+                   "estimation",
                    "msgs", "fastdds"},
     "planner_bridge": {"planning", "scenario", "wbc", "dynamics", "config", "dds",
                        "wbc_messages", "msgs", "fastdds"},
     "inprocess": {"sim_bridge", "control", "planning", "run_analysis", "scenario", "wbc",
-                  "passivity_monitor",
+                  "passivity_monitor", "estimation",
                   "dynamics", "config"},
     "services": set(OWNER.values()) | {"msgs", "fastdds"},
 }
 # The rules of the house, said once more as what must never appear (ALLOWED already excludes
 # them; a change of ALLOWED that broke one of them fails here).
 FORBIDDEN = [
-    ({"dynamics", "qp", "wbc", "scenario", "planning", "control", "run_analysis", "config"},
+    ({"dynamics", "qp", "wbc", "scenario", "planning", "control", "run_analysis", "config",
+      "estimation"},
      {"dds", "msgs", "fastdds", "wbc_messages", "controller", "planner_bridge"},
      "math and control libraries never include DDS"),
     ({"passivity_monitor"}, {"wbc", "control", "controller"}, "the monitor never includes wbc"),
-    ({"sim_bridge"}, {"controller", "control", "wbc"}, "the plant never includes controller code"),
+    ({"sim_bridge"}, {"controller", "control", "wbc", "estimation"},
+     "the plant never includes controller code"),
+    ({"estimation"}, {"wbc", "control", "scenario", "sim_bridge"},
+     "the estimator reads sensors only: no controller, no plant"),
     ({"controller"}, {"planning", "planner_bridge", "sim_bridge", "bullet"},
      "the controller process contains no planning code and no Bullet"),
 ]

@@ -10,6 +10,7 @@ function(passid_add_test name)
 endfunction()
 
 foreach(dir config dynamics qp wbc robot_model dynamics_oracle sim_bridge wbc_messages
-    force_scenario walk terrain control passivity_monitor passivity_evidence dds cli cli_run)
+    force_scenario walk terrain control estimation passivity_monitor passivity_evidence dds cli
+    cli_run)
   add_subdirectory(${dir})
 endforeach()

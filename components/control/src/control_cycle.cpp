@@ -34,6 +34,16 @@ ControlCycle::ControlCycle(const scenario::Scenario& scenario, const RobotDescri
   if (robot.initial_q.size() != m.nq)
     throw std::runtime_error("robot_description has no initial configuration of size nq");
   q_initial_ = robot.initial_q;
+  const config::Node& file = scenario_.controller;
+  if (file["state_source"].choice({"estimator", "ground_truth"}, 0) == 0) {
+    std::vector<std::string> sensors;
+    for (const auto& ft : robot.force_torque) sensors.push_back(ft.name);
+    if (sensors.size() > static_cast<std::size_t>(PlantState::kMaxWrenches))
+      throw std::runtime_error("robot_description has more than " +
+                               std::to_string(PlantState::kMaxWrenches) + " F/T sensors");
+    estimator_.emplace(m, estimation::EstimatorSettings::fromConfig(file["estimator"]), sensors);
+    estimator_->reset(q_initial_);
+  }
   // names for the status, from the merged controller configuration
   for (const config::Node& t : scenario_.controller["tasks"].items())
     task_names_.push_back(t["name"].text());
@@ -138,6 +148,13 @@ std::vector<ControlCycle::Event> ControlCycle::takeEvents() {
 
 const wbc::ControllerOutput& ControlCycle::update(PlantState& s) {
   adoptPending();
+  if (estimator_ && s.valid) {
+    // step 0: the base from the robot's own sensors (overwrites the ground truth, if any)
+    const auto t0 = std::chrono::steady_clock::now();
+    s.valid = estimator_->update(s.t, s.q, s.v, s.imu, s.wrenches.data(), s.n_wrenches);
+    estimator_us_ =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  }
   if (cycles_ == 0 && s.valid && settings_.rebuild_away_from_initial &&
       (s.q - q_initial_).norm() > 1e-3) {
     // started (or restarted) in mid-run: the contacts and references start from this state
@@ -160,8 +177,13 @@ const wbc::ControllerOutput& ControlCycle::update(PlantState& s) {
   } else {
     last_t_ = s.t;
     ramps_.advance(s.t);  // gain ramps: this cycle's gains, before the step
-    supervisor_->update(s.t, s.q, s.v, s.wrist_wrench);
+    supervisor_->update(s.t, s.q, s.v,
+                        wrist_index_ < s.n_wrenches
+                            ? s.wrenches[static_cast<std::size_t>(wrist_index_)]
+                            : dynamics::Vector6::Zero().eval());
   }
+  base_q_ = s.q.head<7>();
+  base_v_ = s.v.head<6>();
   if (s.has_torque) controller_->setMeasuredTorque(s.tau_measured);
   const wbc::ControllerOutput& out = controller_->step(s.t, s.q, s.v);
   ++cycles_;
@@ -196,6 +218,10 @@ void ControlCycle::telemetry(CycleTelemetry& out) const {
                           : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   out.tool_position = sup.toolPlacement().p;
   soles_->read(*controller_, out.sole, out.sole_reference);
+  out.base_q = base_q_;
+  out.base_v = base_v_;
+  out.base_estimated = estimator_.has_value();
+  out.estimator_us = estimator_us_;
 }
 
 }  // namespace passid::control

@@ -46,13 +46,17 @@ struct ControllerComponent::Dds {
 /// JointCommand for its seq out.
 class ControllerComponent::Port : public control::PlantPort {
  public:
-  Port(Dds& dds, int nj, int wrist) : dds_(dds), nj_(nj), wrist_(wrist) {}
+  Port(Dds& dds, int nj, bool ground_truth_base)
+      : dds_(dds), nj_(nj), ground_truth_base_(ground_truth_base) {}
   const msg::RobotState* state = nullptr;
 
   void read(control::PlantState& s) override {
     s.t = state->t();
-    s.valid = wbc_messages::stateToVectors(*state, nj_, s.q, s.v).empty();
-    s.wrist_wrench = wbc_messages::wrench(*state, wrist_);
+    s.valid = wbc_messages::stateToVectors(*state, nj_, s.q, s.v, ground_truth_base_).empty();
+    s.n_wrenches = std::min<int>(state->n_wrenches(), control::PlantState::kMaxWrenches);
+    for (int i = 0; i < s.n_wrenches; ++i)
+      s.wrenches[static_cast<std::size_t>(i)] = wbc_messages::wrench(*state, i);
+    s.imu = wbc_messages::imuReading(*state);
     s.has_torque = s.tau_measured.size() == nj_;
     for (int i = 0; i < nj_ && s.has_torque; ++i)
       s.tau_measured[i] = state->tau()[static_cast<std::size_t>(i)];
@@ -69,7 +73,8 @@ class ControllerComponent::Port : public control::PlantPort {
 
  private:
   Dds& dds_;
-  int nj_, wrist_;
+  int nj_;
+  bool ground_truth_base_;
 };
 
 void addControllerOptions(CLI::App& app, ControllerOptions& o) {
@@ -173,7 +178,7 @@ void ControllerComponent::configure() {
     cycle->build(robot.initial_q);
     cycle_ = std::move(cycle);
   }
-  port_ = std::make_unique<Port>(*dds_, cycle_->model().nj, cycle_->wristSensorIndex());
+  port_ = std::make_unique<Port>(*dds_, cycle_->model().nj, cycle_->estimator() == nullptr);
   std::cout << "passid-controller: robot_description in " << description_ms << " ms, plan "
             << plan_id_.load() << " in " << plan_ms << " ms (planner matched in " << matched_ms
             << " ms), built in "
@@ -316,6 +321,16 @@ void ControllerComponent::publish(const msg::RobotState& state, const wbc::Contr
     out_position[j]->x(p.x()), out_position[j]->y(p.y()), out_position[j]->z(p.z());
     out_reference[j]->x(r.x()), out_reference[j]->y(r.y()), out_reference[j]->z(r.z());
   }
+  s.base_estimated(tm.base_estimated);
+  s.base_position().x(tm.base_q[0]), s.base_position().y(tm.base_q[1]);
+  s.base_position().z(tm.base_q[2]);
+  s.base_orientation().x(tm.base_q[3]), s.base_orientation().y(tm.base_q[4]);
+  s.base_orientation().z(tm.base_q[5]), s.base_orientation().w(tm.base_q[6]);
+  s.base_linear_velocity().x(tm.base_v[0]), s.base_linear_velocity().y(tm.base_v[1]);
+  s.base_linear_velocity().z(tm.base_v[2]);
+  s.base_angular_velocity().x(tm.base_v[3]), s.base_angular_velocity().y(tm.base_v[4]);
+  s.base_angular_velocity().z(tm.base_v[5]);
+  s.estimator_us(tm.estimator_us);
   s.active_tasks().clear();
   for (const auto& n : cycle_->taskNames())
     if (controller.taskActive(n)) s.active_tasks().push_back(n);

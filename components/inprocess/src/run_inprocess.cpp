@@ -18,31 +18,34 @@ namespace {
 /// The Bullet plant as the control cycle's port: sensors in, torque out (one plant step).
 class InProcessPort : public control::PlantPort {
  public:
-  InProcessPort(sim_bridge::Plant& plant, int wrist) : plant_(plant), wrist_(wrist) {}
-  void read(control::PlantState& s) override {
-    s.t = plant_.time();
-    readControllerState(plant_, s.q, s.v);
-    s.wrist_wrench = plant_.sensors().force_torque[static_cast<std::size_t>(wrist_)];
-    s.tau_measured = plant_.sensors().joint_torque;
-    s.has_torque = true;
-    s.valid = true;
-  }
+  explicit InProcessPort(sim_bridge::Plant& plant) : plant_(plant) {}
+  void read(control::PlantState& s) override { readPlantState(plant_, s); }
   void write(const wbc::ControllerOutput& out) override { plant_.step(out.tau); }
 
  private:
   sim_bridge::Plant& plant_;
-  int wrist_;
 };
 
 }  // namespace
 
-void readControllerState(const sim_bridge::Plant& plant, Eigen::VectorXd& q, Eigen::VectorXd& v) {
+void readPlantState(const sim_bridge::Plant& plant, control::PlantState& s) {
   const sim_bridge::SensorReadings& sens = plant.sensors();
   const auto nj = sens.joint_position.size();
-  q.head<7>() = plant.q().head<7>();
-  q.tail(nj) = sens.joint_position;
-  v.head<6>() = plant.v().head<6>();
-  v.tail(nj) = sens.joint_velocity;
+  s.t = plant.time();
+  s.q.head<7>() = plant.q().head<7>();
+  s.q.tail(nj) = sens.joint_position;
+  s.v.head<6>() = plant.v().head<6>();
+  s.v.tail(nj) = sens.joint_velocity;
+  s.imu.orientation = sens.imu_orientation;
+  s.imu.angular_velocity = sens.imu_angular_velocity;
+  s.imu.linear_acceleration = sens.imu_linear_acceleration;
+  s.n_wrenches = static_cast<int>(
+      std::min<std::size_t>(sens.force_torque.size(), control::PlantState::kMaxWrenches));
+  for (int i = 0; i < s.n_wrenches; ++i)
+    s.wrenches[static_cast<std::size_t>(i)] = sens.force_torque[static_cast<std::size_t>(i)];
+  s.tau_measured = sens.joint_torque;
+  s.has_torque = true;
+  s.valid = true;
 }
 
 control::RobotDescription describeRobot(const sim_bridge::Plant& plant) {
@@ -77,10 +80,7 @@ run_analysis::RunResult runInProcess(const scenario::Scenario& s,
   Prepared prepared = prepare(s, plant);
   control::ControlCycle& cycle = *prepared.cycle;
   if (fault.active()) cycle.controller().injectFault(fault);
-  InProcessPort port(
-      plant,
-      plant.forceTorqueIndex(
-          plant.config().force_torque[static_cast<std::size_t>(cycle.wristSensorIndex())].name));
+  InProcessPort port(plant);
 
   run_analysis::RunResult result;
   run_analysis::RunSummary& sum = result.summary;
@@ -103,7 +103,11 @@ run_analysis::RunResult runInProcess(const scenario::Scenario& s,
 
   control::CycleTelemetry tm;
   double stop_at = s.duration;
+  Eigen::Matrix<double, 7, 1> truth_q;
+  dynamics::Vector6 truth_v;
   while (plant.time() < stop_at - 0.5 * dt) {
+    truth_q = plant.q().head<7>();  // the ground truth of the state the cycle reads
+    truth_v = plant.v().head<6>();
     const wbc::ControllerOutput& out = cycle.cycle(port);  // read, update, write (plant step)
     const control::PlantState& st = cycle.state();
     independent.addDeclaration({seq, out.tank.h, out.tank.port_power,
@@ -120,7 +124,7 @@ run_analysis::RunResult runInProcess(const scenario::Scenario& s,
     rec.alpha.push_back(out.tank.alpha);
     rec.beta.push_back(out.tank.beta);
     rec.gamma.push_back(out.tank.gamma);
-    rec.base_height.push_back(st.q[2] - plant.config().ground.height);
+    rec.base_height.push_back(truth_q[2] - plant.config().ground.height);
     rec.port_power.push_back(out.tank.port_power);
     rec.h.push_back(out.tank.h);
     rec.h_dot.push_back(out.tank.h_dot);
@@ -133,7 +137,8 @@ run_analysis::RunResult runInProcess(const scenario::Scenario& s,
     rec.com.push_back(tm.com);
     rec.tool_position.push_back(tm.tool_position);
     rec.status.push_back(static_cast<int>(out.status));
-    rec.base_position.push_back(st.q.head<3>());
+    rec.base_position.push_back(truth_q.head<3>());
+    run_analysis::addBaseErrors(rec, truth_q, truth_v, tm.base_q, tm.base_v, tm.base_estimated);
     rec.com_reference.push_back(tm.com_reference);
     rec.left_foot.push_back(tm.sole[0]);
     rec.right_foot.push_back(tm.sole[1]);

@@ -1,6 +1,7 @@
 // summarise(): the run analysis of the force-contact scenario over recorded samples.
 #include "passid/run_analysis/run_analysis.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -12,9 +13,26 @@
 namespace passid::run_analysis {
 
 void RunSamples::reserve(std::size_t n) {
-  for (auto* v : {&t, &force_desired, &force_measured, &force_filtered, &e_tank, &alpha, &beta,
-                  &gamma, &base_height, &port_power, &h, &h_dot, &step_time_us, &s, &s_paper,
-                  &lambda_kp, &contact_residual})
+  for (auto* v : {&t,
+                  &force_desired,
+                  &force_measured,
+                  &force_filtered,
+                  &e_tank,
+                  &alpha,
+                  &beta,
+                  &gamma,
+                  &base_height,
+                  &port_power,
+                  &h,
+                  &h_dot,
+                  &step_time_us,
+                  &s,
+                  &s_paper,
+                  &lambda_kp,
+                  &contact_residual,
+                  &base_position_error,
+                  &base_orientation_error,
+                  &base_velocity_error})
     v->reserve(n);
   for (auto* v : {&com, &tool_position, &base_position, &com_reference, &left_foot, &right_foot,
                   &left_foot_ref, &right_foot_ref})
@@ -89,7 +107,38 @@ void summariseRecovery(const RunSamples& rec, double event, RunSummary& sum) {
   if (first_good < rec.size()) sum.recovery_time = std::max(0.0, rec.t[first_good] - event);
 }
 
+/// RMS of the finite entries; -1 when there are none.
+double rmsOf(const std::vector<double>& x) {
+  double acc = 0.0;
+  int count = 0;
+  for (double e : x)
+    if (std::isfinite(e)) acc += e * e, ++count;
+  return count ? std::sqrt(acc / count) : -1.0;
+}
+
 }  // namespace
+
+void addBaseErrors(RunSamples& rec, const Eigen::Matrix<double, 7, 1>& truth_q,
+                   const Eigen::Matrix<double, 6, 1>& truth_v,
+                   const Eigen::Matrix<double, 7, 1>& estimate_q,
+                   const Eigen::Matrix<double, 6, 1>& estimate_v, bool estimated) {
+  const double nan = std::nan("");
+  if (!estimated) {
+    for (auto* v :
+         {&rec.base_position_error, &rec.base_orientation_error, &rec.base_velocity_error})
+      v->push_back(nan);
+    return;
+  }
+  const auto quat = [](const Eigen::Matrix<double, 7, 1>& q) {
+    return Eigen::Quaterniond(q[6], q[3], q[4], q[5]).normalized();
+  };
+  const Eigen::Quaterniond qt = quat(truth_q), qe = quat(estimate_q);
+  rec.base_position_error.push_back((estimate_q.head<3>() - truth_q.head<3>()).norm());
+  rec.base_orientation_error.push_back(qt.angularDistance(qe));
+  rec.base_velocity_error.push_back(
+      (qe * Eigen::Vector3d(estimate_v.head<3>()) - qt * Eigen::Vector3d(truth_v.head<3>()))
+          .norm());
+}
 
 int turningPoints(const std::vector<double>& x, double swing) {
   int turns = 0, direction = 0;  // +1 rising, -1 falling, 0 not yet known
@@ -195,6 +244,9 @@ RunSummary summarise(const scenario::Scenario& s, const planning::ScriptInfo& sc
     if (excess > s.monitor.tolerance) ++sum.consistency_violations;
   }
   if (script.walk) summariseWalk(script, rec, sum);
+  sum.base_position_error_rms = rmsOf(rec.base_position_error);
+  sum.base_orientation_error_rms = rmsOf(rec.base_orientation_error);
+  sum.base_velocity_error_rms = rmsOf(rec.base_velocity_error);
   // the draining task ends: the force task removed at the loss's detection, the walk completed
   // (its plan's end, reached in the plan's time)
   double end = events.contact_loss_time;
@@ -261,6 +313,9 @@ std::string describe(const RunSummary& s) {
                                            s.contact_loss_reason + ")"
                                      : std::string())
       << "\n";
+  if (s.base_position_error_rms >= 0.0)
+    o << "base estimate error RMS: position " << s.base_position_error_rms << " m, orientation "
+      << s.base_orientation_error_rms << " rad, velocity " << s.base_velocity_error_rms << " m/s\n";
   o << "passivity, independent: " << s.independent_violations << " violations of "
     << s.independent_checked << " states, margin min " << s.independent_margin_min
     << " J, delivered " << s.independent_work << " J, unchecked " << s.unchecked_time << " s\n"

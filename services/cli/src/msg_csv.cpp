@@ -150,7 +150,9 @@ std::string csvHeader(const msg::ControllerStatus&) {
          "total_us,contact_residual,plan_time,plan_rate,fallback_used,contact_lost,"
          "force_task_active,force_desired,force_measured,"
          "com_x,com_y,com_z,com_ref_x,com_ref_y,com_ref_z,lf_x,lf_y,lf_z,rf_x,rf_y,rf_z,lf_ref_x,"
-         "lf_ref_y,lf_ref_z,rf_ref_x,rf_ref_y,rf_ref_z,active_tasks,active_contacts";
+         "lf_ref_y,lf_ref_z,rf_ref_x,rf_ref_y,rf_ref_z,base_estimated,base_x,base_y,base_z,base_qx,"
+         "base_qy,base_qz,base_qw,base_vx,base_vy,base_vz,base_wx,base_wy,base_wz,estimator_us,"
+         "active_tasks,active_contacts";
 }
 
 void appendCsvRow(std::string& out, const msg::ControllerStatus& s, const msg::ControllerStatus&) {
@@ -175,6 +177,13 @@ void appendCsvRow(std::string& out, const msg::ControllerStatus& s, const msg::C
   vec3(out, s.right_sole());
   vec3(out, s.left_sole_reference());
   vec3(out, s.right_sole_reference());
+  integer(out, s.base_estimated());
+  vec3(out, s.base_position());
+  const auto& o = s.base_orientation();
+  for (double x : {o.x(), o.y(), o.z(), o.w()}) num(out, x);
+  vec3(out, s.base_linear_velocity());
+  vec3(out, s.base_angular_velocity());
+  num(out, s.estimator_us());
   auto list = [&](const auto& v) {
     std::string joined;
     for (const auto& x : v) {

@@ -118,6 +118,12 @@ json toJson(const msg::ControllerStatus& s) {
           {"right_sole", v3(s.right_sole())},
           {"left_sole_reference", v3(s.left_sole_reference())},
           {"right_sole_reference", v3(s.right_sole_reference())},
+          {"base_estimated", s.base_estimated()},
+          {"base_position", v3(s.base_position())},
+          {"base_orientation", quat(s.base_orientation())},
+          {"base_linear_velocity", v3(s.base_linear_velocity())},
+          {"base_angular_velocity", v3(s.base_angular_velocity())},
+          {"estimator_us", s.estimator_us()},
           {"active_tasks", strings(s.active_tasks())},
           {"active_contacts", strings(s.active_contacts())}};
 }

@@ -20,6 +20,16 @@ namespace topics = dds::topics;
 Point3 point(const msg::Vector3& v) {
   return {v.x(), v.y(), v.z()};
 }
+Eigen::Matrix<double, 7, 1> baseQ(const msg::Vector3& p, const msg::Quaternion& o) {
+  Eigen::Matrix<double, 7, 1> q;
+  q << p.x(), p.y(), p.z(), o.x(), o.y(), o.z(), o.w();
+  return q;
+}
+Eigen::Matrix<double, 6, 1> baseV(const msg::Vector3& linear, const msg::Vector3& angular) {
+  Eigen::Matrix<double, 6, 1> v;
+  v << linear.x(), linear.y(), linear.z(), angular.x(), angular.y(), angular.z();
+  return v;
+}
 using Clock = std::chrono::steady_clock;
 
 long long nowNs() {
@@ -65,8 +75,10 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
         if (s.flags() & msg::STATE_FALLEN) markFell(s.t());
       },
       [this](const msg::RobotState& s) {
-        run_.states.push_back(
-            {s.seq(), s.t(), s.base_position().z(), s.flags(), point(s.base_position())});
+        run_.states.push_back({s.seq(), s.t(), s.base_position().z(), s.flags(),
+                               point(s.base_position()),
+                               baseQ(s.base_position(), s.base_orientation()),
+                               baseV(s.base_linear_velocity(), s.base_angular_velocity())});
       },
       [](const msg::RobotState& s) { return s.seq(); }));
   sinks_.push_back(std::make_unique<TopicRecorder<msg::JointCommandPubSubType>>(
@@ -91,12 +103,26 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
       p, topics::kControllerStatus, topics::kTelemetryRecorderProfile,
       csvPath(dir, topics::kControllerStatus), capacity, status_prototype, nullptr,
       [this](const msg::ControllerStatus& s) {
-        run_.statuses.push_back({s.seq(), s.t(), s.total_us(), s.force_desired(),
-                                 s.force_measured(), s.com().x(), s.com().y(), s.com().z(),
-                                 s.contact_residual(), s.plan_time(), s.step_status(),
-                                 s.contact_lost(), point(s.com_reference()), point(s.left_sole()),
-                                 point(s.right_sole()), point(s.left_sole_reference()),
-                                 point(s.right_sole_reference())});
+        run_.statuses.push_back({s.seq(),
+                                 s.t(),
+                                 s.total_us(),
+                                 s.force_desired(),
+                                 s.force_measured(),
+                                 s.com().x(),
+                                 s.com().y(),
+                                 s.com().z(),
+                                 s.contact_residual(),
+                                 s.plan_time(),
+                                 s.step_status(),
+                                 s.contact_lost(),
+                                 point(s.com_reference()),
+                                 point(s.left_sole()),
+                                 point(s.right_sole()),
+                                 point(s.left_sole_reference()),
+                                 point(s.right_sole_reference()),
+                                 s.base_estimated(),
+                                 baseQ(s.base_position(), s.base_orientation()),
+                                 baseV(s.base_linear_velocity(), s.base_angular_velocity())});
       },
       [](const msg::ControllerStatus& s) { return s.seq(); }));
   sinks_.push_back(std::make_unique<TopicRecorder<msg::PassivityReportPubSubType>>(

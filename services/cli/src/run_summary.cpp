@@ -95,6 +95,14 @@ run_analysis::RunSamples toRunSamples(const scenario::Scenario& s, const Recorde
     r.base_position.push_back(st == state_at.end() ? Eigen::Vector3d::Constant(kNaN)
                                                    : v(run.states[st->second].base));
     r.tool_position.emplace_back(kNaN, kNaN, kNaN);
+    if (st == state_at.end()) {
+      for (auto* e : {&r.base_position_error, &r.base_orientation_error, &r.base_velocity_error})
+        e->push_back(kNaN);
+    } else {
+      const StateRow& truth = run.states[st->second];
+      run_analysis::addBaseErrors(r, truth.base_q, truth.base_v, c.base_q, c.base_v,
+                                  c.base_estimated);
+    }
     r.status.push_back(c.step_status);
   }
   return r;
@@ -256,6 +264,10 @@ json summaryJson(const scenario::Scenario& s, const RecordedRun& run,
   j["beta_min"] = analysed ? json(sum.beta_min) : json(nullptr);
   j["recovery_time"] = analysed ? timeOrNull(sum.recovery_time) : json(nullptr);
   j["com_drop_max"] = analysed ? json(sum.com_drop_max) : json(nullptr);
+  auto estimateFigure = [&](double x) { return analysed && x >= 0.0 ? json(x) : json(nullptr); };
+  j["base_position_error_rms"] = estimateFigure(sum.base_position_error_rms);
+  j["base_orientation_error_rms"] = estimateFigure(sum.base_orientation_error_rms);
+  j["base_velocity_error_rms"] = estimateFigure(sum.base_velocity_error_rms);
   j["contact_residual_max"] = analysed ? numberOrNull(sum.contact_residual_max) : json(nullptr);
   j["monitor"] = monitor;
   j["fallbacks"] = sum.fallbacks;
@@ -315,8 +327,12 @@ std::string describeSummary(const json& j) {
     << num(j["tank_max"]) << "] J\n"
     << "  valves " << num(j["valve_reversals_per_s"], 2) << " reversals/s, beta min "
     << num(j["beta_min"]) << "; recovery " << num(j["recovery_time"], 2)
-    << " s, CoM height error max " << num(j["com_drop_max"], 4) << " m\n"
-    << "  step time median " << num(j["step_time_median_us"], 1) << " us, p99 "
+    << " s, CoM height error max " << num(j["com_drop_max"], 4) << " m\n";
+  if (!j.value("base_position_error_rms", json(nullptr)).is_null())
+    o << "  base estimate error RMS: position " << num(j["base_position_error_rms"], 4)
+      << " m, orientation " << num(j["base_orientation_error_rms"], 4) << " rad, velocity "
+      << num(j["base_velocity_error_rms"], 4) << " m/s\n";
+  o << "  step time median " << num(j["step_time_median_us"], 1) << " us, p99 "
     << num(j["step_time_p99_us"], 1) << " us\n"
     << "  samples " << j["samples"].get<std::uint64_t>() << ", dropped "
     << j["dropped_samples"].get<std::uint64_t>()
@@ -352,7 +368,9 @@ json compareJson(const json& passive, const json& classic) {
                           "distance_x",
                           "com_rms",
                           "feet_rms",
-                          "beta_zero_time"})
+                          "beta_zero_time",
+                          "base_position_error_rms",
+                          "base_velocity_error_rms"})
     diff[key] = {{"passive", passive.value(key, json(nullptr))},
                  {"classic", classic.value(key, json(nullptr))}};
   c["comparison"] = diff;

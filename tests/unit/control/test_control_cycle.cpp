@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "passid/control/control_cycle.hpp"
 #include "passid/inprocess/run_inprocess.hpp"
@@ -21,9 +22,11 @@ class CountingPort : public PlantPort {
  public:
   explicit CountingPort(sim_bridge::Plant& plant) : plant_(plant) {}
   void read(PlantState& s) override {
-    s.t = plant_.time();
-    inprocess::readControllerState(plant_, s.q, s.v);
-    s.wrist_wrench.setZero();
+    inprocess::readPlantState(plant_, s);
+    if (poison_ground_truth) {  // what a controller that estimates its base must never read
+      s.q.head<7>().setConstant(std::numeric_limits<double>::quiet_NaN());
+      s.v.head<6>().setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
     s.valid = valid;
     ++reads;
   }
@@ -33,7 +36,7 @@ class CountingPort : public PlantPort {
     ++writes;
     plant_.step(out.tau);
   }
-  bool valid = true;
+  bool valid = true, poison_ground_truth = false;
   int reads = 0, writes = 0;
   Eigen::VectorXd last_tau;
   wbc::StepStatus last_status = wbc::StepStatus::Ok;
@@ -103,10 +106,53 @@ TEST(ControlCycle, AFirstStateAwayFromTheInitialConfigurationRebuildsThere) {
   ControlCycle& cycle = *p.cycle;
   PlantState& st = cycle.state();
   st.t = 0.0;
-  inprocess::readControllerState(plant, st.q, st.v);
+  inprocess::readPlantState(plant, st);
   st.q[7] += 0.05;  // a joint moved: started in mid-run
   cycle.update(st);
   EXPECT_TRUE(hasEvent(cycle.takeEvents(), "rebuilt"));
+}
+
+TEST(ControlCycle, AnEstimatingControllerNeverReadsTheGroundTruthBase) {
+  // The ground-truth base of every state is NaN: the estimating controller (the default) runs on
+  // the IMU, the encoders and the feet F/T, the one that reads the ground truth gets bad states.
+  const scenario::Scenario s = scenario::loadScenario(kForce);
+  sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
+  inprocess::Prepared p = inprocess::prepare(s, plant);
+  ControlCycle& cycle = *p.cycle;
+  ASSERT_NE(cycle.estimator(), nullptr);
+  CountingPort port(plant);
+  port.poison_ground_truth = true;
+  CycleTelemetry tm;
+  for (int k = 0; k < 2000; ++k) {  // 2 s: the hand's reach toward the wall
+    const wbc::ControllerOutput& out = cycle.cycle(port);
+    ASSERT_EQ(out.status, wbc::StepStatus::Ok) << "cycle " << k;
+    ASSERT_TRUE(out.tau.allFinite());
+    cycle.telemetry(tm);
+    ASSERT_TRUE(tm.base_estimated);
+    ASSERT_LT((tm.base_q.head<3>() - plant.q().head<3>()).norm(), 5e-3) << "cycle " << k;
+  }
+  EXPECT_FALSE(plant.fallen());
+  EXPECT_EQ(cycle.estimator()->contactCount(), 2);
+
+  const scenario::Scenario g =
+      scenario::loadScenario(kForce, {"controller.state_source=ground_truth"});
+  sim_bridge::Plant plant2(sim_bridge::scenarioPlantConfig(g));
+  inprocess::Prepared p2 = inprocess::prepare(g, plant2);
+  EXPECT_EQ(p2.cycle->estimator(), nullptr);
+  CountingPort port2(plant2);
+  port2.poison_ground_truth = true;
+  EXPECT_EQ(p2.cycle->cycle(port2).status, wbc::StepStatus::BadState);
+}
+
+TEST(ControlCycle, AStateSourceThatIsNotAWordOfItsChoiceIsNamed) {
+  const scenario::Scenario s = scenario::loadScenario(kForce, {"controller.state_source=imu"});
+  sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
+  try {
+    inprocess::prepare(s, plant);
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("state_source"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

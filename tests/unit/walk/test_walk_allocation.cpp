@@ -29,9 +29,7 @@ TEST(WalkAllocation, WalkingCyclesAllocateNothing) {
   while (plant.time() < 5.0) {
     const double t = plant.time();
     state.t = t;
-    readControllerState(plant, state.q, state.v);
-    state.wrist_wrench.setZero();
-    state.valid = true;
+    readPlantState(plant, state);
     {
       testing::AllocationWindow window;
       const wbc::ControllerOutput& out = cycle.update(state);  // adoption, supervisor, step

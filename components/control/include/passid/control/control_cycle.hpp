@@ -16,6 +16,7 @@
 #include "passid/control/plant_port.hpp"
 #include "passid/control/sole_tracker.hpp"
 #include "passid/dynamics/model.hpp"
+#include "passid/estimation/base_estimator.hpp"
 #include "passid/scenario/scenario.hpp"
 #include "passid/wbc/controller.hpp"
 #include "passid/wbc/plan.hpp"
@@ -42,9 +43,18 @@ struct CycleTelemetry {
   double plan_time = 0.0, plan_rate = 1.0;              ///< the plan's time and its rate (pacing)
   Eigen::Vector3d com, com_reference, tool_position;    ///< world; NaN reference without "com"
   std::array<Eigen::Vector3d, 2> sole, sole_reference;  ///< left, right (world; NaN: none)
+  /// The base the controller used (the estimate with `state_source: estimator`): position
+  /// (world), quaternion xyzw, base-frame linear and angular velocity.
+  Eigen::Matrix<double, 7, 1> base_q = Eigen::Matrix<double, 7, 1>::Zero();
+  dynamics::Vector6 base_v = dynamics::Vector6::Zero();
+  bool base_estimated = false;  ///< state_source: estimator
+  double estimator_us = 0.0;    ///< [us] the estimator's time in this cycle
 };
 
 /// Owns the controller built for the robot and the plan, and runs one cycle per state:
+///   0. with `state_source: estimator` (the controller file's key, the default), the base pose
+///      and twist are estimated from the IMU, the encoders and the feet F/T sensors
+///      (components/estimation); the state's ground-truth base is never read,
 ///   1. adopts a plan received since the last cycle (between cycles; a plan that does not fit
 ///      is refused, the one in force stays),
 ///   2. on the first state, away from the description's initial_q: rebuilds there (a controller
@@ -97,6 +107,8 @@ class ControlCycle {
   void telemetry(CycleTelemetry& out) const;
 
   const dynamics::Model& model() const { return *model_; }
+  /// The base estimator (null with `state_source: ground_truth`).
+  const estimation::BaseEstimator* estimator() const { return estimator_ ? &*estimator_ : nullptr; }
   wbc::Controller& controller() { return *controller_; }
   const wbc::Controller& controller() const { return *controller_; }
   const ForceContactSupervisor& supervisor() const { return *supervisor_; }
@@ -134,6 +146,11 @@ class ControlCycle {
   mutable std::mutex plan_mutex_;
   std::unique_ptr<wbc::Plan> pending_, current_;
   bool received_ = false;
+
+  std::optional<estimation::BaseEstimator> estimator_;
+  double estimator_us_ = 0.0;
+  Eigen::Matrix<double, 7, 1> base_q_ = Eigen::Matrix<double, 7, 1>::Zero();
+  dynamics::Vector6 base_v_ = dynamics::Vector6::Zero();
 
   PlantState state_;
   double last_t_ = -1e300;

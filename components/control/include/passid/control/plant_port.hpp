@@ -3,17 +3,26 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 
 #include "passid/dynamics/spatial.hpp"
+#include "passid/estimation/base_estimator.hpp"
 #include "passid/wbc/controller.hpp"
 
 namespace passid::control {
 
 /// One cycle's state as the controller reads it.
 struct PlantState {
-  double t = 0.0;        ///< [s] the plant's (simulation) clock
-  Eigen::VectorXd q, v;  ///< nq, nv: base pose/twist and joint positions/velocities
-  dynamics::Vector6 wrist_wrench = dynamics::Vector6::Zero();  ///< hand F/T, sensor frame
+  static constexpr int kMaxWrenches = 8;
+  double t = 0.0;  ///< [s] the plant's (simulation) clock
+  /// nq, nv: the joints from the encoders; the base pose and twist from the plant's ground truth
+  /// when the port has it (NaN otherwise). With `state_source: estimator` the cycle replaces the
+  /// base part by the estimate before anything reads it.
+  Eigen::VectorXd q, v;
+  estimation::ImuReading imu;
+  /// The F/T readings [force; torque] in their sensor frames, in robot_description's order.
+  std::array<dynamics::Vector6, kMaxWrenches> wrenches{};
+  int n_wrenches = 0;
   /// nj (sized by the cycle): the joint torque sensors, the torque applied over the plant's last
   /// step, valid when `has_torque` is set by the port; without it the controller books its
   /// commands as delivered.

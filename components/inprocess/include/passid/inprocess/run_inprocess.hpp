@@ -18,9 +18,10 @@ class Plant;
 
 namespace passid::inprocess {
 
-/// What the controller reads of the plant: the joint positions and velocities from its sensors,
-/// the base pose and twist from its ground truth (no base estimator). q, v sized nq, nv.
-void readControllerState(const sim_bridge::Plant& plant, Eigen::VectorXd& q, Eigen::VectorXd& v);
+/// What the plant gives the controller (the fields of RobotState): its clock, the joint
+/// encoders, torque sensors, IMU and F/T readings, and the base's ground truth (which the
+/// cycle reads only with `state_source: ground_truth`). s.q, s.v sized nq, nv.
+void readPlantState(const sim_bridge::Plant& plant, control::PlantState& s);
 
 /// The plant's robot as its robot_description says it (URDF text, joints, initial q, F/T).
 control::RobotDescription describeRobot(const sim_bridge::Plant& plant);
@@ -35,8 +36,8 @@ struct Prepared {
 Prepared prepare(const scenario::Scenario& scenario, sim_bridge::Plant& plant);
 
 /// Runs the scenario to its duration (or until 0.5 s after a fall). The controller reads the
-/// plant's sensors: joint positions/velocities and the left wrist F/T from sensors(), the base
-/// pose and twist from the plant's ground truth (no base estimator). The monitor's independent
+/// plant's sensors (readPlantState; its base estimated unless `state_source: ground_truth`).
+/// The monitor's independent
 /// check (passivity_monitor::IndependentCheck) runs on the plant's states and the controller's
 /// declared storage, as the DDS monitor does. `fault` is test-only (the mutation tests).
 run_analysis::RunResult runInProcess(const scenario::Scenario& scenario,

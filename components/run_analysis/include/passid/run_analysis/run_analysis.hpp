@@ -25,6 +25,10 @@ struct RunSamples {
   /// Walk: base position, the CoM reference and the soles with their references (world).
   std::vector<Eigen::Vector3d> base_position, com_reference, left_foot, right_foot, left_foot_ref,
       right_foot_ref;
+  /// The base estimate against the plant's ground truth (components/estimation): |position
+  /// error| [m], orientation error angle [rad], |world linear velocity error| [m/s]; NaN when
+  /// the controller read the ground truth.
+  std::vector<double> base_position_error, base_orientation_error, base_velocity_error;
   std::vector<int> status;  ///< wbc::StepStatus as int
   void reserve(std::size_t n);
   std::size_t size() const { return t.size(); }
@@ -67,6 +71,9 @@ struct RunSummary {
   /// such event).
   double recovery_time = -1.0;
   double com_drop_max = 0.0;  ///< [m] largest |CoM height - its reference|
+  /// RMS of the base estimate's errors (RunSamples); -1 when the base was not estimated.
+  double base_position_error_rms = -1.0, base_orientation_error_rms = -1.0,
+         base_velocity_error_rms = -1.0;
   int fallbacks = 0, bad_states = 0;
   double step_time_median_us = 0.0, step_time_p99_us = 0.0;
   double min_base_height = 0.0;
@@ -107,6 +114,13 @@ RunSummary summarise(const scenario::Scenario& scenario, const planning::ScriptI
 /// Turning points of x, each counted once x has moved at least `swing` back from the extreme
 /// reached since the previous turning point (hysteresis counting; NaN samples are skipped).
 int turningPoints(const std::vector<double>& x, double swing);
+
+/// Appends one sample of the base errors: the estimate (q: position, quaternion xyzw; v:
+/// base-frame linear, angular) against the ground truth, or NaN when `estimated` is false.
+void addBaseErrors(RunSamples& samples, const Eigen::Matrix<double, 7, 1>& truth_q,
+                   const Eigen::Matrix<double, 6, 1>& truth_v,
+                   const Eigen::Matrix<double, 7, 1>& estimate_q,
+                   const Eigen::Matrix<double, 6, 1>& estimate_v, bool estimated);
 
 /// Writes the samples as CSV (one header line, one row per cycle).
 void writeCsv(const std::string& path, const RunSamples& samples);

@@ -1,6 +1,7 @@
 // What the recorder keeps of a run for its summary (beside the CSV files it writes).
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -16,6 +17,9 @@ struct StateRow {
   double t, base_z;
   int flags;
   Point3 base;
+  /// position, quaternion xyzw (the plant's ground truth); base-frame linear, angular velocity
+  Eigen::Matrix<double, 7, 1> base_q = Eigen::Matrix<double, 7, 1>::Zero();
+  Eigen::Matrix<double, 6, 1> base_v = Eigen::Matrix<double, 6, 1>::Zero();
 };
 struct TankRow {
   std::uint64_t seq;
@@ -29,6 +33,9 @@ struct StatusRow {
   int step_status;
   bool contact_lost;
   Point3 com_reference, left_sole, right_sole, left_sole_reference, right_sole_reference;
+  bool base_estimated = false;  ///< the controller estimated its base
+  Eigen::Matrix<double, 7, 1> base_q = Eigen::Matrix<double, 7, 1>::Zero();  ///< as StateRow's
+  Eigen::Matrix<double, 6, 1> base_v = Eigen::Matrix<double, 6, 1>::Zero();
 };
 struct EventRow {
   double t;
