@@ -132,10 +132,11 @@ bool BaseEstimator::update(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<E
     any_settled = any_settled || (f.contact && settled(f));
   }
   // Measurement: the feet in contact stay at their anchors (the settled ones, when there are).
+  const auto measures = [&](const Foot& f) { return f.contact && (settled(f) || !any_settled); };
   Eigen::Vector3d p_meas = Eigen::Vector3d::Zero(), v_meas = Eigen::Vector3d::Zero();
   double weight = 0.0;
   for (const Foot& f : feet_) {
-    if (!f.contact || (any_settled && !settled(f))) continue;
+    if (!measures(f)) continue;
     const double w = std::max(wrenches[f.sensor][2], settings_.contact_force_off);
     p_meas += w * (f.anchor - f.r);
     v_meas += w * (-omega.cross(f.r) - R * f.rdot);
@@ -146,10 +147,18 @@ bool BaseEstimator::update(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<E
     v_ += blend(settings_.velocity_crossover, dt) * (v_meas / weight - v_);
   }
   unsupported_time_ = weight > 0.0 ? 0.0 : unsupported_time_ + std::max(dt, 0.0);
-  // Settling feet: the anchor follows the estimate's sole (time constant settle / 3).
-  const double k_anchor = dt > 0.0 ? 1.0 - std::exp(-3.0 * dt / settings_.anchor_settle_time) : 0.0;
-  for (Foot& f : feet_)
-    if (f.contact && !settled(f)) f.anchor += k_anchor * (p_ + f.r - f.anchor);
+  // Settling feet: the anchor follows where the settled feet's kinematics put the sole (the
+  // leg-to-leg chain, free of the accelerometer's impact transient), or the estimate when no
+  // foot has settled (time constant settle / 10, so that a sole still flattening at the end of the
+  // window leaves little; a touch-down starts there).
+  const Eigen::Vector3d p_ref = any_settled && weight > 0.0 ? Eigen::Vector3d(p_meas / weight) : p_;
+  const double k_anchor =
+      dt > 0.0 ? 1.0 - std::exp(-10.0 * dt / settings_.anchor_settle_time) : 0.0;
+  for (Foot& f : feet_) {
+    if (!f.contact || settled(f)) continue;
+    const double k = f.contact_time == 0.0 ? 1.0 : k_anchor;
+    f.anchor += k * (p_ref + f.r - f.anchor);
+  }
   started_ = true;
   t_last_ = t;
   // The base from the IMU point: p_b = p - R p_bi, v_b = v - omega x (R p_bi) - R pdot_bi.

@@ -71,6 +71,21 @@ TEST(WalkScenario, StepsUpTheFiveCentimetrePlatformWithHeightsFromTheOctoMap) {
   EXPECT_LT(r.summary.base_position_error_rms, 0.01);
 }
 
+TEST(WalkScenario, WalksOnTheHardwareProfileOnItsEstimatedBase) {
+  // walk_20cm_hw.yaml: delay, torque lag, joint friction, encoders, noise; the base estimated
+  const scenario::Scenario s = scenario::loadScenario(
+      std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_20cm_hw.yaml", extraOverrides());
+  const run_analysis::RunResult r = runInProcess(s);
+  std::cout << run_analysis::describe(r.summary);
+  maybeCsv(r, "walk_hw");
+  EXPECT_FALSE(r.summary.fell) << r.summary.fall_reason;
+  EXPECT_GE(r.summary.distance_x, 0.95);
+  EXPECT_LE(r.summary.com_rms, 0.03);
+  EXPECT_GE(r.summary.base_position_error_rms, 0.0);  // estimated, and measured against the truth
+  EXPECT_LE(r.summary.base_position_error_rms, 0.01);
+  EXPECT_EQ(r.summary.independent_violations, 0);
+}
+
 TEST(WalkScenario, ThePostureThatFollowsThePlanKeepsTheCoMAtItsHeight) {
   // The first step and a half. With the posture held at half-sitting (the paper's), the swing
   // leg's lift fights the posture task and the CoM rises ~8 mm above its reference; the

@@ -47,6 +47,8 @@ class BaseEstimator {
   /// Feet in contact after the last update (hysteresis on the normal force).
   bool inContact(std::size_t foot) const { return feet_[foot].contact; }
   int contactCount() const;
+  /// The world position the estimator holds a foot's sole at (valid while in contact).
+  const Eigen::Vector3d& anchor(std::size_t foot) const { return feet_[foot].anchor; }
   /// [s] time since the last update with a foot in contact (0 while supported): the estimate
   /// integrates the accelerometer alone meanwhile and drifts.
   double unsupportedTime() const { return unsupported_time_; }

@@ -24,7 +24,7 @@ struct EstimatorSettings {
   /// when the force drops below `contact_force_off` (hysteresis, 0 < off < on).
   double contact_force_on = 60.0, contact_force_off = 30.0;
   /// [s] after a touch-down the foot's anchor is refined toward where the estimate puts the
-  /// sole (an exponential average of time constant settle/3): the sole settling flat and the
+  /// sole (an exponential average of time constant settle/10): the sole settling flat and the
   /// attitude noise of one sample are not frozen into it. Meanwhile the feet that have settled
   /// carry the estimate alone.
   double anchor_settle_time = 0.1;
