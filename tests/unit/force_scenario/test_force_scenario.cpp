@@ -77,6 +77,28 @@ TEST(ForceScenario, ClassicIsRecorded) {
   EXPECT_TRUE(allFinite(r.samples));
 }
 
+// force_contact_hw.yaml: the hardware profile (delay, torque lag, joint friction, encoders,
+// noise), the base estimated, the balance layer's damping for the actuator chain. Passive: no
+// fall, the 30 N plateau within 3 N RMS, not one independent violation; classic: recorded.
+TEST(ForceScenario, OnTheHardwareProfileThePassiveControllerStaysPassive) {
+  const std::string file = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact_hw.yaml";
+  const scenario::Scenario s = scenario::loadScenario(file);
+  EXPECT_DOUBLE_EQ(s.controller["balance_damping"].number(), 10.0);  // merged into the file's
+  const run_analysis::RunResult r = runInProcess(s);
+  std::cout << run_analysis::describe(r.summary);
+  maybeWriteCsv(r, "hw_passive");
+  EXPECT_FALSE(r.summary.fell) << r.summary.fall_reason;
+  EXPECT_GE(r.summary.force_rms_30n, 0.0);
+  EXPECT_LE(r.summary.force_rms_30n, 3.0);
+  EXPECT_EQ(r.summary.independent_violations, 0);
+  EXPECT_GT(r.summary.base_position_error_rms, 0.0);  // estimated against the ground truth
+  EXPECT_LT(r.summary.base_position_error_rms, 0.01);
+  const run_analysis::RunResult c =
+      runInProcess(scenario::loadScenario(file, {"controller.mode=classic"}));
+  std::cout << run_analysis::describe(c.summary);
+  EXPECT_GT(c.summary.independent_violations, 0);  // the classic one, beside it, is not passive
+}
+
 // A planned release (no block removal): from 12 s under 10 N the force reference and the hand
 // contact's normal-force bound ramp to 0 over 0.5 s; then the force task goes off and the hand
 // task lifts the tool 2 cm off the block.
