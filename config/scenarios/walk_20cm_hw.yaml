@@ -2,10 +2,12 @@
 # 1-step command delay, a 3 ms torque lag, 1 N.m Coulomb + 0.5 N.m.s/rad viscous joint
 # friction, 19-bit encoders with differentiated velocities, IMU and F/T noise), the controller
 # on its base estimator (components/estimation). The one change to walk_20cm besides the plant:
-# the tank. The motors lose about 40 J to the joints' friction over the walk, energy that
-# leaves the controller's port for good (the tank pays it, nothing refills it), which the
-# per-step design (energy_margin 3: 39 J, cycled step by step) does not budget; with
-# energy_margin 6 (78 J) the tank keeps about 20 J to the end. Keys: README.md beside this file.
+# the tank is also given what the joints' friction takes. The motors lose about 40 J to it over
+# the walk, energy that leaves the controller's port for good (nothing refills the tank for it),
+# which walk_20cm's per-step design (39 J, cycled step by step) does not budget: with it the tank
+# runs dry at 15.5 s and TALOS falls. tank_design.joint_friction gives the design the joints'
+# identified friction (here the profile's own figures), and the design adds the friction work
+# along the posture's planned joint paths. Keys: README.md beside this file.
 name: walk_20cm_hw
 duration: 21.0                 # s
 
@@ -45,8 +47,12 @@ planner:
     com_task: com
     posture: plan              # plan: the posture follows the walk (IK) | initial: q0 held (the paper)
     # The tank from the reference trajectories (components/planner_bridge/README.md, "The
-    # tank of the walk"), twice walk_20cm's margin for the friction losses.
-    tank_design: {enabled: true, energy_margin: 6.0, power_margin: 2.0}   # friction: see the top
+    # tank of the walk"), with the friction along the planned joint paths (see the top).
+    tank_design:
+      enabled: true
+      energy_margin: 3.0
+      power_margin: 2.0
+      joint_friction: {coulomb: 1.0, viscous: 0.5}   # N.m, N.m.s/rad per joint (talos_plant_hw's)
     limits: {max_step_length: 0.45, max_step_height: 0.15, min_step_width: 0.10, max_com_offset: 0.4}
 
 monitor:

@@ -316,7 +316,7 @@ void PlannerComponent::handleWalkPlan(const msg::WalkPlanRequest& request, doubl
   const unsigned id = next_plan_id_++;
   // its own tank design when the scenario designs the walk's tank, else none: the controller
   // keeps the tank it runs (the stated default)
-  const auto tank = planning::walkTankBudget(scenario_, plan, *walk_->model);
+  const auto tank = planning::walkTankBudget(scenario_, plan, timeline, *walk_->model);
   publishPlan(wbc_messages::toMessages(timeline, id, true, tank));
   walk_->feet_leave_at = release;
   m << who << plan.steps.size() << " steps, CoM until " << plan.t_end << " s, sent as plan " << id;

@@ -25,8 +25,27 @@ double limbMass(const dynamics::Model& model, int frame) {
 
 }  // namespace
 
+void postureFrictionWork(const wbc::ReferenceTimeline& timeline, const std::string& posture_task,
+                         double t0, double t1, double dt, double coulomb, double viscous,
+                         TankDesign& d) {
+  d.friction_energy = d.friction_power = 0.0;
+  if (coulomb <= 0.0 && viscous <= 0.0) return;
+  wbc::SegmentSample x;
+  for (double t = t0; t <= t1; t += dt) {
+    if (!timeline.evaluate(posture_task, t, x)) continue;
+    double power = 0.0;
+    for (int j = 0; j < x.dim; ++j) {
+      const double v = x.xd[static_cast<std::size_t>(j)];
+      power += coulomb * std::abs(v) + viscous * v * v;
+    }
+    d.friction_energy += power * dt;
+    d.friction_power = std::max(d.friction_power, power);
+  }
+}
+
 TankDesign designWalkTank(const WalkPlan& plan, const WalkSettings& walk,
-                          const dynamics::Model& model, const SoleFrames& soles) {
+                          const dynamics::Model& model, const SoleFrames& soles,
+                          const wbc::ReferenceTimeline& timeline, const std::string& posture_task) {
   TankDesign d;
   const TankDesignSettings& settings = walk.tank_design;
   const double leg[2] = {limbMass(model, soles.left), limbMass(model, soles.right)};
@@ -51,9 +70,11 @@ TankDesign designWalkTank(const WalkPlan& plan, const WalkSettings& walk,
     com_power = std::max(com_power, M * (cd.dot(cdd) + kGravity * cd.z()));
   }
   d.peak_power = swing_power + com_power;
-  d.e_max = settings.energy_margin * (d.swing_energy + d.com_energy);
+  postureFrictionWork(timeline, posture_task, 0.0, plan.t_end, plan.dt, settings.joint_coulomb,
+                      settings.joint_viscous, d);
+  d.e_max = settings.energy_margin * (d.swing_energy + d.com_energy + d.friction_energy);
   d.e_init = d.e_max;
-  d.p_low = -settings.power_margin * d.peak_power;
+  d.p_low = -settings.power_margin * (d.peak_power + d.friction_power);
   return d;
 }
 

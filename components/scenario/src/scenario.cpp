@@ -128,6 +128,12 @@ WalkSettings readWalkSettings(const Node& node) {
     tn.flag("enabled", w.tank_design.enabled);
     tn.number("energy_margin", w.tank_design.energy_margin);
     tn.number("power_margin", w.tank_design.power_margin);
+    if (const Node f = tn.child("joint_friction"); f.defined()) {
+      WalkNode fn(f);
+      fn.number("coulomb", w.tank_design.joint_coulomb, false);
+      fn.number("viscous", w.tank_design.joint_viscous, false);
+      fn.rejectUnknown();
+    }
     tn.rejectUnknown();
   }
   if (const Node l = n.child("limits"); l.defined()) {

@@ -144,6 +144,34 @@ TEST(WalkScenario, DesignedTankCoversTheReferences) {
   EXPECT_NEAR(c.e_max, 3.0 * (d.swing_energy + d.com_energy), 1e-9);
   EXPECT_DOUBLE_EQ(c.p_low, -2.0 * d.peak_power);
   EXPECT_DOUBLE_EQ(c.e_min, 0.1);
+  EXPECT_EQ(d.friction_energy, 0.0);  // no joint friction given: none budgeted
+}
+
+TEST(WalkScenario, TheDesignedTankBudgetsTheJointFrictionAlongThePlannedPosture) {
+  const std::string file = std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_20cm_hw.yaml";
+  const auto design = [&](const std::vector<std::string>& over) {
+    const scenario::Scenario s = scenario::loadScenario(file, over);
+    sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
+    return *prepare(s, plant).tank_design;
+  };
+  const planning::TankDesign d = design({});
+  std::cout << "friction " << d.friction_energy << " J, peak " << d.friction_power << " W -> E_max "
+            << d.e_max << " J, P_low " << d.p_low << " W\n";
+  EXPECT_NEAR(d.e_max, 3.0 * (d.swing_energy + d.com_energy + d.friction_energy), 1e-9);
+  EXPECT_NEAR(d.p_low, -2.0 * (d.peak_power + d.friction_power), 1e-9);
+  // 12 leg joints swinging tenths of a radian per step, 11 steps, 1 N.m: tens of joules
+  EXPECT_GT(d.friction_energy, 5.0);
+  EXPECT_LT(d.friction_energy, 100.0);
+  // Coulomb alone: linear in the coefficient
+  const planning::TankDesign c1 = design({"planner.walk.tank_design.joint_friction.viscous=0"});
+  const planning::TankDesign c2 = design({"planner.walk.tank_design.joint_friction.viscous=0",
+                                          "planner.walk.tank_design.joint_friction.coulomb=2.0"});
+  EXPECT_NEAR(c2.friction_energy, 2.0 * c1.friction_energy, 1e-9);
+  EXPECT_LT(c1.friction_energy, d.friction_energy);
+  // the posture held (the paper's): no planned joint path, nothing budgeted
+  EXPECT_EQ(design({"planner.walk.posture=initial"}).friction_energy, 0.0);
+  EXPECT_THROW(design({"planner.walk.tank_design.joint_friction.coulomb=-1"}),
+               scenario::ScenarioError);
 }
 
 }  // namespace

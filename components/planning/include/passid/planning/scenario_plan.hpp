@@ -22,10 +22,13 @@ struct ScenarioPlan {
 };
 
 /// The tank budget of a walk's plan when the scenario's planner.walk.tank_design is enabled
-/// (designWalkTank on the plan's footsteps and CoM; its figures into *design when given), else
-/// none: the controller keeps its configured tank (the stated default, external walks too).
+/// (designWalkTank on the plan's footsteps, CoM and, with a joint friction, the posture of
+/// `timeline`; its figures into *design when given), else none: the controller keeps its
+/// configured tank (the stated default, external walks too).
 std::optional<wbc::TankBudget> walkTankBudget(const scenario::Scenario& scenario,
-                                              const WalkPlan& plan, const dynamics::Model& model,
+                                              const WalkPlan& plan,
+                                              const wbc::ReferenceTimeline& timeline,
+                                              const dynamics::Model& model,
                                               TankDesign* design = nullptr);
 
 /// Plans the scenario from q0 (buildScriptedTimeline) with its tank budget (walkTankBudget);

@@ -24,6 +24,11 @@ struct TankDesignSettings {
   bool enabled = false;
   double energy_margin = 3.0;  ///< E_max = energy_margin * the largest energy one step draws
   double power_margin = 2.0;   ///< P_low = -power_margin * the largest power the references ask
+  /// The joints' identified friction (every joint): the energy the motors lose to it along the
+  /// posture's planned joint paths leaves the controller for good, so the tank is given it
+  /// (times energy_margin) on top of the per-step budget. 0: none (an ideal robot).
+  double joint_coulomb = 0.0;  ///< [N.m]
+  double joint_viscous = 0.0;  ///< [N.m.s/rad]
 };
 
 /// The walk's parameters (planner.walk of a scenario; components/planning/README.md).
