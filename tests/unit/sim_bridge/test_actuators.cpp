@@ -1,9 +1,11 @@
 // The plant's actuators and encoders on the real Bullet plant: a step command's delay and time
-// constant measured from the applied torque, quantised positions, differentiated velocity.
+// constant measured from the applied torque, joint Coulomb friction (holds, yields, dissipates),
+// quantised positions, differentiated velocity.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "passid/scenario/scenario.hpp"
 #include "passid/sim_bridge/scenario_plant_config.hpp"
@@ -49,6 +51,51 @@ TEST(Actuators, DelayAndTimeConstantAreThoseOfTheProfile) {
     const double measured_tc = (rise - delay + 1) * plant.config().time_step;
     EXPECT_NEAR(measured_tc, std::max(tc, plant.config().time_step), 1.5e-3);
     EXPECT_NEAR(r.back(), step, 0.05 * step);
+  }
+}
+
+/// Half a second with every joint but `joint` held by a stiff PD at the reset configuration and a
+/// constant torque on `joint`; returns its travel and the friction's work on it (J).
+std::pair<double, double> pushAgainstFriction(Plant& plant, int joint, double torque) {
+  const Eigen::VectorXd q0 = plant.q();
+  const int nj = plant.model().nj;
+  Eigen::VectorXd tau(nj);
+  double work = 0.0;
+  for (int k = 0; k < 500; ++k) {
+    for (int j = 0; j < nj; ++j)
+      tau[j] = 3000.0 * (q0[7 + j] - plant.q()[7 + j]) - 60.0 * plant.v()[6 + j];
+    tau[joint] = torque;
+    const double before = plant.q()[7 + joint];
+    plant.step(tau);
+    work += plant.jointFrictionTorque()[joint] * (plant.q()[7 + joint] - before);
+  }
+  return {std::abs(plant.q()[7 + joint] - q0[7 + joint]), work};
+}
+
+TEST(JointFriction, CoulombHoldsBelowItsLevelAndTakesItsLevelTimesTheTravelAbove) {
+  // the torso's yaw (no gravity load about a vertical axis), 2 N.m of Coulomb friction, no
+  // viscous damping
+  PlantConfig c = loadPlantConfig(test::defaultPlantConfig());
+  c.joint_default.friction = 2.0;
+  c.joint_default.damping = 0.0;
+  {
+    Plant plant(c);
+    const int j = *plant.model().jointId("torso_1_joint");
+    const auto [travel, work] = pushAgainstFriction(plant, j, 1.0);  // half the friction: holds
+    EXPECT_LT(travel, 1e-4);
+    // stuck, the joint trembles by micro-radians and Bullet's constraint friction (a velocity
+    // motor, solved with the warm-started impulses) trades about 2e-5 J over the 0.5 s: 40 uW,
+    // against the tens of mW the controller's tasks lose to friction on the hardware profile
+    EXPECT_LT(std::abs(work), 1e-4);
+  }
+  {
+    Plant plant(c);
+    const int j = *plant.model().jointId("torso_1_joint");
+    const auto [travel, work] = pushAgainstFriction(plant, j, 6.0);  // three times: it turns
+    EXPECT_GT(travel, 0.01);
+    // the friction takes 2 N.m times the travel (it only dissipates)
+    EXPECT_LT(work, 0.0);
+    EXPECT_NEAR(-work, 2.0 * travel, 0.1 * 2.0 * travel);
   }
 }
 
