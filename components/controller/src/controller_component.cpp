@@ -322,14 +322,8 @@ void ControllerComponent::publish(const msg::RobotState& state, const wbc::Contr
     out_reference[j]->x(r.x()), out_reference[j]->y(r.y()), out_reference[j]->z(r.z());
   }
   s.base_estimated(tm.base_estimated);
-  s.base_position().x(tm.base_q[0]), s.base_position().y(tm.base_q[1]);
-  s.base_position().z(tm.base_q[2]);
-  s.base_orientation().x(tm.base_q[3]), s.base_orientation().y(tm.base_q[4]);
-  s.base_orientation().z(tm.base_q[5]), s.base_orientation().w(tm.base_q[6]);
-  s.base_linear_velocity().x(tm.base_v[0]), s.base_linear_velocity().y(tm.base_v[1]);
-  s.base_linear_velocity().z(tm.base_v[2]);
-  s.base_angular_velocity().x(tm.base_v[3]), s.base_angular_velocity().y(tm.base_v[4]);
-  s.base_angular_velocity().z(tm.base_v[5]);
+  wbc_messages::setBase(tm.base_q, tm.base_v, s.base_position(), s.base_orientation(),
+                        s.base_linear_velocity(), s.base_angular_velocity());
   s.estimator_us(tm.estimator_us);
   s.active_tasks().clear();
   for (const auto& n : cycle_->taskNames())

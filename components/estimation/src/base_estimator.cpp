@@ -21,15 +21,10 @@ double blend(double f, double dt) {
 BaseEstimator::BaseEstimator(const dynamics::Model& model, EstimatorSettings settings,
                              const std::vector<std::string>& sensors)
     : model_(model), settings_(std::move(settings)), data_(model) {
-  const auto frame = [&](const std::string& name) {
-    const std::optional<int> id = model_.frameId(name);
-    if (!id) throw std::runtime_error("estimator: the model has no frame '" + name + "'");
-    return *id;
-  };
-  imu_frame_ = frame(settings_.imu_frame);
+  imu_frame_ = model_.requireFrame(settings_.imu_frame);  // ModelError naming a missing frame
   for (const FootSettings& f : settings_.feet) {
     Foot foot;
-    foot.frame = frame(f.frame);
+    foot.frame = model_.requireFrame(f.frame);
     for (std::size_t k = 0; k < sensors.size(); ++k)
       if (sensors[k] == f.sensor) foot.sensor = static_cast<int>(k);
     if (foot.sensor < 0)

@@ -11,14 +11,8 @@ std::string stateToVectors(const msg::RobotState& s, int nj, Eigen::Ref<Eigen::V
   if (s.nj() != nj || nj > static_cast<int>(s.q().size())) return "robot_state: wrong joint count";
   if (q.size() != 7 + nj || v.size() != 6 + nj) return "robot_state: wrong vector sizes";
   if (ground_truth_base) {
-    const auto& p = s.base_position();
-    const auto& o = s.base_orientation();
-    const auto& lv = s.base_linear_velocity();
-    const auto& av = s.base_angular_velocity();
-    q[0] = p.x(), q[1] = p.y(), q[2] = p.z();
-    q[3] = o.x(), q[4] = o.y(), q[5] = o.z(), q[6] = o.w();
-    v[0] = lv.x(), v[1] = lv.y(), v[2] = lv.z();
-    v[3] = av.x(), v[4] = av.y(), v[5] = av.z();
+    readBase(s.base_position(), s.base_orientation(), s.base_linear_velocity(),
+             s.base_angular_velocity(), q, v);
   } else {
     q.head<7>().setConstant(std::numeric_limits<double>::quiet_NaN());
     v.head<6>().setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -34,17 +28,30 @@ std::string stateToVectors(const msg::RobotState& s, int nj, Eigen::Ref<Eigen::V
   return {};
 }
 
+void setBase(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,
+             msg::Vector3& position, msg::Quaternion& orientation, msg::Vector3& linear,
+             msg::Vector3& angular) {
+  position.x(q[0]), position.y(q[1]), position.z(q[2]);
+  orientation.x(q[3]), orientation.y(q[4]), orientation.z(q[5]), orientation.w(q[6]);
+  linear.x(v[0]), linear.y(v[1]), linear.z(v[2]);
+  angular.x(v[3]), angular.y(v[4]), angular.z(v[5]);
+}
+
+void readBase(const msg::Vector3& position, const msg::Quaternion& orientation,
+              const msg::Vector3& linear, const msg::Vector3& angular,
+              Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v) {
+  q[0] = position.x(), q[1] = position.y(), q[2] = position.z();
+  q[3] = orientation.x(), q[4] = orientation.y(), q[5] = orientation.z(), q[6] = orientation.w();
+  v[0] = linear.x(), v[1] = linear.y(), v[2] = linear.z();
+  v[3] = angular.x(), v[4] = angular.y(), v[5] = angular.z();
+}
+
 void vectorsToState(const Eigen::Ref<const Eigen::VectorXd>& q,
                     const Eigen::Ref<const Eigen::VectorXd>& v, msg::RobotState& s) {
   const int nj = static_cast<int>(q.size()) - 7;
   s.nj(static_cast<uint16_t>(nj));
-  s.base_position().x(q[0]), s.base_position().y(q[1]), s.base_position().z(q[2]);
-  s.base_orientation().x(q[3]), s.base_orientation().y(q[4]);
-  s.base_orientation().z(q[5]), s.base_orientation().w(q[6]);
-  s.base_linear_velocity().x(v[0]), s.base_linear_velocity().y(v[1]);
-  s.base_linear_velocity().z(v[2]);
-  s.base_angular_velocity().x(v[3]), s.base_angular_velocity().y(v[4]);
-  s.base_angular_velocity().z(v[5]);
+  setBase(q, v, s.base_position(), s.base_orientation(), s.base_linear_velocity(),
+          s.base_angular_velocity());
   for (int i = 0; i < nj; ++i) {
     s.q()[i] = q[7 + i];
     s.v()[i] = v[6 + i];

@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 #include "passid/cli/topic_recorder.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
+#include "passid/wbc_messages/state_messages.hpp"
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
 #include "passid_msgs/TelemetryPubSubTypes.h"
@@ -20,15 +22,13 @@ namespace topics = dds::topics;
 Point3 point(const msg::Vector3& v) {
   return {v.x(), v.y(), v.z()};
 }
-Eigen::Matrix<double, 7, 1> baseQ(const msg::Vector3& p, const msg::Quaternion& o) {
-  Eigen::Matrix<double, 7, 1> q;
-  q << p.x(), p.y(), p.z(), o.x(), o.y(), o.z(), o.w();
-  return q;
-}
-Eigen::Matrix<double, 6, 1> baseV(const msg::Vector3& linear, const msg::Vector3& angular) {
-  Eigen::Matrix<double, 6, 1> v;
-  v << linear.x(), linear.y(), linear.z(), angular.x(), angular.y(), angular.z();
-  return v;
+/// The base pose and twist of a message's four base fields.
+template <typename Msg>
+std::pair<Eigen::Matrix<double, 7, 1>, Eigen::Matrix<double, 6, 1>> base(const Msg& s) {
+  std::pair<Eigen::Matrix<double, 7, 1>, Eigen::Matrix<double, 6, 1>> out;
+  wbc_messages::readBase(s.base_position(), s.base_orientation(), s.base_linear_velocity(),
+                         s.base_angular_velocity(), out.first, out.second);
+  return out;
 }
 using Clock = std::chrono::steady_clock;
 
@@ -75,10 +75,9 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
         if (s.flags() & msg::STATE_FALLEN) markFell(s.t());
       },
       [this](const msg::RobotState& s) {
-        run_.states.push_back({s.seq(), s.t(), s.base_position().z(), s.flags(),
-                               point(s.base_position()),
-                               baseQ(s.base_position(), s.base_orientation()),
-                               baseV(s.base_linear_velocity(), s.base_angular_velocity())});
+        const auto [q, v] = base(s);
+        run_.states.push_back(
+            {s.seq(), s.t(), s.base_position().z(), s.flags(), point(s.base_position()), q, v});
       },
       [](const msg::RobotState& s) { return s.seq(); }));
   sinks_.push_back(std::make_unique<TopicRecorder<msg::JointCommandPubSubType>>(
@@ -103,6 +102,7 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
       p, topics::kControllerStatus, topics::kTelemetryRecorderProfile,
       csvPath(dir, topics::kControllerStatus), capacity, status_prototype, nullptr,
       [this](const msg::ControllerStatus& s) {
+        const auto [q, v] = base(s);
         run_.statuses.push_back({s.seq(),
                                  s.t(),
                                  s.total_us(),
@@ -121,8 +121,8 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
                                  point(s.left_sole_reference()),
                                  point(s.right_sole_reference()),
                                  s.base_estimated(),
-                                 baseQ(s.base_position(), s.base_orientation()),
-                                 baseV(s.base_linear_velocity(), s.base_angular_velocity())});
+                                 q,
+                                 v});
       },
       [](const msg::ControllerStatus& s) { return s.seq(); }));
   sinks_.push_back(std::make_unique<TopicRecorder<msg::PassivityReportPubSubType>>(

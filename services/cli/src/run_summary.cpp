@@ -95,14 +95,11 @@ run_analysis::RunSamples toRunSamples(const scenario::Scenario& s, const Recorde
     r.base_position.push_back(st == state_at.end() ? Eigen::Vector3d::Constant(kNaN)
                                                    : v(run.states[st->second].base));
     r.tool_position.emplace_back(kNaN, kNaN, kNaN);
-    if (st == state_at.end()) {
-      for (auto* e : {&r.base_position_error, &r.base_orientation_error, &r.base_velocity_error})
-        e->push_back(kNaN);
-    } else {
-      const StateRow& truth = run.states[st->second];
-      run_analysis::addBaseErrors(r, truth.base_q, truth.base_v, c.base_q, c.base_v,
-                                  c.base_estimated);
-    }
+    // no ground truth recorded for this cycle: no error either (NaN)
+    const StateRow* truth = st == state_at.end() ? nullptr : &run.states[st->second];
+    run_analysis::addBaseErrors(r, truth ? truth->base_q : c.base_q,
+                                truth ? truth->base_v : c.base_v, c.base_q, c.base_v,
+                                c.base_estimated && truth);
     r.status.push_back(c.step_status);
   }
   return r;

@@ -35,30 +35,31 @@ std::vector<std::string> extraOverrides() {
   return out;
 }
 
-TEST(WalkScenario, PassiveWalksOneMetreWithoutFalling) {
-  const scenario::Scenario s = scenario::loadScenario(kWalk, extraOverrides());
-  const run_analysis::RunResult r = runInProcess(s);
+/// Runs config/scenarios/<file> in process (with the experiments' overrides), prints its summary,
+/// writes its CSV when asked, and checks the walk's acceptance: no fall, >= 0.95 m, CoM RMS
+/// <= 3 cm, not one independent violation.
+run_analysis::RunResult walkAccepted(const std::string& file, const std::string& tag) {
+  const scenario::Scenario s = scenario::loadScenario(
+      std::string(PASSID_CONFIG_DIR) + "/scenarios/" + file, extraOverrides());
+  run_analysis::RunResult r = runInProcess(s);
   std::cout << run_analysis::describe(r.summary);
-  maybeCsv(r, "walk_passive");
+  maybeCsv(r, tag);
   EXPECT_FALSE(r.summary.fell) << r.summary.fall_reason;
   EXPECT_GE(r.summary.distance_x, 0.95);
   EXPECT_LE(r.summary.com_rms, 0.03);
-  EXPECT_EQ(r.summary.consistency_violations, 0);
   EXPECT_EQ(r.summary.independent_violations, 0);
+  return r;
+}
+
+TEST(WalkScenario, PassiveWalksOneMetreWithoutFalling) {
+  const run_analysis::RunResult r = walkAccepted("walk_20cm.yaml", "walk_passive");
+  EXPECT_EQ(r.summary.consistency_violations, 0);
   EXPECT_EQ(r.summary.fallbacks, 0);
 }
 
 TEST(WalkScenario, StepsUpTheFiveCentimetrePlatformWithHeightsFromTheOctoMap) {
-  const scenario::Scenario s = scenario::loadScenario(
-      std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_platform.yaml", extraOverrides());
-  const run_analysis::RunResult r = runInProcess(s);
-  std::cout << run_analysis::describe(r.summary);
-  maybeCsv(r, "walk_platform");
-  EXPECT_FALSE(r.summary.fell) << r.summary.fall_reason;
-  EXPECT_GE(r.summary.distance_x, 0.95);
-  EXPECT_LE(r.summary.com_rms, 0.03);
+  const run_analysis::RunResult r = walkAccepted("walk_platform.yaml", "walk_platform");
   EXPECT_EQ(r.summary.consistency_violations, 0);
-  EXPECT_EQ(r.summary.independent_violations, 0);
   // both soles end on the platform (5 cm up), where the octree says its top is: the robot (its
   // ground-truth base) is 5 cm higher, and the soles are there as the controller sees them
   // (its estimated base loses about a millimetre of height per step, and the controller holds
@@ -73,17 +74,9 @@ TEST(WalkScenario, StepsUpTheFiveCentimetrePlatformWithHeightsFromTheOctoMap) {
 
 TEST(WalkScenario, WalksOnTheHardwareProfileOnItsEstimatedBase) {
   // walk_20cm_hw.yaml: delay, torque lag, joint friction, encoders, noise; the base estimated
-  const scenario::Scenario s = scenario::loadScenario(
-      std::string(PASSID_CONFIG_DIR) + "/scenarios/walk_20cm_hw.yaml", extraOverrides());
-  const run_analysis::RunResult r = runInProcess(s);
-  std::cout << run_analysis::describe(r.summary);
-  maybeCsv(r, "walk_hw");
-  EXPECT_FALSE(r.summary.fell) << r.summary.fall_reason;
-  EXPECT_GE(r.summary.distance_x, 0.95);
-  EXPECT_LE(r.summary.com_rms, 0.03);
+  const run_analysis::RunResult r = walkAccepted("walk_20cm_hw.yaml", "walk_hw");
   EXPECT_GE(r.summary.base_position_error_rms, 0.0);  // estimated, and measured against the truth
   EXPECT_LE(r.summary.base_position_error_rms, 0.01);
-  EXPECT_EQ(r.summary.independent_violations, 0);
 }
 
 TEST(WalkScenario, ThePostureThatFollowsThePlanKeepsTheCoMAtItsHeight) {

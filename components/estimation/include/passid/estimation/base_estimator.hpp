@@ -29,7 +29,8 @@ struct ImuReading {
 class BaseEstimator {
  public:
   /// `sensors`: the names of the F/T sensors in the order of the wrenches update() gets.
-  /// Throws std::runtime_error naming a frame or a sensor the robot does not have.
+  /// Throws (std::runtime_error; dynamics::ModelError for a frame) naming a frame or a sensor
+  /// the robot does not have.
   BaseEstimator(const dynamics::Model& model, EstimatorSettings settings,
                 const std::vector<std::string>& sensors);
 
@@ -47,12 +48,9 @@ class BaseEstimator {
   /// Feet in contact after the last update (hysteresis on the normal force).
   bool inContact(std::size_t foot) const { return feet_[foot].contact; }
   int contactCount() const;
-  /// The world position the estimator holds a foot's sole at (valid while in contact).
-  const Eigen::Vector3d& anchor(std::size_t foot) const { return feet_[foot].anchor; }
   /// [s] time since the last update with a foot in contact (0 while supported): the estimate
   /// integrates the accelerometer alone meanwhile and drifts.
   double unsupportedTime() const { return unsupported_time_; }
-  const EstimatorSettings& settings() const { return settings_; }
 
  private:
   struct Foot {

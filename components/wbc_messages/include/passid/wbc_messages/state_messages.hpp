@@ -17,6 +17,15 @@ namespace passid::wbc_messages {
 /// to NaN): what a controller that estimates its base gets.
 std::string stateToVectors(const msg::RobotState& state, int nj, Eigen::Ref<Eigen::VectorXd> q,
                            Eigen::Ref<Eigen::VectorXd> v, bool ground_truth_base = true);
+/// A base pose and twist (q[0..6]: position, quaternion xyzw; v[0..5]: base-frame linear,
+/// angular velocity) into the four base fields of a message (RobotState's, ControllerStatus's).
+void setBase(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,
+             msg::Vector3& position, msg::Quaternion& orientation, msg::Vector3& linear,
+             msg::Vector3& angular);
+/// The inverse: q[0..6], v[0..5] from the four fields (the rest of q, v untouched).
+void readBase(const msg::Vector3& position, const msg::Quaternion& orientation,
+              const msg::Vector3& linear, const msg::Vector3& angular,
+              Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v);
 /// The inverse (for the plant's side).
 void vectorsToState(const Eigen::Ref<const Eigen::VectorXd>& q,
                     const Eigen::Ref<const Eigen::VectorXd>& v, msg::RobotState& state);
