@@ -144,6 +144,19 @@ TEST(ControlCycle, AnEstimatingControllerNeverReadsTheGroundTruthBase) {
   EXPECT_EQ(p2.cycle->cycle(port2).status, wbc::StepStatus::BadState);
 }
 
+TEST(ControlCycle, TheControllerFilesEstimatorSectionReachesTheEstimator) {
+  // a frame the model lacks, set from the command line into the controller file's section
+  const scenario::Scenario s =
+      scenario::loadScenario(kForce, {"controller.estimator.imu_frame=no_such_imu"});
+  sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
+  try {
+    inprocess::prepare(s, plant);
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_imu"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ControlCycle, AStateSourceThatIsNotAWordOfItsChoiceIsNamed) {
   const scenario::Scenario s = scenario::loadScenario(kForce, {"controller.state_source=imu"});
   sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));

@@ -192,8 +192,20 @@ TEST(EstimatorSettings, BadValuesNameTheirField) {
   const auto parse = [](const std::string& text) {
     return EstimatorSettings::fromConfig(config::Node::parse(text, "controller.yaml", "estimator"));
   };
-  EXPECT_DOUBLE_EQ(parse("{velocity_crossover: 8}").velocity_crossover, 8.0);
-  EXPECT_EQ(parse("{feet: [{sensor: a, frame: b}]}").feet.size(), 1u);
+  const EstimatorSettings all = parse(
+      "{imu_frame: torso_imu, contact_force_on: 80, contact_force_off: 40, anchor_settle_time: 0.2,"
+      " velocity_crossover: 8, position_crossover: 2, gravity: [0, 0, -9.8]}");
+  EXPECT_EQ(all.imu_frame, "torso_imu");
+  EXPECT_DOUBLE_EQ(all.contact_force_on, 80.0);
+  EXPECT_DOUBLE_EQ(all.contact_force_off, 40.0);
+  EXPECT_DOUBLE_EQ(all.anchor_settle_time, 0.2);
+  EXPECT_DOUBLE_EQ(all.velocity_crossover, 8.0);
+  EXPECT_DOUBLE_EQ(all.position_crossover, 2.0);
+  EXPECT_DOUBLE_EQ(all.gravity.z(), -9.8);
+  const EstimatorSettings one_foot = parse("{feet: [{sensor: a, frame: b}]}");
+  ASSERT_EQ(one_foot.feet.size(), 1u);
+  EXPECT_EQ(one_foot.feet[0].sensor, "a");
+  EXPECT_EQ(one_foot.feet[0].frame, "b");
   try {
     parse("{contact_force_on: 50, contact_force_off: 80}");
     FAIL() << "no error";
