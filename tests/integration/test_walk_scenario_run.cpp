@@ -61,6 +61,25 @@ TEST(WalkScenarioRun, PassiveWalksOneMetreOverDds) {
             << s["real_time_factor"] << "\n";
 }
 
+// The issue "When the tank runs dry": the walk on the paper's own tank (E_init = E_max = 5 J,
+// P_low -1 W) with the threshold that follows the references, at walk_20cm_paper_tank.yaml's
+// slower gait: the metre, no fall, passive by the monitor's independent check, beta never at 0.
+TEST(WalkScenarioRun, ThePapersTankWalksOneMetreOverDds) {
+  const std::string out = ::testing::TempDir() + "/passid_walk_paper_tank_run";
+  const nlohmann::json s = runScenario("walk_20cm_paper_tank.yaml", 203, out);
+  ASSERT_TRUE(s.is_object());
+  EXPECT_FALSE(s["fell"].get<bool>());
+  EXPECT_GE(s["distance_x"].get<double>(), 0.95);
+  EXPECT_LE(s["com_rms"].get<double>(), 0.03);
+  expectPassive(s);
+  EXPECT_LE(s["tank_max"].get<double>(), 5.0 + 1e-9);
+  EXPECT_EQ(s["beta_zero_time"].get<double>(), 0.0);
+  EXPECT_GT(s["beta_min"].get<double>(), 0.5);
+  std::cout << "paper tank walk: " << s["distance_x"] << " m, CoM RMS " << s["com_rms"]
+            << " m, tank [" << s["tank_min"] << ", " << s["tank_max"] << "] J, beta min "
+            << s["beta_min"] << ", valves " << s["valve_reversals_per_s"] << "/s\n";
+}
+
 TEST(WalkScenarioRun, StepsOntoThePlatformOverDds) {
   const std::string out = ::testing::TempDir() + "/passid_walk_platform_run";
   const nlohmann::json s = runScenario("walk_platform.yaml", 202, out);

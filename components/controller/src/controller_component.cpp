@@ -287,7 +287,7 @@ void ControllerComponent::publish(const msg::RobotState& state, const wbc::Contr
   k.storage_initial(tk.storage_initial), k.first_seq(first_seq_), k.s_paper(tk.s_paper);
   const auto& tank_now = cycle_->controller().tank().parameters();
   k.lambda_kp_min_eig(tk.lambda_kp_min_eig), k.e_min(tank_now.e_min), k.e_max(tank_now.e_max);
-  k.p_low(tank_now.p_low);
+  k.p_low(tk.p_low);  // eq. 28's threshold this cycle (tank.power_limit)
   dds_->tank->write(k);
 
   control::CycleTelemetry& tm = telemetry_;

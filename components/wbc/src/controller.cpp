@@ -105,13 +105,14 @@ struct Controller::Stack {
 namespace {
 // Right-hand sides of the tank stage, one column each, solved by J^+ together (eq. 16-18):
 enum Column {
-  kE,            // e (task rows): S = 1/2 (J^+ e)^T M (J^+ Kp e) (eq. 18)
-  kKpE,          // Kp e (task rows): S and the spring power xdot^T Lambda Kp e
-  kEdot,         // edot (task rows): Sdot's edot^T Lambda Kp e
-  kKdEdot,       // Kd edot (task rows): damping power xdot^T Lambda Kd edot
-  kFeedForward,  // xddot* - Jdot v (task rows): xdot^T Lambda (xddot* - Jdot v)
-  kTaskRate,     // xdot = J v (task rows): the balance layer's damping -D xdot (README.md)
-  kContactLaw,   // the support contacts' law, unscaled (their rows): its power is in B_phi
+  kE,              // e (task rows): S = 1/2 (J^+ e)^T M (J^+ Kp e) (eq. 18)
+  kKpE,            // Kp e (task rows): S and the spring power xdot^T Lambda Kp e
+  kEdot,           // edot (task rows): Sdot's edot^T Lambda Kp e
+  kKdEdot,         // Kd edot (task rows): damping power xdot^T Lambda Kd edot
+  kFeedForward,    // xddot* - Jdot v (task rows): xdot^T Lambda (xddot* - Jdot v)
+  kTaskRate,       // xdot = J v (task rows): the balance layer's damping -D xdot (README.md)
+  kReferenceRate,  // xdot* (task rows): the references' own power -xdot*^T Lambda (xddot* - Jdot v)
+  kContactLaw,     // the support contacts' law, unscaled (their rows): its power is in B_phi
   kColumns
 };
 }  // namespace
@@ -420,6 +421,7 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v, double dt) {
   task_rows(kKdEdot) = s.kd.segment(Lc, L - Lc).cwiseProduct(s.e_dot.segment(Lc, L - Lc));
   task_rows(kFeedForward) = s.xdd.segment(Lc, L - Lc) - s.drift.segment(Lc, L - Lc);
   task_rows(kTaskRate) = s.e_dot.segment(Lc, L - Lc) + s.xd.segment(Lc, L - Lc);
+  task_rows(kReferenceRate) = s.xd.segment(Lc, L - Lc);
   task_rows(kContactLaw).setZero();
   for (int col = 0; col < kColumns; ++col)
     if (col != kContactLaw) contact_rows(col).setZero();
@@ -440,6 +442,10 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v, double dt) {
   const double inertial = s.Mv.dot(s.U.col(kFeedForward));      // xdot^T Lambda (xddot* - Jdot v)
   const double task_rate_power = s.Mv.dot(s.U.col(kTaskRate));  // xdot^T Lambda xdot
   const double contact_power = s.Mv.dot(s.U.col(kContactLaw));  // xdot^T Lambda o_c
+  // What B_sigma is when every task tracks its reference exactly (e = edot = 0): the power the
+  // references draw by themselves, the threshold's part with PowerLimit::Reference (ref. [12]).
+  s.tmp.noalias() = M * s.U.col(kReferenceRate);
+  tm.b_reference = -s.tmp.dot(s.U.col(kFeedForward));
   // 1/2 e^T Lambda_dot Kp e by finite differences of Lambda over the measured time since the
   // last state (same tasks): S with this cycle's errors and the last cycle's Lambda.
   double lambda_dot = 0.0;
@@ -483,8 +489,9 @@ void Controller::tankStage(int L, const Eigen::VectorXd& v, double dt) {
   tm.b_sigma = s.b_sigma_free + s.p_force.dot(s.f_prev);
   tm.b_phi = s.b_phi_free - s.p_contact.dot(s.f_prev);
   TankCoefficients c;  // classic: no tank, beta gamma = 1 (README.md, "Classic mode")
+  tm.p_low = tank_.powerThreshold(tm.b_reference);
   if (passive) {
-    c = tank_.coefficients(tm.b_sigma, tm.b_phi);
+    c = tank_.coefficients(tm.b_sigma, tm.b_phi, tm.p_low);
     if (s.have_prev_storage) c = tank_.limitReopening(c, s.valves_prev, dt);
   }
   // The QP applies the tasks scaled by beta gamma (eq. 31): the springs it applies store

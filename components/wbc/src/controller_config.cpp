@@ -91,6 +91,8 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
     s.tank.power_band = R::number(t["power_band"], s.tank.power_band);
     s.tank.reserve = R::number(t["reserve"], s.tank.reserve);
     s.tank.valve_reopen_time = R::number(t["valve_reopen_time"], s.tank.valve_reopen_time);
+    s.tank.power_limit = static_cast<PowerLimit>(
+        t["power_limit"].choice({"constant", "reference"}, static_cast<int>(s.tank.power_limit)));
   }
   if (const std::string why = s.tank.validate(); !why.empty()) throw ConfigError(path + ": " + why);
 

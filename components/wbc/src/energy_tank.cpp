@@ -41,10 +41,15 @@ std::string TankParameters::validate() const {
 
 EnergyTank::EnergyTank(const TankParameters& p) : p_(p), energy_(p.e_init) {}
 
-TankCoefficients EnergyTank::coefficients(double b_sigma, double b_phi) const {
+double EnergyTank::powerThreshold(double b_reference) const {
+  if (p_.power_limit == PowerLimit::Constant || !std::isfinite(b_reference)) return p_.p_low;
+  return p_.p_low + std::min(0.0, b_reference);
+}
+
+TankCoefficients EnergyTank::coefficients(double b_sigma, double b_phi, double p_low) const {
   TankCoefficients c;
   // eq. 28: limit the power drawn from the tank to P_low (continuous at B_sigma = P_low).
-  c.gamma = (b_sigma < p_.p_low && p_.p_low <= 0.0) ? p_.p_low / b_sigma : 1.0;
+  c.gamma = (b_sigma < p_low && p_low <= 0.0) ? p_low / b_sigma : 1.0;
   // eq. 29: close the outflow when the tank is empty and the net flow drains it.
   const double empty = 1.0 - smoothstep((energy_ - p_.e_min) / p_.energy_band);
   const double draining = smoothstep(-(c.gamma * b_sigma - b_phi) / p_.power_band);

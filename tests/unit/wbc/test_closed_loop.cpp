@@ -21,6 +21,9 @@ struct RunResult {
   int torque_bound_cycles = 0;      ///< cycles with an active torque bound
   int passivity_active_cycles = 0;  ///< cycles with the passivity row active
   double min_energy = 1e300, max_energy = -1e300;
+  double max_b_reference = 0.0;        ///< max |B_ref|, the references' own power (W)
+  double worst_threshold_error = 0.0;  ///< max |p_low telemetry - eq. 28's threshold| (W)
+  double min_gamma = 1.0;
   std::vector<Eigen::VectorXd> q;  ///< every 10th configuration
 };
 
@@ -45,6 +48,14 @@ RunResult run(Controller& c, const dynamics::Model& m, double seconds, double am
     r.worst_passivity = std::max(r.worst_passivity, out.tank.h_dot - out.tank.port_power);
     r.min_energy = std::min(r.min_energy, out.tank.energy);
     r.max_energy = std::max(r.max_energy, out.tank.energy);
+    r.max_b_reference = std::max(r.max_b_reference, std::abs(out.tank.b_reference));
+    const TankParameters& tank = c.tank().parameters();
+    const double threshold = tank.power_limit == PowerLimit::Reference
+                                 ? tank.p_low + std::min(0.0, out.tank.b_reference)
+                                 : tank.p_low;
+    r.worst_threshold_error =
+        std::max(r.worst_threshold_error, std::abs(out.tank.p_low - threshold));
+    r.min_gamma = std::min(r.min_gamma, out.tank.gamma);
     const Eigen::VectorXi& active = c.solverResult().active_ineq;
     if (active.head(nj).cwiseAbs().sum() > 0) ++r.torque_bound_cycles;
     const auto passivity_row = active.size() - 2;  // the main passivity row (eq. 41)
@@ -67,6 +78,8 @@ TEST(ClosedLoop, BalancesInHalfSittingForTenSeconds) {
   EXPECT_LT(r.worst_passivity, 1e-6);
   EXPECT_GE(r.min_energy, c->settings().tank.e_min - 1e-12);
   EXPECT_LE(r.max_energy, c->settings().tank.e_max + 1e-12);
+  EXPECT_EQ(r.max_b_reference, 0.0);  // references at rest draw nothing
+  EXPECT_EQ(r.worst_threshold_error, 0.0);
 }
 
 TEST(ClosedLoop, TracksACentreOfMassSinusoid) {
@@ -78,6 +91,37 @@ TEST(ClosedLoop, TracksACentreOfMassSinusoid) {
   EXPECT_LT(r.worst_passivity, 1e-6) << "eq. 34 violated";
   EXPECT_GE(r.min_energy, c->settings().tank.e_min - 1e-12);
   EXPECT_LE(r.max_energy, c->settings().tank.e_max + 1e-12);
+}
+
+/// +-1 cm at 1.5 Hz asks the tank for more than P_low = -1 W at its accelerations (the CoM's
+/// kinetic energy alone, 1/2 M A^2 w^3 = 4 W at its peak): with the paper's constant threshold
+/// gamma drops to 0.25 and the CoM lags 15 mm; with the threshold that follows the references
+/// (tank.power_limit: reference) the draw the reference accounts for passes and the CoM lags a
+/// third of that (gamma still acts on the rest: the posture task holds q0, and the CoM's motion
+/// stretches its spring, which no reference accounts for). The tank (E_max 5 J) bounds the
+/// energy and eq. 34 holds at every cycle in both.
+TEST(ClosedLoop, AThresholdThatFollowsTheReferencesLetsAFastSinusoidThrough) {
+  const dynamics::Model& m = talos();
+  RunResult r[2];
+  for (PowerLimit limit : {PowerLimit::Constant, PowerLimit::Reference}) {
+    auto c = buildControllerFromYaml(m, testing::controllerConfig(), halfSitting());
+    TankParameters p = c->settings().tank;
+    p.power_limit = limit;
+    c->tank().setParameters(p);
+    RunResult& x = r[static_cast<int>(limit)];
+    x = run(*c, m, 6.0, 0.01, 1.5);
+    EXPECT_EQ(x.fallbacks, 0);
+    EXPECT_LT(x.worst_passivity, 1e-6) << "eq. 34 violated";
+    EXPECT_GE(x.min_energy, p.e_min - 1e-12);
+    EXPECT_LE(x.max_energy, p.e_max + 1e-12);
+    EXPECT_LT(x.worst_threshold_error, 1e-12);
+    EXPECT_GT(x.max_b_reference, 1.0);  // the reference draws more than |P_low| at its peaks
+  }
+  printf("CoM error constant %.2f mm (gamma min %.2f), reference %.2f mm (gamma min %.2f)\n",
+         1e3 * r[0].worst_com_error, r[0].min_gamma, 1e3 * r[1].worst_com_error, r[1].min_gamma);
+  EXPECT_LT(r[0].min_gamma, 0.4);
+  EXPECT_GT(r[1].min_gamma, r[0].min_gamma + 0.1);
+  EXPECT_LT(r[1].worst_com_error, 0.5 * r[0].worst_com_error);
 }
 
 /// With torque limits that bind, the passivity constraint still holds at every cycle.

@@ -200,6 +200,20 @@ TEST_F(YamlVariants, UnknownMode) {
   expectError(variant("contact_mode: cost", "contact_mode: glue"), {"contact_mode", "'glue'"});
 }
 
+TEST_F(YamlVariants, ThePowerLimitIsAWordOfItsChoice) {
+  // tank.power_limit: constant (the default, eq. 28's P_low) | reference (P_low + the references'
+  // own draw); another word is named with its field
+  EXPECT_EQ(
+      buildControllerFromYaml(talos(), write(base_), halfSitting())->settings().tank.power_limit,
+      PowerLimit::Constant);
+  const auto reference = buildControllerFromYaml(
+      talos(), variant("  p_low: -1.0     # W", "  p_low: -1.0\n  power_limit: reference"),
+      halfSitting());
+  EXPECT_EQ(reference->settings().tank.power_limit, PowerLimit::Reference);
+  expectError(variant("  p_low: -1.0     # W", "  p_low: -1.0\n  power_limit: learnt"),
+              {"power_limit", "'learnt'"});
+}
+
 TEST_F(YamlVariants, NonScalarWhereTextIsExpected) {
   expectError(variant("mode: passive", "mode: [passive, classic]"), {"mode"});
   expectError(variant("type: posture", "type: {a: 1}"), {"tasks[2].type"});

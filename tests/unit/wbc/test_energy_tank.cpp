@@ -111,6 +111,27 @@ TEST(EnergyTank, GammaLimitsTheDrawnPowerToPLow) {
   EXPECT_DOUBLE_EQ(tankAt(3.0, p).coefficients(-2.0, 0.0).gamma, 1.0);
 }
 
+TEST(EnergyTank, TheReferenceLimitAddsWhatTheReferencesDrawToPLow) {
+  // constant (eq. 28): the threshold is P_low whatever the references draw
+  const EnergyTank constant = tankAt(3.0);
+  for (double b_ref : {-20.0, -1.0, 0.0, 5.0})
+    EXPECT_DOUBLE_EQ(constant.powerThreshold(b_ref), -1.0) << "B_ref " << b_ref;
+  // reference (ref. [12]): P_low below what the references draw; a reference that returns
+  // energy (B_ref > 0) does not raise the threshold above P_low
+  TankParameters p = paperParameters();
+  p.power_limit = PowerLimit::Reference;
+  const EnergyTank reference = tankAt(3.0, p);
+  EXPECT_DOUBLE_EQ(reference.powerThreshold(-9.0), -10.0);
+  EXPECT_DOUBLE_EQ(reference.powerThreshold(0.0), -1.0);
+  EXPECT_DOUBLE_EQ(reference.powerThreshold(4.0), -1.0);
+  EXPECT_DOUBLE_EQ(reference.powerThreshold(std::nan("")), -1.0);  // no reference power: P_low
+  // gamma against it: a draw the references account for passes, the excess is cut to P_low
+  const double threshold = reference.powerThreshold(-9.0);
+  EXPECT_DOUBLE_EQ(reference.coefficients(-9.5, 0.0, threshold).gamma, 1.0);
+  EXPECT_DOUBLE_EQ(reference.coefficients(-20.0, 0.0, threshold).gamma, 0.5);
+  EXPECT_DOUBLE_EQ(constant.coefficients(-9.5, 0.0).gamma, 1.0 / 9.5);
+}
+
 TEST(EnergyTank, GammaIsContinuousAndMonotoneAcrossPLow) {
   const EnergyTank tank = tankAt(3.0);
   double prev = tank.coefficients(-3.0, 0.0).gamma;

@@ -80,6 +80,9 @@ struct TankTelemetry {
   double energy_rate = 0.0;  ///< dE_tank applied (eq. 27, limited to [E_min, E_max])
   double alpha = 0.0, beta = 1.0, gamma = 1.0;
   double b_sigma = 0.0, b_phi = 0.0;  ///< eq. 25, 26 (W)
+  /// B_sigma with every task on its reference (e = edot = 0): -xdot*^T Lambda (xddot* - Jdot v)
+  double b_reference = 0.0;
+  double p_low = 0.0;  ///< W, eq. 28's threshold this cycle (TankParameters::power_limit)
   /// The storage's task potential S = max(0, eq. 18's S) and its rate (README.md, "The
   /// storage").
   double s = 0.0, s_dot = 0.0;

@@ -5,6 +5,11 @@
 
 namespace passid::wbc {
 
+/// What gamma's power threshold is (README.md, "Valves"): the paper's constant P_low, or P_low
+/// added to the power the task references draw by themselves (ref. [12]: a threshold that
+/// follows the task's progression).
+enum class PowerLimit { Constant, Reference };
+
 /// Design values of the tank (the paper's: E_max 5 J, E_min 0.1 J, P_low -1 W).
 struct TankParameters {
   double e_max = 5.0;   ///< J
@@ -23,6 +28,9 @@ struct TankParameters {
   /// than from 0 to 1 in this time; alpha moves no faster either way. 0: the paper's valves,
   /// which follow eq. 28-30 at every cycle.
   double valve_reopen_time = 0.5;  ///< s
+  /// Constant: gamma limits B_sigma to P_low (eq. 28). Reference: to P_low + min(0, B_ref), B_ref
+  /// being the power the tasks' references draw when tracked exactly (README.md, "Valves").
+  PowerLimit power_limit = PowerLimit::Constant;
 
   /// Why the parameters are unusable ("" when fine); names the field and value.
   std::string validate() const;
@@ -47,9 +55,17 @@ class EnergyTank {
   void reset() { energy_ = p_.e_init; }
   void setEnergy(double e) { energy_ = e; }
 
-  /// gamma (eq. 28), beta (eq. 29), alpha (eq. 30) for the controllable flow B_sigma and the
-  /// uncontrollable one B_phi (both in W), with smooth transitions.
-  TankCoefficients coefficients(double b_sigma, double b_phi) const;
+  /// The threshold of eq. 28 this cycle: P_low, plus min(0, b_reference) with
+  /// PowerLimit::Reference (b_reference: the references' own power, W).
+  double powerThreshold(double b_reference) const;
+  /// gamma (eq. 28) against the threshold `p_low` (powerThreshold), beta (eq. 29), alpha (eq. 30)
+  /// for the controllable flow B_sigma and the uncontrollable one B_phi (both in W), with
+  /// smooth transitions.
+  TankCoefficients coefficients(double b_sigma, double b_phi, double p_low) const;
+  /// With the configured constant P_low.
+  TankCoefficients coefficients(double b_sigma, double b_phi) const {
+    return coefficients(b_sigma, b_phi, p_.p_low);
+  }
   /// The valve dynamics applied to this cycle's coefficients `c` given the last cycle's `prev`,
   /// over dt: gamma and beta no higher than prev + dt / valve_reopen_time, alpha within that
   /// rate of prev. Closing a valve is always allowed at once (less energy to the robot).
