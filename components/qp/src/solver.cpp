@@ -14,6 +14,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kPdTol = 1e-14;
+// How far beyond feasibility_tol a row implied by the active rows or the equalities may be
+// violated and still count as their rounding (README.md, "Degenerate problems").
+constexpr double kImpliedTol = 1e3;
 
 }  // namespace
 
@@ -42,6 +45,7 @@ void Solver::resize(int n, int n_eq, int n_ineq, bool bounds) {
   v_.resize(n);
   hx_.resize(n);
   state_.resize(nc);
+  aside_.setZero(nc);
   act_id_.resize(n);
   act_side_.resize(n);
   np_idx_.resize(n);
@@ -134,7 +138,7 @@ int Solver::mostViolated(const Problem& p, int& side, double tol, Scan scan) con
     }
   };
   auto row = [&](int i) {
-    if (state_[i] == 0) consider(i, cx_[i], p.l[i], p.u[i], rows_.norm(i));
+    if (state_[i] == 0 && aside_[i] == 0) consider(i, cx_[i], p.l[i], p.u[i], rows_.norm(i));
   };
   if (scan == Scan::All) {
     for (int i = 0; i < mi_; ++i) row(i);
@@ -149,10 +153,50 @@ int Solver::mostViolated(const Problem& p, int& side, double tol, Scan scan) con
     return best;
   }
   for (int j = 0; j < nb_; ++j) {
-    if (state_[mi_ + j] != 0) continue;
+    if (state_[mi_ + j] != 0 || aside_[mi_ + j] != 0) continue;
     consider(mi_ + j, x_[j], p.x_lo[j], p.x_hi[j], 1.0);
   }
   return best;
+}
+
+bool Solver::impliedByEqualities(int id, double dep2) const {
+  const double row = id < mi_ ? rows_.norm(id) : 1.0;
+  return !(np_.head(eq_.freeDim()).squaredNorm() > dep2 * row * row);
+}
+
+bool Solver::setAsideIfRounding(int id, double violation, const Problem& p, const Settings& s) {
+  double scale = 1.0, bound = 0.0;
+  if (id < mi_) {
+    scale = rows_.norm(id) > 0.0 ? rows_.norm(id) : 1.0;
+    bound = std::max(p.l[id] == -kInf ? 0.0 : std::abs(p.l[id]),
+                     p.u[id] == kInf ? 0.0 : std::abs(p.u[id]));
+  } else {
+    const int j = id - mi_;
+    bound = std::max(p.x_lo[j] == -kInf ? 0.0 : std::abs(p.x_lo[j]),
+                     p.x_hi[j] == kInf ? 0.0 : std::abs(p.x_hi[j]));
+  }
+  if (!(violation <= kImpliedTol * s.feasibility_tol * (scale + bound))) return false;
+  aside_[id] = 1;
+  return true;
+}
+
+bool Solver::releaseViolatedAside(const Problem& p, const Settings& s) {
+  bool released = false;
+  const int nc = mi_ + nb_;
+  for (int id = 0; id < nc; ++id) {
+    if (aside_[id] == 0) continue;
+    const double value = id < mi_ ? cx_[id] : x_[id - mi_];
+    const double lo = id < mi_ ? p.l[id] : p.x_lo[id - mi_];
+    const double hi = id < mi_ ? p.u[id] : p.x_hi[id - mi_];
+    const double violation = std::max({0.0, lo - value, value - hi});
+    aside_[id] = 0;
+    if (violation == 0.0 || setAsideIfRounding(id, violation, p, s)) {
+      aside_[id] = 1;
+    } else {
+      released = true;
+    }
+  }
+  return released;
 }
 
 void Solver::dropActive(int k) {
@@ -180,6 +224,7 @@ void Solver::seedWarmStart(const Problem& p, const Settings& s) {
                  : (sd < 0 ? p.x_lo[id - mi_] == -kInf : p.x_hi[id - mi_] == kInf))
       continue;
     normal(id, sd, np_);
+    if (impliedByEqualities(id, dep2)) continue;  // a combination of the equalities
     double dn2 = 0.0;
     const double z2 = project(dn2, false);
     if (!(z2 > dep2 * dn2)) continue;  // dependent on the seeds already taken
@@ -210,6 +255,7 @@ bool Solver::solveOnSeed(const Problem& p, const Settings& s) {
   dy_.setZero();
   eq_.expand(dy_, x0_);
   const int nc = mi_ + nb_;
+  const double dep2 = s.dependency_tol * s.dependency_tol;
   int q = 0;
   for (int id = 0; id < nc; ++id) {
     const int side = id < mi_ ? warm_ineq_[id] : warm_bound_[id - mi_];
@@ -227,6 +273,10 @@ bool Solver::solveOnSeed(const Problem& p, const Settings& s) {
       if (q < m) eq_.reduceUnit(j, seed_normals_.col(q));
     }
     if (std::abs(bound) == kInf || q >= m) return false;
+    // A combination of the equalities (its reduced normal is rounding noise against the row's
+    // own norm) is no seed: it is constant where they hold, checked with the other rows below.
+    const double row = id < mi_ ? rows_.norm(id) : 1.0;
+    if (!(seed_normals_.col(q).head(m).squaredNorm() > dep2 * row * row)) continue;
     seed_rhs_[q] = bound - at_x0;
     act_id_[q] = id;
     act_side_[q] = sd;
@@ -283,6 +333,7 @@ Status Solver::solve(const Problem& p, const Settings& s) {
   }
   if (!sizesMatch(p)) resize(p.n(), p.nEq(), p.nIneq(), p.hasBounds());
   state_.setZero();
+  aside_.setZero();
   fast_active_ = -1;
   result_.warm_start_size = 0;
   result_.equality_rank = 0;
@@ -318,9 +369,15 @@ Status Solver::solve(const Problem& p, const Settings& s) {
       rows_.multiplyDense(x_, cx_);
       pick = mostViolated(p, side, s.feasibility_tol, Scan::Dense);
     }
-    if (pick < 0) return finish(p, s, Status::Optimal, iterations);
+    if (pick < 0 && !releaseViolatedAside(p, s)) return finish(p, s, Status::Optimal, iterations);
+    if (pick < 0) continue;  // a row set aside moved beyond its rounding: pick it again
     normal(pick, side, np_);
     double sp = slack(pick, side, p);  // < 0
+    if (impliedByEqualities(pick, dep2)) {
+      // constant where the equalities hold: violated beyond their rounding, nothing satisfies it
+      if (setAsideIfRounding(pick, -sp, p, s)) continue;
+      return finish(p, s, Status::Infeasible, iterations);
+    }
     double u_plus = 0.0;
     for (;;) {
       if (iterations >= max_iter) return finish(p, s, Status::IterationLimit, iterations);
@@ -343,7 +400,14 @@ Status Solver::solve(const Problem& p, const Settings& s) {
         }
       }
       const double t2 = dependent ? kInf : -sp / z2;
-      if (block < 0 && dependent) return finish(p, s, Status::Infeasible, iterations);
+      if (block < 0 && dependent) {
+        // The row is a combination of active rows that no drop can free. Violated by no more
+        // than their rounding (a degenerate vertex) and before any partial step (so that the
+        // iterate is still the minimiser on the active rows), it holds with them: set it aside.
+        if (u_plus > 0.0 || !setAsideIfRounding(pick, -sp, p, s))
+          return finish(p, s, Status::Infeasible, iterations);
+        break;
+      }
       ++iterations;
       const double t = std::min(t1, t2);
       if (!dependent) {

@@ -37,13 +37,26 @@ class Solver {
   double project(double& dnorm2, bool steps = true);  // f_.project(np_) using its sparsity
   double slack(int id, int side, const Problem& p) const;
   void updatePrimal();
-  enum class Scan { All, Sparse, Dense };  // which constraints: all; sparse rows + bounds; dense rows
+  enum class Scan {
+    All,
+    Sparse,
+    Dense
+  };  // which constraints: all; sparse rows + bounds; dense rows
   int mostViolated(const Problem& p, int& side, double tol, Scan scan = Scan::All) const;
   void seedWarmStart(const Problem& p, const Settings& s);
   // Fast warm path: treat the seed as equalities (a second variable reduction in the reduced
   // space), accept if the result is primal and dual feasible. False: nothing is kept.
   bool solveOnSeed(const Problem& p, const Settings& s);
   void dropActive(int k);
+  // True when the reduced normal in np_ of constraint `id` is negligible against the row's own
+  // norm (dependency_tol): the row is a combination of the equalities, constant where they hold.
+  bool impliedByEqualities(int id, double dep2) const;
+  // A violated row the active set (or the equalities) implies, by at most the rounding of the
+  // rows it depends on (kImpliedTol x feasibility_tol): set aside for the rest of the solve.
+  bool setAsideIfRounding(int id, double violation, const Problem& p, const Settings& s);
+  // At the end: rows set aside that the iterate now violates beyond their rounding are put
+  // back (true if any), to be added or found infeasible like any other row.
+  bool releaseViolatedAside(const Problem& p, const Settings& s);
   // primal = false: no iterate exists (bad data, inconsistent equalities, not convex).
   Status finish(const Problem& p, const Settings& s, Status status, int iterations,
                 bool primal = true);
@@ -57,6 +70,7 @@ class Solver {
 
   Eigen::VectorXd y_, x_, cx_, np_, s_act_, dy_, u_, v_, hx_;
   Eigen::VectorXi state_;  // per constraint: side when active, 0 otherwise
+  Eigen::VectorXi aside_;  // per constraint: 1 when set aside as implied (setAsideIfRounding)
   Eigen::VectorXi act_id_, act_side_;
   Eigen::MatrixXd seed_normals_;  // reduced normals of the seed, one per column
   Eigen::VectorXd seed_rhs_, seed_y_, seed_lambda_, x0_;
