@@ -19,16 +19,19 @@ struct RandomSpec {
   double sparse_rows = 0.0;   // fraction of rows of C with only 1..3 nonzeros (cones, bounds)
 };
 
+// An r x c matrix of standard normal entries.
+inline Eigen::MatrixXd gaussianMatrix(std::mt19937& rng, int r, int c) {
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  Eigen::MatrixXd m(r, c);
+  for (int j = 0; j < c; ++j)
+    for (int i = 0; i < r; ++i) m(i, j) = gauss(rng);
+  return m;
+}
+
 // A strictly convex QP with a known feasible point; g is large enough to make constraints bind.
 inline Problem randomProblem(std::mt19937& rng, const RandomSpec& spec) {
-  std::normal_distribution<double> gauss(0.0, 1.0);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  auto randn = [&](int r, int c) {
-    Eigen::MatrixXd m(r, c);
-    for (int j = 0; j < c; ++j)
-      for (int i = 0; i < r; ++i) m(i, j) = gauss(rng);
-    return m;
-  };
+  auto randn = [&](int r, int c) { return gaussianMatrix(rng, r, c); };
   const int n = spec.n;
   Problem p;
   Eigen::HouseholderQR<Eigen::MatrixXd> qr(randn(n, n));

@@ -26,14 +26,8 @@ struct Degenerate {
 Degenerate degenerateProblem(std::mt19937& rng, int n, int n_eq, int tight, int implied,
                              int eq_multiples, int inactive, double cond_log10,
                              double row_cond_log10) {
-  std::normal_distribution<double> gauss(0.0, 1.0);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  auto randn = [&](int r, int c) {
-    Eigen::MatrixXd m(r, c);
-    for (int j = 0; j < c; ++j)
-      for (int i = 0; i < r; ++i) m(i, j) = gauss(rng);
-    return m;
-  };
+  auto randn = [&](int r, int c) { return test::gaussianMatrix(rng, r, c); };
   Degenerate d;
   Problem& p = d.p;
   Eigen::HouseholderQR<Eigen::MatrixXd> qr(randn(n, n));
@@ -134,15 +128,13 @@ void expectAllSolved(const Outcome& o, int problems, const char* what) {
   EXPECT_EQ(o.wrong, 0) << what << ": an Optimal that is not the optimum";
 }
 
-// More rows tight at the optimum than free variables (20 variables, 4 equalities: 16 free; 18
-// tight rows whose normals have a condition number of 1e7, 6 implied ones), Hessian condition
-// number 1e7: cold and warm.
-TEST(QpDegenerate, OverdeterminedVerticesSolveColdAndWarm) {
-  std::mt19937 rng(7);
-  const int problems = 200;
+/// Solves `problems` problems of `make` cold and warm-started from their optimum's active set;
+/// every one must be Optimal at its x*.
+template <typename Make>
+void solveColdAndWarm(int problems, Make make) {
   Outcome cold, warm;
   for (int k = 0; k < problems; ++k) {
-    const Degenerate d = degenerateProblem(rng, 20, 4, 18, 6, 0, 10, 7.0, 7.0);
+    const Degenerate d = make();
     Solver s;
     Settings settings;
     record(cold, s.solve(d.p, settings), s.result().x, d.x_star);
@@ -154,6 +146,14 @@ TEST(QpDegenerate, OverdeterminedVerticesSolveColdAndWarm) {
   }
   expectAllSolved(cold, problems, "cold");
   expectAllSolved(warm, problems, "warm from the optimum's active set");
+}
+
+// More rows tight at the optimum than free variables (20 variables, 4 equalities: 16 free; 18
+// tight rows whose normals have a condition number of 1e7, 6 implied ones), Hessian condition
+// number 1e7: cold and warm.
+TEST(QpDegenerate, OverdeterminedVerticesSolveColdAndWarm) {
+  std::mt19937 rng(7);
+  solveColdAndWarm(200, [&] { return degenerateProblem(rng, 20, 4, 18, 6, 0, 10, 7.0, 7.0); });
 }
 
 // Fewer tight rows than free variables, implied rows among them (a row that depends on rows
@@ -162,29 +162,14 @@ TEST(QpDegenerate, OverdeterminedVerticesSolveColdAndWarm) {
 // away from x* in these 200.
 TEST(QpDegenerate, RowsImpliedByActiveRowsOrByEqualitiesSolveColdAndWarm) {
   std::mt19937 rng(11);
-  const int problems = 200;
-  Outcome cold, warm;
-  for (int k = 0; k < problems; ++k) {
-    const Degenerate d = degenerateProblem(rng, 20, 4, 14, 6, 3, 10, 7.0, 6.0);
-    Solver s;
-    Settings settings;
-    record(cold, s.solve(d.p, settings), s.result().x, d.x_star);
-    Solver w;
-    w.resize(d.p.n(), d.p.nEq(), d.p.nIneq(), true);
-    ASSERT_TRUE(w.warmStart(d.active_ineq, d.active_bound));
-    settings.warm_start = true;
-    record(warm, w.solve(d.p, settings), w.result().x, d.x_star);
-  }
-  expectAllSolved(cold, problems, "cold");
-  expectAllSolved(warm, problems, "warm from the optimum's active set");
+  solveColdAndWarm(200, [&] { return degenerateProblem(rng, 20, 4, 14, 6, 3, 10, 7.0, 6.0); });
 }
 
 // An equality written as two rows, c x >= l and -c x >= -l (1 - eps): once the first is active the
 // second is a multiple of it, violated by l eps, and the GI step finds it dependent with nothing
 // to drop. For l eps within the rows' rounding (eps 1e-9 against feasibility_tol 1e-10) that was
-// a false Infeasible. It is held to
-// kImpliedTol x feasibility_tol (README.md): eps = 1e-9 solves Optimal, eps = 1e-4 stays a
-// certified Infeasible.
+// a false Infeasible. It is held to kImpliedTol x feasibility_tol (components/qp/README.md):
+// eps = 1e-9 solves Optimal, eps = 1e-4 stays a certified Infeasible.
 TEST(QpDegenerate, ARowImpliedByAnActiveRowWithinItsRoundingHolds) {
   for (const double eps : {1e-9, 1e-4}) {
     Problem p;
