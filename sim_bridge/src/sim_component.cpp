@@ -138,6 +138,12 @@ void SimComponent::onCommand(long seq, const double* tau, int nj) {
     for (int i = 0; i < nj; ++i) command_tau_[i] = std::isfinite(tau[i]) ? tau[i] : 0.0;
     command_seq_ = seq;
     command_time_ = Clock::now();
+    // real time: the latency of a command that answers one of the last states published
+    if (!lockstep_running_ && seq >= 0 && seq <= realtime_published_ &&
+        realtime_published_ - seq < kPublishRing && wait_us_.size() < wait_us_.capacity())
+      wait_us_.push_back(std::chrono::duration<double, std::micro>(
+                             command_time_ - publish_time_[static_cast<size_t>(seq % kPublishRing)])
+                             .count());
     command_cv_.notify_all();
   }
   if (lockstep_running_ && !lockstep_done_) lockstepStep();
@@ -243,6 +249,10 @@ void SimComponent::loop() {
   else
     runRealtime();
   if (!stop_) {
+    {
+      std::lock_guard<std::mutex> lock(command_mutex_);  // no latency recorded meanwhile
+      publishTiming();
+    }
     dds_->events->publish(plant_->time(), "scenario_end", "", plant_->time());
     dds::ShutdownSignal::request();
   }
@@ -325,11 +335,20 @@ void SimComponent::runRealtime() {
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt));
   const auto deadline = std::chrono::duration<double, std::milli>(options_.deadline_ms);
   long seq = 0;
+  wait_us_.reserve(static_cast<size_t>(duration_ / dt) + 16);
+  auto publish = [&](long k) {
+    {
+      std::lock_guard<std::mutex> lock(command_mutex_);
+      publish_time_[static_cast<size_t>(k % kPublishRing)] = Clock::now();
+      realtime_published_ = k;
+    }
+    publishState(k);
+  };
   {
     std::lock_guard<std::mutex> lock(command_mutex_);
     command_time_ = Clock::now();  // the deadline starts with the loop
   }
-  publishState(seq);
+  publish(seq);
   auto next = Clock::now() + period;
   const int nj = plant_->model().nj;
   while (!stop_) {
@@ -341,6 +360,9 @@ void SimComponent::runRealtime() {
       std::lock_guard<std::mutex> lock(command_mutex_);
       fresh = Clock::now() - command_time_ <= deadline;
       if (fresh) tau_ = command_tau_;
+      // late: the plant steps state `seq` without the command computed from it
+      ++realtime_cycles_;
+      if (command_seq_ != seq) ++late_commands_;
     }
     if (!fresh) {
       // safe mode: joint damping only, tau = -D qdot
@@ -357,9 +379,21 @@ void SimComponent::runRealtime() {
     plant_->step(tau_);
     afterStep();
     ++seq;
-    publishState(seq);
+    publish(seq);
     if (plant_->time() >= duration_ - 1e-9) return;
   }
+}
+
+void SimComponent::publishTiming() {
+  // "late_commands=N cycles=M state_to_command_p50_us=X state_to_command_p99_us=Y" (the run
+  // summary reads it); lockstep: no step is ever taken without its command
+  std::ostringstream o;
+  o << "late_commands=" << late_commands_
+    << " cycles=" << (options_.mode == "lockstep" ? steps_.load() : realtime_cycles_);
+  if (!wait_us_.empty())
+    o << " state_to_command_p50_us=" << run_analysis::quantile(wait_us_, 0.5)
+      << " state_to_command_p99_us=" << run_analysis::quantile(wait_us_, 0.99);
+  dds_->events->publish(plant_->time(), "timing", o.str());
 }
 
 }  // namespace passid::sim_bridge

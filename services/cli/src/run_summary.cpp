@@ -269,6 +269,25 @@ json summaryJson(const scenario::Scenario& s, const RecordedRun& run,
   j["monitor"] = monitor;
   j["fallbacks"] = sum.fallbacks;
   j["bad_states"] = sum.bad_states;
+  // the sim's own timing (event `timing`): steps taken without the command for their state,
+  // and the state-to-command latency it measured; null when the run has no such event
+  j["late_commands"] = nullptr;
+  j["timed_cycles"] = nullptr;
+  j["state_to_command_p50_us"] = nullptr;
+  j["state_to_command_p99_us"] = nullptr;
+  for (const EventRow& e : run.events) {
+    if (e.kind != "timing") continue;
+    std::istringstream fields(e.text);
+    for (std::string field; fields >> field;) {
+      const std::size_t eq = field.find('=');
+      if (eq == std::string::npos) continue;
+      const std::string key = field.substr(0, eq), value = field.substr(eq + 1);
+      if (key == "late_commands" || key == "cycles")
+        j[key == "cycles" ? "timed_cycles" : key] = std::stoll(value);
+      else if (key == "state_to_command_p50_us" || key == "state_to_command_p99_us")
+        j[key] = std::stod(value);
+    }
+  }
   j["step_time_median_us"] = analysed ? json(sum.step_time_median_us) : json(nullptr);
   j["step_time_p99_us"] = analysed ? json(sum.step_time_p99_us) : json(nullptr);
   j["real_time_factor"] = run.real_time_factor;
@@ -330,7 +349,11 @@ std::string describeSummary(const json& j) {
       << " m, orientation " << num(j["base_orientation_error_rms"], 4) << " rad, velocity "
       << num(j["base_velocity_error_rms"], 4) << " m/s\n";
   o << "  step time median " << num(j["step_time_median_us"], 1) << " us, p99 "
-    << num(j["step_time_p99_us"], 1) << " us\n"
+    << num(j["step_time_p99_us"], 1) << " us; state to command median "
+    << num(j.value("state_to_command_p50_us", json(nullptr)), 1) << " us, p99 "
+    << num(j.value("state_to_command_p99_us", json(nullptr)), 1) << " us; late commands "
+    << count(j.value("late_commands", json(nullptr))) << " of "
+    << count(j.value("timed_cycles", json(nullptr))) << "\n"
     << "  samples " << j["samples"].get<std::uint64_t>() << ", dropped "
     << j["dropped_samples"].get<std::uint64_t>()
     << "; commands per state: " << j["commands_per_state"]["missing"].get<std::uint64_t>()

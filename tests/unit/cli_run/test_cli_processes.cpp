@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -143,6 +144,40 @@ TEST(PassidRun, MalformedScenarioOrOverrideExitsTwo) {
   EXPECT_EQ(r.output.find(") -> "), std::string::npos) << r.output;  // no run started
 }
 
+// --mode realtime: the sim's 1 kHz clock does not wait for the controller. The run says how late
+// it was: the steps taken without the command for their state (late_commands, of timed_cycles,
+// one per plant step) and the state-to-command latency the sim measured; printed by passid run.
+TEST(PassidRun, RealtimeRunReportsHowLateItWas) {
+  const fs::path out =
+      fs::temp_directory_path() / ("passid_cli_run_realtime_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string scenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
+  const Result r = runCli({"run", scenario, "--mode", "realtime", "--set", "duration=3.0", "--out",
+                           out.string(), "--domain", "124", "--stall-timeout", "30"},
+                          180s);
+  EXPECT_EQ(r.code, 0) << r.output;
+  ASSERT_TRUE(fs::exists(out / "summary.json")) << r.output;
+  std::ifstream f(out / "summary.json");
+  const auto summary = nlohmann::json::parse(f);
+  ASSERT_TRUE(summary["late_commands"].is_number()) << summary.dump(1);
+  const long long cycles = summary["timed_cycles"].get<long long>();
+  EXPECT_NEAR(static_cast<double>(cycles), 3000.0, 2.0);  // one per plant step
+  const long long late = summary["late_commands"].get<long long>();
+  EXPECT_GE(late, 0);
+  EXPECT_LE(late, cycles);
+  EXPECT_GT(summary["state_to_command_p50_us"].get<double>(), 0.0);
+  EXPECT_GE(summary["state_to_command_p99_us"].get<double>(),
+            summary["state_to_command_p50_us"].get<double>());
+  EXPECT_NE(
+      r.output.find("late commands " + std::to_string(late) + " of " + std::to_string(cycles)),
+      std::string::npos)
+      << r.output;
+  std::cout << "realtime: " << late << " late of " << cycles << ", state to command median "
+            << summary["state_to_command_p50_us"] << " us, p99 "
+            << summary["state_to_command_p99_us"] << " us\n";
+  fs::remove_all(out);
+}
+
 TEST(PassidParam, SetIsAcceptedOrRejectedByTheComponent) {
   constexpr int kDomain = 122;
   FakeComponent component(kDomain);
@@ -225,6 +260,12 @@ TEST(PassidRun, ShortLockstepRunWritesTheRunFolder) {
   EXPECT_EQ(summary["fell"], false);
   EXPECT_EQ(summary["dropped_samples"], 0);
   EXPECT_TRUE(summary["commands_per_state"]["ok"].get<bool>());
+  // lockstep: the sim never steps a state without its command; it timed every step's wait
+  EXPECT_EQ(summary["late_commands"], 0);
+  EXPECT_EQ(summary["timed_cycles"], summary["commands_per_state"]["states"]);
+  EXPECT_GT(summary["state_to_command_p50_us"].get<double>(), 0.0);
+  EXPECT_GE(summary["state_to_command_p99_us"].get<double>(),
+            summary["state_to_command_p50_us"].get<double>());
   for (const char* topic : {"robot_state", "joint_command", "tank_state", "controller_status",
                             "passivity_report", "events"})
     EXPECT_TRUE(fs::exists(out / "topics" / (std::string(topic) + ".csv"))) << topic;

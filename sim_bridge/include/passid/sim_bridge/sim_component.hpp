@@ -2,6 +2,7 @@
 // lockstep or real-time mode, with the damping fallback on a missed command deadline.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <condition_variable>
 #include <memory>
@@ -85,6 +86,15 @@ class SimComponent : public dds::Component {
   long lockstep_seq_ = 0;  // the state waiting for its command
   Clock::time_point published_at_{};
   std::vector<double> step_us_, wait_us_;  // preallocated timing records
+
+  // Real time: when each of the last kPublishRing states was published (for the latency of the
+  // command that answers it), and the steps taken without the command for the newest state.
+  static constexpr int kPublishRing = 64;
+  std::array<Clock::time_point, kPublishRing> publish_time_{};
+  long realtime_published_ = -1;  // the newest published state (under command_mutex_)
+  long late_commands_ = 0, realtime_cycles_ = 0;
+  /// The run's timing as the sim saw it: an event `timing` (README.md), before scenario_end.
+  void publishTiming();
   std::vector<std::pair<std::string, bool>> bodies_present_;
 };
 
