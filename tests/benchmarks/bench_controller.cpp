@@ -10,6 +10,7 @@
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/estimation/base_estimator.hpp"
 #include "passid/wbc/controller_config.hpp"
+#include "recorded_qp_bench.hpp"
 #include "rigid_contact_plant.hpp"
 #include "test_support.hpp"
 
@@ -139,27 +140,7 @@ const std::vector<qp::Problem>& recordedQps() {
 /// BM_QpRecorded: the solver on the recorded sequence, warm-started from the previous tick as
 /// in the controller (state.range(0) = 1) or cold (0).
 void BM_QpRecorded(benchmark::State& st) {
-  const std::vector<qp::Problem>& qps = recordedQps();
-  const bool warm = st.range(0) == 1;
-  qp::Solver solver;
-  qp::Settings settings;
-  qp::Problem live = qps.front();
-  solver.solve(live, settings);
-  std::size_t k = 0;
-  double iterations = 0.0;
-  long n = 0;
-  for (auto _ : st) {
-    st.PauseTiming();
-    live = qps[k];
-    st.ResumeTiming();
-    settings.warm_start = warm;
-    if (solver.solve(live, settings) != qp::Status::Optimal)
-      st.SkipWithError("recorded QP not solved");
-    iterations += solver.result().iterations;
-    ++n;
-    k = (k + 1) % qps.size();
-  }
-  st.counters["iterations"] = n ? iterations / n : 0.0;
+  bench::solveRecordedQps(st, recordedQps());
 }
 BENCHMARK(BM_QpRecorded)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 

@@ -13,6 +13,7 @@
 #include "passid/run_analysis/run_analysis.hpp"
 #include "passid/sim_bridge/plant.hpp"
 #include "passid/sim_bridge/scenario_plant_config.hpp"
+#include "recorded_qp_bench.hpp"
 
 namespace {
 
@@ -94,6 +95,35 @@ void BM_WalkControllerStep(benchmark::State& st) {
   st.counters["cycles"] = static_cast<double>(samples.size());
 }
 BENCHMARK(BM_WalkControllerStep)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+/// 1,000 consecutive QPs of the controller while walk_20cm walks on the Bullet plant, from the
+/// first lift-off (t = 2.0 s: the release, the swing, single support), recorded once.
+const std::vector<qp::Problem>& recordedWalkQps() {
+  static const std::vector<qp::Problem> qps = [] {
+    const scenario::Scenario s = scenario::loadScenario(kWalk);
+    sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
+    inprocess::Prepared built = inprocess::prepare(s, plant);
+    control::ControlCycle& cycle = *built.cycle;
+    control::PlantState& state = cycle.state();
+    std::vector<qp::Problem> out;
+    for (int k = 0; k < 3000; ++k) {
+      state.t = plant.time();
+      inprocess::readPlantState(plant, state);
+      const wbc::ControllerOutput& o = cycle.update(state);
+      if (k >= 2000) out.push_back(cycle.controller().lastProblem());
+      plant.step(o.tau);
+    }
+    return out;
+  }();
+  return qps;
+}
+
+/// BM_QpRecordedWalk: the solver on the walk's recorded QPs (BM_QpRecorded's are the force
+/// scenario's), cold (0) or warm-started from the previous tick (1).
+void BM_QpRecordedWalk(benchmark::State& st) {
+  bench::solveRecordedQps(st, recordedWalkQps());
+}
+BENCHMARK(BM_QpRecordedWalk)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
