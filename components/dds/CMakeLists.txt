@@ -6,6 +6,7 @@ add_library(passid_dds
   src/component.cpp
   src/parameter_server.cpp
   src/command_line.cpp
+  src/scheduling.cpp
   src/ready_announcer.cpp
   src/event_writer.cpp)
 add_library(passid::dds ALIAS passid_dds)

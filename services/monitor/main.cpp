@@ -1,6 +1,8 @@
 // passid-monitor: the independent passivity check of a running controller, over DDS.
 #include <CLI/CLI.hpp>
 
+#include "passid/dds/command_line.hpp"
+
 #include "passid/passivity_monitor/monitor_component.hpp"
 
 int main(int argc, char** argv) {
@@ -14,6 +16,7 @@ int main(int argc, char** argv) {
                  "override key=value (repeatable); only monitor.* keys apply here");
   app.add_option("--summary", options.summary_file, "write the end-of-run summary as JSON");
   CLI11_PARSE(app, argc, argv);
+  if (!passid::dds::applyComponentScheduling(options.common, "passid-monitor")) return 2;
   passid::passivity_monitor::MonitorComponent monitor(options);
   return monitor.run();
 }

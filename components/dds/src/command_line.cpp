@@ -1,6 +1,8 @@
 // addComponentOptions: one spelling of the common options for every component.
 #include "passid/dds/command_line.hpp"
 
+#include <iostream>
+
 namespace passid::dds {
 
 void addComponentOptions(CLI::App& app, ComponentOptions& options) {
@@ -11,6 +13,18 @@ void addComponentOptions(CLI::App& app, ComponentOptions& options) {
                  "Fast DDS XML profiles file (default: $PASSID_DDS_PROFILES or config/dds)");
   app.add_option("--discovery-server", options.dds.discovery_server,
                  "ip:port of a Fast DDS discovery server (multi-host); default: localhost only");
+  app.add_option("--rt-priority", options.scheduling.rt_priority,
+                 "SCHED_FIFO priority 1..99 of the process (0: the default scheduler)")
+      ->check(CLI::Range(0, 99))
+      ->capture_default_str();
+  app.add_option("--cpus", options.scheduling.cpus, "CPUs the process may run on (e.g. 0,1)")
+      ->delimiter(',');
+}
+
+bool applyComponentScheduling(const ComponentOptions& options, const std::string& program) {
+  const SchedulingResult r = applyScheduling(options.scheduling);
+  std::cerr << program << (r.ok ? ": scheduling: " : ": error: ") << r.what << "\n";
+  return r.ok;
 }
 
 }  // namespace passid::dds

@@ -1,6 +1,8 @@
 // runCommand: validate, record, spawn the services, watch, stop them, summarise, plot.
 #include "passid/cli/run_command.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -93,6 +95,15 @@ Outcome runOnce(const RunOptions& o, const scenario::Scenario& scenario,
       {"sim",
        "passid-sim",
        {"--mode", o.mode, "--wait-for", "monitor,planner,controller,recorder"}}};
+  // the control loop's two processes: real-time priority and CPUs (services/README.md)
+  const long cpus = std::max(1L, sysconf(_SC_NPROCESSORS_ONLN));
+  for (Service& s : services) {
+    if (s.name != "sim" && s.name != "controller") continue;
+    if (o.rt_priority > 0)
+      s.extra.insert(s.extra.end(), {"--rt-priority", std::to_string(o.rt_priority)});
+    if (o.pin)
+      s.extra.insert(s.extra.end(), {"--cpus", s.name == "sim" ? "0" : std::to_string(cpus - 1)});
+  }
   for (Service& s : services) {
     const std::string path = findExecutable(s.exe, self);
     if (path.empty()) {
@@ -246,6 +257,11 @@ void addRunCommand(CLI::App& app) {
   run->add_option("--domain", o->domain, "DDS domain id")->capture_default_str();
   run->add_option("--namespace", o->ns, "topic namespace")->capture_default_str();
   run->add_flag("--quiet", o->quiet, "no progress line");
+  run->add_option("--rt-priority", o->rt_priority,
+                  "SCHED_FIFO priority 1..99 of the sim and the controller (0: default)")
+      ->check(CLI::Range(0, 99))
+      ->capture_default_str();
+  run->add_flag("--pin", o->pin, "the sim on the first CPU, the controller on the last");
   run->add_option("--stall-timeout", o->stall_timeout,
                   "s of wall time without a robot_state before the run is abandoned")
       ->capture_default_str();

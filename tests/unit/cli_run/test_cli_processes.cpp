@@ -1,5 +1,6 @@
 // `passid param|echo|run` as child processes against real DDS peers in this test (loopback only).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <atomic>
 #include <chrono>
@@ -152,9 +153,12 @@ TEST(PassidRun, RealtimeRunReportsHowLateItWas) {
       fs::temp_directory_path() / ("passid_cli_run_realtime_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::string scenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
-  const Result r = runCli({"run", scenario, "--mode", "realtime", "--set", "duration=3.0", "--out",
-                           out.string(), "--domain", "124", "--stall-timeout", "30"},
-                          180s);
+  // with the loop's processes at SCHED_FIFO 20 and pinned (services/README.md): each says
+  // what it applied, or that it was not permitted
+  const Result r =
+      runCli({"run", scenario, "--mode", "realtime", "--set", "duration=3.0", "--out", out.string(),
+              "--domain", "124", "--stall-timeout", "30", "--rt-priority", "20", "--pin"},
+             180s);
   EXPECT_EQ(r.code, 0) << r.output;
   ASSERT_TRUE(fs::exists(out / "summary.json")) << r.output;
   std::ifstream f(out / "summary.json");
@@ -172,10 +176,40 @@ TEST(PassidRun, RealtimeRunReportsHowLateItWas) {
       r.output.find("late commands " + std::to_string(late) + " of " + std::to_string(cycles)),
       std::string::npos)
       << r.output;
+  for (const char* service : {"sim", "controller"}) {
+    std::ifstream log(out / "logs" / (std::string(service) + ".log"));
+    std::stringstream text;
+    text << log.rdbuf();
+    EXPECT_NE(
+        text.str().find(std::string("passid-") + service + ": scheduling: SCHED_FIFO priority 20"),
+        std::string::npos)
+        << service << ".log:\n"
+        << text.str().substr(0, 400);
+    EXPECT_NE(text.str().find(std::string(", CPUs ") + (std::string(service) == "sim" ? "0" : "")),
+              std::string::npos)
+        << text.str().substr(0, 400);
+  }
   std::cout << "realtime: " << late << " late of " << cycles << ", state to command median "
             << summary["state_to_command_p50_us"] << " us, p99 "
             << summary["state_to_command_p99_us"] << " us\n";
   fs::remove_all(out);
+}
+
+// A CPU the machine lacks stops a service with its name and the machine's count (exit 2).
+TEST(PassidServices, ACpuTheMachineLacksIsNamed) {
+  const std::string sim = std::string(PASSID_SERVICES_DIR) + "/passid-sim";
+  const std::string log =
+      (fs::temp_directory_path() / ("passid_cpus_" + std::to_string(::getpid()))).string();
+  const std::string cmd = sim + " --config " + PASSID_CONFIG_DIR +
+                          "/scenarios/force_contact.yaml --cpus 0,999 > " + log + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("--cpus: CPU 999 does not exist"), std::string::npos) << text.str();
+  fs::remove(log);
 }
 
 TEST(PassidParam, SetIsAcceptedOrRejectedByTheComponent) {

@@ -1,1 +1,1 @@
-passid_add_test(test_dds_runtime SOURCES test_dds_runtime.cpp LIBS passid::dds)
+passid_add_test(test_dds_runtime SOURCES test_dds_runtime.cpp test_scheduling.cpp LIBS passid::dds)

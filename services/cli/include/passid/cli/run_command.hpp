@@ -17,6 +17,8 @@ struct RunOptions {
   std::string ns = "/talos";
   bool quiet = false;
   double stall_timeout = 60.0;  ///< [s] wall time without a new robot_state before giving up
+  int rt_priority = 0;          ///< SCHED_FIFO priority of the sim and the controller (0: default)
+  bool pin = false;             ///< the sim on the first CPU, the controller on the last
 };
 
 /// Adds the `run` subcommand; its callback throws ExitStatus on a non-zero status (2: a bad
