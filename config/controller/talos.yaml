@@ -10,7 +10,7 @@ force_regularisation: 1.0e-5         # weight of ||f||^2, keeps the QP strictly 
 acceleration_regularisation: 1.0e-8  # weight of ||a||^2
 fallback_damping: 5.0                # N.m.s/rad, damping of the fallback torque
 balance_damping: 100.0  # 1/s, D of the balance layer: (1 - beta gamma)(-D xdot) (README.md)
-qp_warm_start: false     # cold solves measured faster on the controller's QPs (BM_QpRecorded)
+qp_warm_start: false     # cold solves are faster on the force scenario's QPs (BM_QpRecorded); the walks set true (BM_QpRecordedWalk)
 
 tank:
   e_max: 5.0      # J

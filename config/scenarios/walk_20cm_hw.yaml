@@ -20,6 +20,7 @@ sim:
 controller:
   config: ../controller/talos.yaml   # Tables I/II; the keys below override it
   mode: passive                      # passive | classic
+  qp_warm_start: true                # the walk's QPs: warm 57 us, cold 94 us a step (talos.yaml: false)
   tank: {e_init: 3.0, e_max: 5.0, e_min: 0.1, p_low: -1.0}   # Sec. VI
 
 planner:

@@ -21,6 +21,7 @@ sim:
 controller:
   config: ../controller/talos.yaml   # Tables I/II; the keys below override it
   mode: passive                      # passive | classic
+  qp_warm_start: true                # the walk's QPs: warm 57 us, cold 94 us a step (talos.yaml: false)
   # Sec. VI-B; power_limit reference: gamma limits B_sigma to P_low + the references' own draw
   # (components/wbc/README.md, "Valves"); constant (the paper's eq. 28) falls at 5.2 s here
   tank: {e_init: 5.0, e_max: 5.0, e_min: 0.1, p_low: -1.0, power_limit: reference}
