@@ -361,7 +361,6 @@ void SimComponent::runRealtime() {
       fresh = Clock::now() - command_time_ <= deadline;
       if (fresh) tau_ = command_tau_;
       // late: the plant steps state `seq` without the command computed from it
-      ++realtime_cycles_;
       if (command_seq_ != seq) ++late_commands_;
     }
     if (!fresh) {
@@ -388,8 +387,7 @@ void SimComponent::publishTiming() {
   // "late_commands=N cycles=M state_to_command_p50_us=X state_to_command_p99_us=Y" (the run
   // summary reads it); lockstep: no step is ever taken without its command
   std::ostringstream o;
-  o << "late_commands=" << late_commands_
-    << " cycles=" << (options_.mode == "lockstep" ? steps_.load() : realtime_cycles_);
+  o << "late_commands=" << late_commands_ << " cycles=" << steps_.load();
   if (!wait_us_.empty())
     o << " state_to_command_p50_us=" << run_analysis::quantile(wait_us_, 0.5)
       << " state_to_command_p99_us=" << run_analysis::quantile(wait_us_, 0.99);

@@ -39,16 +39,21 @@ nlohmann::json runScenario(const std::string& scenario, int domain, const std::s
   return s;
 }
 
+/// The walks' acceptance read from a run's summary: no fall, >= 0.95 m, CoM RMS <= 3 cm, passive.
+void expectWalkAccepted(const nlohmann::json& s) {
+  EXPECT_FALSE(s["fell"].get<bool>());
+  EXPECT_GE(s["distance_x"].get<double>(), 0.95);
+  EXPECT_LE(s["com_rms"].get<double>(), 0.03);
+  expectPassive(s);
+}
+
 TEST(WalkScenarioRun, PassiveWalksOneMetreOverDds) {
   const std::string out = ::testing::TempDir() + "/passid_walk_scenario_run";
   const nlohmann::json s = runScenario("walk_20cm.yaml", 201, out);
   ASSERT_TRUE(s.is_object());
   EXPECT_TRUE(s["walk"].get<bool>());
-  EXPECT_FALSE(s["fell"].get<bool>());
-  EXPECT_GE(s["distance_x"].get<double>(), 0.95);
-  EXPECT_LE(s["com_rms"].get<double>(), 0.03);
+  expectWalkAccepted(s);
   EXPECT_LE(s["feet_rms"].get<double>(), 0.03);
-  expectPassive(s);
   EXPECT_EQ(s["fallbacks"].get<int>(), 0);
   EXPECT_GE(s["beta_zero_time"].get<double>(), 0.0);
   EXPECT_GT(s["real_time_factor"].get<double>(), 0.0);
@@ -68,10 +73,7 @@ TEST(WalkScenarioRun, ThePapersTankWalksOneMetreOverDds) {
   const std::string out = ::testing::TempDir() + "/passid_walk_paper_tank_run";
   const nlohmann::json s = runScenario("walk_20cm_paper_tank.yaml", 203, out);
   ASSERT_TRUE(s.is_object());
-  EXPECT_FALSE(s["fell"].get<bool>());
-  EXPECT_GE(s["distance_x"].get<double>(), 0.95);
-  EXPECT_LE(s["com_rms"].get<double>(), 0.03);
-  expectPassive(s);
+  expectWalkAccepted(s);
   EXPECT_LE(s["tank_max"].get<double>(), 5.0 + 1e-9);
   EXPECT_EQ(s["beta_zero_time"].get<double>(), 0.0);
   EXPECT_GT(s["beta_min"].get<double>(), 0.5);
@@ -84,10 +86,7 @@ TEST(WalkScenarioRun, StepsOntoThePlatformOverDds) {
   const std::string out = ::testing::TempDir() + "/passid_walk_platform_run";
   const nlohmann::json s = runScenario("walk_platform.yaml", 202, out);
   ASSERT_TRUE(s.is_object());
-  EXPECT_FALSE(s["fell"].get<bool>());
-  EXPECT_GE(s["distance_x"].get<double>(), 0.95);
-  EXPECT_LE(s["com_rms"].get<double>(), 0.03);
-  expectPassive(s);
+  expectWalkAccepted(s);
   // the base ends 5 cm higher than it started: both feet are on the platform
   std::ifstream csv(out + "/topics/robot_state.csv");
   std::string header, line, last, first;

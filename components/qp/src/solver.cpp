@@ -159,12 +159,13 @@ int Solver::mostViolated(const Problem& p, int& side, double tol, Scan scan) con
   return best;
 }
 
-bool Solver::impliedByEqualities(int id, double dep2) const {
+bool Solver::impliedByEqualities(int id, const Eigen::Ref<const Eigen::VectorXd>& reduced,
+                                 double dep2) const {
   const double row = id < mi_ ? rows_.norm(id) : 1.0;
-  return !(np_.head(eq_.freeDim()).squaredNorm() > dep2 * row * row);
+  return !(reduced.squaredNorm() > dep2 * row * row);
 }
 
-bool Solver::setAsideIfRounding(int id, double violation, const Problem& p, const Settings& s) {
+bool Solver::withinRounding(int id, double violation, const Problem& p, const Settings& s) const {
   double scale = 1.0, bound = 0.0;
   if (id < mi_) {
     scale = rows_.norm(id) > 0.0 ? rows_.norm(id) : 1.0;
@@ -175,9 +176,7 @@ bool Solver::setAsideIfRounding(int id, double violation, const Problem& p, cons
     bound = std::max(p.x_lo[j] == -kInf ? 0.0 : std::abs(p.x_lo[j]),
                      p.x_hi[j] == kInf ? 0.0 : std::abs(p.x_hi[j]));
   }
-  if (!(violation <= kImpliedTol * s.feasibility_tol * (scale + bound))) return false;
-  aside_[id] = 1;
-  return true;
+  return violation <= kImpliedTol * s.feasibility_tol * (scale + bound);
 }
 
 bool Solver::releaseViolatedAside(const Problem& p, const Settings& s) {
@@ -185,14 +184,9 @@ bool Solver::releaseViolatedAside(const Problem& p, const Settings& s) {
   const int nc = mi_ + nb_;
   for (int id = 0; id < nc; ++id) {
     if (aside_[id] == 0) continue;
-    const double value = id < mi_ ? cx_[id] : x_[id - mi_];
-    const double lo = id < mi_ ? p.l[id] : p.x_lo[id - mi_];
-    const double hi = id < mi_ ? p.u[id] : p.x_hi[id - mi_];
-    const double violation = std::max({0.0, lo - value, value - hi});
-    aside_[id] = 0;
-    if (violation == 0.0 || setAsideIfRounding(id, violation, p, s)) {
-      aside_[id] = 1;
-    } else {
+    const double violation = std::max({0.0, -slack(id, -1, p), -slack(id, +1, p)});
+    if (!withinRounding(id, violation, p, s)) {
+      aside_[id] = 0;
       released = true;
     }
   }
@@ -224,7 +218,7 @@ void Solver::seedWarmStart(const Problem& p, const Settings& s) {
                  : (sd < 0 ? p.x_lo[id - mi_] == -kInf : p.x_hi[id - mi_] == kInf))
       continue;
     normal(id, sd, np_);
-    if (impliedByEqualities(id, dep2)) continue;  // a combination of the equalities
+    if (impliedByEqualities(id, np_.head(m), dep2)) continue;  // a combination of the equalities
     double dn2 = 0.0;
     const double z2 = project(dn2, false);
     if (!(z2 > dep2 * dn2)) continue;  // dependent on the seeds already taken
@@ -275,8 +269,7 @@ bool Solver::solveOnSeed(const Problem& p, const Settings& s) {
     if (std::abs(bound) == kInf || q >= m) return false;
     // A combination of the equalities (its reduced normal is rounding noise against the row's
     // own norm) is no seed: it is constant where they hold, checked with the other rows below.
-    const double row = id < mi_ ? rows_.norm(id) : 1.0;
-    if (!(seed_normals_.col(q).head(m).squaredNorm() > dep2 * row * row)) continue;
+    if (impliedByEqualities(id, seed_normals_.col(q).head(m), dep2)) continue;
     seed_rhs_[q] = bound - at_x0;
     act_id_[q] = id;
     act_side_[q] = sd;
@@ -373,10 +366,11 @@ Status Solver::solve(const Problem& p, const Settings& s) {
     if (pick < 0) continue;  // a row set aside moved beyond its rounding: pick it again
     normal(pick, side, np_);
     double sp = slack(pick, side, p);  // < 0
-    if (impliedByEqualities(pick, dep2)) {
+    if (impliedByEqualities(pick, np_.head(m), dep2)) {
       // constant where the equalities hold: violated beyond their rounding, nothing satisfies it
-      if (setAsideIfRounding(pick, -sp, p, s)) continue;
-      return finish(p, s, Status::Infeasible, iterations);
+      if (!withinRounding(pick, -sp, p, s)) return finish(p, s, Status::Infeasible, iterations);
+      aside_[pick] = 1;
+      continue;
     }
     double u_plus = 0.0;
     for (;;) {
@@ -404,8 +398,9 @@ Status Solver::solve(const Problem& p, const Settings& s) {
         // The row is a combination of active rows that no drop can free. Violated by no more
         // than their rounding (a degenerate vertex) and before any partial step (so that the
         // iterate is still the minimiser on the active rows), it holds with them: set it aside.
-        if (u_plus > 0.0 || !setAsideIfRounding(pick, -sp, p, s))
+        if (u_plus > 0.0 || !withinRounding(pick, -sp, p, s))
           return finish(p, s, Status::Infeasible, iterations);
+        aside_[pick] = 1;
         break;
       }
       ++iterations;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -282,10 +283,13 @@ json summaryJson(const scenario::Scenario& s, const RecordedRun& run,
       const std::size_t eq = field.find('=');
       if (eq == std::string::npos) continue;
       const std::string key = field.substr(0, eq), value = field.substr(eq + 1);
+      char* end = nullptr;
+      const double x = std::strtod(value.c_str(), &end);
+      if (end == value.c_str() || *end != '\0' || !std::isfinite(x)) continue;  // not a number
       if (key == "late_commands" || key == "cycles")
-        j[key == "cycles" ? "timed_cycles" : key] = std::stoll(value);
+        j[key == "cycles" ? "timed_cycles" : key] = static_cast<long long>(x);
       else if (key == "state_to_command_p50_us" || key == "state_to_command_p99_us")
-        j[key] = std::stod(value);
+        j[key] = x;
     }
   }
   j["step_time_median_us"] = analysed ? json(sum.step_time_median_us) : json(nullptr);

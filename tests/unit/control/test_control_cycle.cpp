@@ -144,28 +144,25 @@ TEST(ControlCycle, AnEstimatingControllerNeverReadsTheGroundTruthBase) {
   EXPECT_EQ(p2.cycle->cycle(port2).status, wbc::StepStatus::BadState);
 }
 
-TEST(ControlCycle, TheControllerFilesEstimatorSectionReachesTheEstimator) {
-  // a frame the model lacks, set from the command line into the controller file's section
-  const scenario::Scenario s =
-      scenario::loadScenario(kForce, {"controller.estimator.imu_frame=no_such_imu"});
+/// Preparing the force scenario with `set` fails with an error that names `needle`.
+void expectPrepareNames(const std::string& set, const std::string& needle) {
+  const scenario::Scenario s = scenario::loadScenario(kForce, {set});
   sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
   try {
     inprocess::prepare(s, plant);
-    FAIL() << "no error";
+    FAIL() << "no error for " << set;
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("no_such_imu"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
   }
 }
 
+TEST(ControlCycle, TheControllerFilesEstimatorSectionReachesTheEstimator) {
+  // a frame the model lacks, set from the command line into the controller file's section
+  expectPrepareNames("controller.estimator.imu_frame=no_such_imu", "no_such_imu");
+}
+
 TEST(ControlCycle, AStateSourceThatIsNotAWordOfItsChoiceIsNamed) {
-  const scenario::Scenario s = scenario::loadScenario(kForce, {"controller.state_source=imu"});
-  sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
-  try {
-    inprocess::prepare(s, plant);
-    FAIL() << "no error";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("state_source"), std::string::npos) << e.what();
-  }
+  expectPrepareNames("controller.state_source=imu", "state_source");
 }
 
 }  // namespace

@@ -92,7 +92,7 @@ class SimComponent : public dds::Component {
   static constexpr int kPublishRing = 64;
   std::array<Clock::time_point, kPublishRing> publish_time_{};
   long realtime_published_ = -1;  // the newest published state (under command_mutex_)
-  long late_commands_ = 0, realtime_cycles_ = 0;
+  long late_commands_ = 0;        // real time: plant steps taken without their state's command
   /// The run's timing as the sim saw it: an event `timing` (README.md), before scenario_end.
   void publishTiming();
   std::vector<std::pair<std::string, bool>> bodies_present_;

@@ -48,12 +48,14 @@ class Solver {
   // space), accept if the result is primal and dual feasible. False: nothing is kept.
   bool solveOnSeed(const Problem& p, const Settings& s);
   void dropActive(int k);
-  // True when the reduced normal in np_ of constraint `id` is negligible against the row's own
-  // norm (dependency_tol): the row is a combination of the equalities, constant where they hold.
-  bool impliedByEqualities(int id, double dep2) const;
-  // A violated row the active set (or the equalities) implies, by at most the rounding of the
-  // rows it depends on (kImpliedTol x feasibility_tol): set aside for the rest of the solve.
-  bool setAsideIfRounding(int id, double violation, const Problem& p, const Settings& s);
+  // True when `reduced`, the reduced normal of constraint `id`, is negligible against the row's
+  // own norm (dependency_tol): the row is a combination of the equalities, constant where they
+  // hold.
+  bool impliedByEqualities(int id, const Eigen::Ref<const Eigen::VectorXd>& reduced,
+                           double dep2) const;
+  // Whether a violation of `id` is within the rounding of the rows that imply it (kImpliedTol x
+  // feasibility_tol, relative to the row's norm and bound): such a row is set aside (aside_).
+  bool withinRounding(int id, double violation, const Problem& p, const Settings& s) const;
   // At the end: rows set aside that the iterate now violates beyond their rounding are put
   // back (true if any), to be added or found infeasible like any other row.
   bool releaseViolatedAside(const Problem& p, const Settings& s);
@@ -70,7 +72,7 @@ class Solver {
 
   Eigen::VectorXd y_, x_, cx_, np_, s_act_, dy_, u_, v_, hx_;
   Eigen::VectorXi state_;  // per constraint: side when active, 0 otherwise
-  Eigen::VectorXi aside_;  // per constraint: 1 when set aside as implied (setAsideIfRounding)
+  Eigen::VectorXi aside_;  // per constraint: 1 when set aside as implied (withinRounding)
   Eigen::VectorXi act_id_, act_side_;
   Eigen::MatrixXd seed_normals_;  // reduced normals of the seed, one per column
   Eigen::VectorXd seed_rhs_, seed_y_, seed_lambda_, x0_;
