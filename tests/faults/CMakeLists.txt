@@ -1,0 +1,7 @@
+# Fault injection (issue #20): bad files, bad command lines, a buggy or hostile DDS peer, stopped
+# and killed processes, a full disk. Real processes on loopback; every loop bounded.
+# passid_add_fault_test(<name> SOURCES ... LIBS ... SERVICES <exe targets>)
+function(passid_add_fault_test name)
+  passid_add_integration_test(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration)
+endfunction()
