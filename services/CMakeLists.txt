@@ -18,7 +18,7 @@ add_library(passid::cli ALIAS passid_cli)
 target_include_directories(passid_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
 target_link_libraries(passid_cli PUBLIC passid::dds passid::scenario passid::planning
   passid::run_analysis passid::dynamics passid::config CLI11::CLI11 nlohmann_json::nlohmann_json
-  PRIVATE passid::sim_bridge_core passid::wbc_messages)
+  PRIVATE passid::sim_bridge_core passid::wbc_messages passid::inprocess)
 target_compile_definitions(passid_cli PRIVATE PASSID_VERSION="${PROJECT_VERSION}")
 
 add_executable(passid cli/main.cpp)

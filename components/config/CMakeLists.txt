@@ -1,6 +1,7 @@
 # passid_config: the configuration files' reader (the one place yaml-cpp is used), its error type,
-# the --set overrides and where the installed data lives.
+# the --set overrides, where the installed data lives, and the atomic write of result files.
 add_library(passid_config
+  src/atomic_file.cpp
   src/node.cpp
   src/monitor_section.cpp
   src/paths.cpp)

@@ -92,7 +92,7 @@ PlantConfig loadPlantConfig(const std::string& path, const std::vector<std::stri
   if (!fs::is_regular_file(path))
     throw ConfigError("plant configuration file '" + path + "' does not exist");
   Node root = Node::loadFile(path);
-  config::applySets(root, overrides);
+  config::applySets(root, overrides, config::SetRules{"", false, "sim."});
   PlantConfig c;
   c.source = path;
   section(root, {"robot", "simulation", "solver", "contact", "joints", "actuators", "encoders",

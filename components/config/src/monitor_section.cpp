@@ -10,6 +10,8 @@ MonitorSection readMonitorSection(const Node& root) {
   const Node n = root["monitor"];
   if (n.isNull()) return m;
   if (!n.isMap()) n.fail("'" + n.dump() + "' is not a map");
+  n.onlyKeys({"tolerance", "independent_tolerance", "tank_tolerance", "match_window", "fall_height",
+              "force_settle"});
   m.tolerance = n["tolerance"].inRange(0.0, kMaxRateTolerance, m.tolerance);
   m.independent_tolerance =
       n["independent_tolerance"].inRange(0.0, kMaxIndependentTolerance, m.independent_tolerance);

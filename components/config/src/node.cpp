@@ -9,21 +9,74 @@
 
 namespace passid::config {
 
+namespace {
+/// Where the values of a document under a field came from when that is not the document's
+/// file: (field path, source), e.g. ("tasks[0].kp", "--set controller.tasks.0.kp=1e12"); the
+/// longest path that covers a field names its source (the later one on a tie).
+using Origins = std::vector<std::pair<std::string, std::string>>;
+}  // namespace
+
 struct Node::Impl {
   YAML::Node node;
   bool present = false;
   std::string file, field;
+  std::shared_ptr<Origins> origins;  ///< shared by every handle on the document
 };
 
 namespace {
 
-std::shared_ptr<Node::Impl> make(YAML::Node n, bool present, std::string file, std::string field) {
+std::shared_ptr<Node::Impl> make(YAML::Node n, bool present, std::string file, std::string field,
+                                 std::shared_ptr<Origins> origins = nullptr) {
   auto impl = std::make_shared<Node::Impl>();
   impl->node = std::move(n);
   impl->present = present;
   impl->file = std::move(file);
   impl->field = std::move(field);
+  impl->origins = origins ? std::move(origins) : std::make_shared<Origins>();
   return impl;
+}
+
+/// `path` is `field` or one of its parents ("" covers everything).
+bool covers(const std::string& path, const std::string& field) {
+  if (path.empty() || path == field) return true;
+  return field.size() > path.size() && field.compare(0, path.size(), path) == 0 &&
+         (field[path.size()] == '.' || field[path.size()] == '[');
+}
+
+/// The source of the value at `field`: its origin, else the document's file.
+std::string sourceAt(const Node::Impl& impl, const std::string& field) {
+  const std::string* best = nullptr;
+  std::size_t best_len = 0;
+  for (const auto& [path, source] : *impl.origins)
+    if (covers(path, field) && (best == nullptr || path.size() >= best_len)) {
+      best = &source;
+      best_len = path.size();
+    }
+  return best ? *best : impl.file;
+}
+
+/// `path`, under `from`, moved to under `at`.
+std::string rebase(const std::string& at, const std::string& from, const std::string& path) {
+  std::string rest = path.substr(from.size());
+  if (!rest.empty() && rest[0] == '.') rest.erase(0, 1);
+  if (rest.empty()) return at;
+  return rest[0] == '[' || at.empty() ? at + rest : at + "." + rest;
+}
+
+/// Levenshtein distance of two keys (for "did you mean").
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
 }
 
 std::string join(const std::string& field, const std::string& key) {
@@ -53,31 +106,45 @@ bool namedList(const YAML::Node& n) {
   return true;
 }
 
-YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& over) {
-  if (!base || base.IsNull()) return YAML::Clone(over);
-  if (base.IsMap() && over.IsMap()) {
+/// (field in the result, field in `over`) of each value the merge took from `over` whole.
+using Taken = std::vector<std::pair<std::string, std::string>>;
+
+YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& over, const std::string& at,
+                     const std::string& from, Taken& taken) {
+  if (base && !base.IsNull() && base.IsMap() && over.IsMap()) {
     YAML::Node out = YAML::Clone(base);
     for (const auto& kv : over) {
       const std::string k = kv.first.as<std::string>();
       const YAML::Node b = base[k];
-      out[k] = b ? mergeYaml(b, kv.second) : YAML::Clone(kv.second);
+      if (b) {
+        out[k] = mergeYaml(b, kv.second, join(at, k), join(from, k), taken);
+      } else {
+        out[k] = YAML::Clone(kv.second);
+        taken.emplace_back(join(at, k), join(from, k));
+      }
     }
     return out;
   }
-  if (namedList(base) && namedList(over)) {
+  if (base && namedList(base) && namedList(over)) {
     YAML::Node out = YAML::Clone(base);
-    for (const auto& item : over) {
+    for (std::size_t j = 0; j < over.size(); ++j) {
+      const YAML::Node item = over[j];
       const std::string n = item["name"].as<std::string>();
+      const std::string item_from = from + "[" + std::to_string(j) + "]";
       bool found = false;
       for (std::size_t i = 0; i < out.size(); ++i)
         if (out[i]["name"].as<std::string>() == n) {
-          out[i] = mergeYaml(base[i], item);
+          out[i] = mergeYaml(base[i], item, at + "[" + std::to_string(i) + "]", item_from, taken);
           found = true;
         }
-      if (!found) out.push_back(YAML::Clone(item));
+      if (!found) {
+        taken.emplace_back(at + "[" + std::to_string(out.size()) + "]", item_from);
+        out.push_back(YAML::Clone(item));
+      }
     }
     return out;
   }
+  taken.emplace_back(at, from);
   return YAML::Clone(over);
 }
 
@@ -129,11 +196,15 @@ std::string Node::fieldOf(const std::string& key) const {
   return join(impl_->field, key);
 }
 
+std::string Node::source() const {
+  return sourceAt(*impl_, impl_->field);
+}
+
 void Node::fail(const std::string& what) const {
-  throw ConfigError(impl_->file + ": " + (impl_->field.empty() ? "" : impl_->field + ": ") + what);
+  throw ConfigError(source() + ": " + (impl_->field.empty() ? "" : impl_->field + ": ") + what);
 }
 void Node::fail(const std::string& key, const std::string& what) const {
-  throw ConfigError(impl_->file + ": " + fieldOf(key) + ": " + what);
+  throw ConfigError(sourceAt(*impl_, fieldOf(key)) + ": " + fieldOf(key) + ": " + what);
 }
 
 bool Node::defined() const {
@@ -160,18 +231,19 @@ bool Node::has(const std::string& key) const {
 
 Node Node::operator[](const std::string& key) const {
   const std::string f = fieldOf(key);
-  if (!isMap()) return Node(make(YAML::Node(), false, impl_->file, f));
+  if (!isMap()) return Node(make(YAML::Node(), false, impl_->file, f, impl_->origins));
   const YAML::Node& n = impl_->node;
   YAML::Node child = n[key];
   const bool present = child.IsDefined();
-  return Node(make(present ? child : YAML::Node(), present, impl_->file, f));
+  return Node(make(present ? child : YAML::Node(), present, impl_->file, f, impl_->origins));
 }
 
 Node Node::operator[](std::size_t i) const {
   const std::string f = impl_->field + "[" + std::to_string(i) + "]";
-  if (!isList() || i >= impl_->node.size()) return Node(make(YAML::Node(), false, impl_->file, f));
+  if (!isList() || i >= impl_->node.size())
+    return Node(make(YAML::Node(), false, impl_->file, f, impl_->origins));
   const YAML::Node& n = impl_->node;
-  return Node(make(n[i], true, impl_->file, f));
+  return Node(make(n[i], true, impl_->file, f, impl_->origins));
 }
 
 std::vector<std::string> Node::keys() const {
@@ -290,19 +362,36 @@ void Node::onlyKeys(const std::vector<std::string>& known) const {
     bool ok = false;
     for (const auto& n : known) ok = ok || n == k;
     if (ok) continue;
-    std::string list;
-    for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
-    fail(k, "unknown key (known: " + list + ")");
+    std::string list, nearest;
+    std::size_t nearest_distance = 3;  // at most two edits away: a typo, not another word
+    for (const auto& n : known) {
+      list += (list.empty() ? "" : ", ") + n;
+      if (const std::size_t d = editDistance(k, n); d < nearest_distance) {
+        nearest_distance = d;
+        nearest = n;
+      }
+    }
+    fail(k, "unknown key" + (nearest.empty() ? "" : " (did you mean '" + nearest + "'?)") +
+                " (known: " + list + ")");
   }
 }
 
 Node Node::clone() const {
-  return Node(make(YAML::Clone(impl_->node), impl_->present, impl_->file, impl_->field));
+  return Node(make(YAML::Clone(impl_->node), impl_->present, impl_->file, impl_->field,
+                   std::make_shared<Origins>(*impl_->origins)));
 }
 
 void Node::set(const std::string& key, const Node& value) {
   if (!isMap()) fail("is not a map");
   impl_->node[key] = value.impl_->node;
+  // the value keeps its sources: its file, and the origins under it, now under `key`
+  const std::string at = fieldOf(key);
+  Origins added;
+  if (value.impl_->file != impl_->file) added.emplace_back(at, value.impl_->file);
+  const std::string& from = value.impl_->field;
+  for (const auto& [path, source] : *value.impl_->origins)
+    if (covers(from, path)) added.emplace_back(rebase(at, from, path), source);
+  impl_->origins->insert(impl_->origins->end(), added.begin(), added.end());
 }
 
 void Node::set(const std::string& key, double value) {
@@ -316,8 +405,22 @@ void Node::push(const Node& value) {
 }
 
 Node Node::merged(const Node& base, const Node& over) {
-  return Node(make(mergeYaml(base.impl_->node, over.impl_->node), true, base.impl_->file,
-                   base.impl_->field));
+  Taken taken;
+  YAML::Node out =
+      mergeYaml(base.impl_->node, over.impl_->node, base.impl_->field, over.impl_->field, taken);
+  // the sources: base's, except under what over replaced; over's values from over's sources
+  auto origins = std::make_shared<Origins>();
+  for (const auto& o : *base.impl_->origins) {
+    bool replaced = false;
+    for (const auto& t : taken) replaced = replaced || covers(t.first, o.first);
+    if (!replaced) origins->push_back(o);
+  }
+  for (const auto& [at, from] : taken) {
+    origins->emplace_back(at, sourceAt(*over.impl_, from));
+    for (const auto& [path, source] : *over.impl_->origins)
+      if (covers(from, path)) origins->emplace_back(rebase(at, from, path), source);
+  }
+  return Node(make(out, true, base.impl_->file, base.impl_->field, origins));
 }
 
 void applySets(Node& root, const std::vector<std::string>& sets, const SetRules& rules) {
@@ -344,7 +447,8 @@ void applySets(Node& root, const std::vector<std::string>& sets, const SetRules&
       throw ConfigError(where + ": value '" + text + "' is not YAML (" + e.what() + ")");
     }
     YAML::Node cur = root.impl_->node;
-    std::string walked;
+    std::string walked, at = root.impl_->field;  // at: the field path, list entries by index
+    const std::string source = "--set " + rules.shown_prefix + assignment;
     for (std::size_t i = 0; i < parts.size(); ++i) {
       const std::string& p = parts[i];
       const bool last = i + 1 == parts.size();
@@ -371,16 +475,20 @@ void applySets(Node& root, const std::vector<std::string>& sets, const SetRules&
         if (idx >= cur.size())
           throw ConfigError(where + ": " + walked + " has " + std::to_string(cur.size()) +
                             " entries, no index " + p);
+        at.append(1, '[').append(std::to_string(idx)).append(1, ']');
         if (last) {
           cur[idx] = value;
+          root.impl_->origins->emplace_back(at, source);
           break;
         }
         YAML::Node next = cur[idx];
         cur.reset(next);
       } else if (cur.IsMap()) {
         const YAML::Node& ccur = cur;
+        at = join(at, p);
         if (last) {
           cur[p] = value;
+          root.impl_->origins->emplace_back(at, source);
           break;
         }
         if (!ccur[p]) {

@@ -2,6 +2,7 @@
 #include "passid/controller/controller_parameters.hpp"
 
 #include "passid/controller/controller_component.hpp"
+#include "passid/wbc/parameter_ranges.hpp"
 
 namespace passid::controller {
 
@@ -27,8 +28,8 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
     dds::ParameterSpec kp;
     kp.name = "tasks." + name + ".kp";
     kp.size = n;
-    kp.min_value = 0.0;
-    kp.max_value = 1e5;
+    kp.min_value = wbc::ranges::kGain.lo;
+    kp.max_value = wbc::ranges::kGain.hi;
     kp.unit = "1/s^2";
     kp.doc = "proportional gains of " + name +
              " (passive: ramped over gains.ramp_time, refused when the tank cannot pay)";
@@ -53,8 +54,8 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
     dds::ParameterSpec w;
     w.name = "tasks." + name + ".weight";
     w.size = 1;
-    w.min_value = 0.0;
-    w.max_value = 1e6;
+    w.min_value = wbc::ranges::kWeight.lo;
+    w.max_value = wbc::ranges::kWeight.hi;
     w.doc = "QP weight lambda of " + name + " (Table I; changes Lambda and S: ramped, priced)";
     server.declare(
         w,
@@ -67,8 +68,8 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
   dds::ParameterSpec ramp_time;
   ramp_time.name = "gains.ramp_time";
   ramp_time.size = 1;
-  ramp_time.min_value = 0.0;
-  ramp_time.max_value = 60.0;
+  ramp_time.min_value = wbc::ranges::kRampTime.lo;
+  ramp_time.max_value = wbc::ranges::kRampTime.hi;
   ramp_time.unit = "s";
   ramp_time.doc = "duration of the ramp of a runtime gain change in passive mode (0: at once)";
   server.declare(
@@ -81,7 +82,8 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
       [&c] { return std::vector<double>{c.cycle_->ramps().settings.time_s}; });
   dds::ParameterSpec ramp_margin = ramp_time;
   ramp_margin.name = "gains.ramp_margin";
-  ramp_margin.max_value = 1e4;
+  ramp_margin.min_value = wbc::ranges::kRampMargin.lo;
+  ramp_margin.max_value = wbc::ranges::kRampMargin.hi;
   ramp_margin.unit = "J";
   ramp_margin.doc = "gain ramps pause while E_tank - E_min is below this; kept free at acceptance";
   server.declare(
@@ -109,13 +111,13 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
       [&c] {
         return std::string(c.cycle_->ramps().settings.smoothstep ? "smoothstep" : "linear");
       });
-  auto tank_param = [&](const std::string& key, double lo, double hi, const char* unit,
+  auto tank_param = [&](const std::string& key, wbc::Range range, const char* unit,
                         double wbc::TankParameters::*field) {
     dds::ParameterSpec s;
     s.name = "tank." + key;
     s.size = 1;
-    s.min_value = lo;
-    s.max_value = hi;
+    s.min_value = range.lo;
+    s.max_value = range.hi;
     s.unit = unit;
     s.doc = "energy tank " + key + " (Sec. V)";
     server.declare(
@@ -136,9 +138,9 @@ void declareControllerParameters(ControllerComponent& c, dds::ParameterServer& s
           return std::vector<double>{c.cycle_->controller().tank().parameters().*field};
         });
   };
-  tank_param("e_max", 0.0, 1e4, "J", &wbc::TankParameters::e_max);
-  tank_param("e_min", 0.0, 1e4, "J", &wbc::TankParameters::e_min);
-  tank_param("p_low", -1e4, 0.0, "W", &wbc::TankParameters::p_low);
+  tank_param("e_max", wbc::ranges::kTankEnergy, "J", &wbc::TankParameters::e_max);
+  tank_param("e_min", wbc::ranges::kTankEnergy, "J", &wbc::TankParameters::e_min);
+  tank_param("p_low", wbc::ranges::kTankPower, "W", &wbc::TankParameters::p_low);
 
   dds::ParameterSpec mode;
   mode.name = "mode";

@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "passid/config/atomic_file.hpp"
+
 namespace passid::passivity_monitor {
 
 std::string summaryLine(const Summary& s) {
@@ -68,10 +70,7 @@ void writeSummaryJson(const std::string& file, const Summary& s) {
   j["tolerance"] = s.tolerances.rate;
   j["independent_tolerance"] = s.tolerances.independent;
   j["tank_tolerance"] = s.tolerances.tank;
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error("summary: cannot write " + file);
-  out << j.dump(2) << "\n";
-  if (!out) throw std::runtime_error("summary: writing " + file + " failed");
+  config::writeFileAtomically(file, j.dump(2) + "\n");  // whole or not at all
 }
 
 }  // namespace passid::passivity_monitor

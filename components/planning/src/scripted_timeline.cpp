@@ -16,7 +16,11 @@ namespace {
 /// One phase of planner.timeline ({at: t, do: ..., ...}); errors name it (planner.timeline[i]).
 class Phase {
  public:
-  explicit Phase(config::Node node) : node_(std::move(node)) {}
+  explicit Phase(config::Node node) : node_(std::move(node)) {
+    // the keys of every kind of phase (README.md of planning lists which kind reads which)
+    node_.onlyKeys({"at", "do", "duration", "name", "to", "orientation", "above_target", "position",
+                    "joints"});
+  }
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
     if (key.empty()) node_.fail(what);
     node_.fail(key, what);

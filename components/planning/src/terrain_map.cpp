@@ -197,9 +197,7 @@ TerrainSettings parseTerrainSettings(const config::Node& node, const std::string
   TerrainSettings s;
   if (node.isNull()) return s;
   if (!node.isMap()) fail("", "'" + node.dump() + "' is not a map");
-  for (const std::string& key : node.keys())
-    if (key != "min" && key != "max" && key != "resolution" && key != "bt_file" && key != "save_bt")
-      fail(key, "unknown key (known: min, max, resolution, bt_file, save_bt)");
+  node.onlyKeys({"min", "max", "resolution", "bt_file", "save_bt"});
   auto vec3 = [&](const std::string& key, Eigen::Vector3d& v) {
     const config::Node n = node[key];
     if (n.isNull()) return;

@@ -226,6 +226,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     }
   }
   s.root = root;
+  root.onlyKeys({"name", "duration", "robot", "sim", "controller", "planner", "monitor"});
 
   s.name = need(root, "name").text();
   const Node duration = need(root, "duration");
@@ -234,6 +235,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   s.robot_yaml = existingPath(need(root, "robot"), s.dir);
 
   const Node sim = need(root, "sim");
+  sim.onlyKeys({"config", "bodies"});  // the plant's own keys belong in its file (sim.config)
   s.sim_config = existingPath(need(sim, "config"), s.dir);
   s.sim_bodies = need(sim, "bodies");
   if (!s.sim_bodies.isList()) s.sim_bodies.fail("is not a list");
@@ -259,7 +261,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   s.controller = Node::merged(base, over);
   for (const std::string& o : controller_sets) {
     try {
-      config::applySets(s.controller, {o});
+      config::applySets(s.controller, {o}, config::SetRules{"", false, "controller."});
     } catch (const config::ConfigError& e) {
       throw ScenarioError(
           s.file + ": override 'controller." + o +
@@ -274,6 +276,8 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   const bool walk = root["planner"]["walk"].defined();
   if (!walk || ctl.has("contact_loss") || ctl.has("response") || ctl.has("force_sensor")) {
     const Node cl = need(ctl, "contact_loss");
+    cl.onlyKeys(
+        {"min_desired_force", "force_fraction", "force_floor", "debounce", "max_normal_travel"});
     s.contact_loss.min_desired_force = need(cl, "min_desired_force").number();
     s.contact_loss.force_fraction = need(cl, "force_fraction").number();
     s.contact_loss.force_floor = need(cl, "force_floor").number();
@@ -282,11 +286,14 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     if (const std::string why = s.contact_loss.validate(); !why.empty())
       cl.fail(why.substr(0, why.find(':')), why.substr(why.find(':') + 2));
     const Node resp = need(ctl, "response");
+    resp.onlyKeys({"release_duration", "hold_hand"});
     const Node release = need(resp, "release_duration");
     s.response.release_duration = release.number();
     if (!(s.response.release_duration >= 0.0)) release.fail("must be >= 0");
     s.response.hold_hand = need(resp, "hold_hand").flag();
-    const Node ftc = need(need(ctl, "force_sensor"), "filter_time_constant");
+    const Node sensor = need(ctl, "force_sensor");
+    sensor.onlyKeys({"filter_time_constant"});
+    const Node ftc = need(sensor, "filter_time_constant");
     s.force_sensor.filter_time_constant = ftc.number();
     if (s.force_sensor.filter_time_constant < 0.0) ftc.fail("must be >= 0");
   }
@@ -298,6 +305,11 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   }
 
   s.planner = need(root, "planner");
+  if (walk)
+    s.planner.onlyKeys({"walk", "terrain", "posture_task"});
+  else
+    s.planner.onlyKeys({"tool_frame", "hand_task", "contact", "force_task", "target_body",
+                        "posture_task", "ik_joints", "timeline"});
   if (s.planner.has("posture_task")) s.script.posture_task = s.planner["posture_task"].text();
   if (walk) {
     s.walk = readWalkSettings(s.planner["walk"]);

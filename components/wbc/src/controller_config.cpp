@@ -6,6 +6,7 @@
 
 #include "passid/dynamics/centroidal.hpp"
 #include "passid/dynamics/kinematics.hpp"
+#include "passid/wbc/parameter_ranges.hpp"
 
 namespace passid::wbc {
 namespace {
@@ -20,30 +21,29 @@ class Reader {
     if (!n.defined() && required) n.fail("missing");
     return n.number(fallback);
   }
-  static double nonNegative(const Node& n, double fallback) { return n.nonNegative(fallback); }
+  /// A number within `r` (parameter_ranges.hpp), absent or null: fallback.
+  static double within(const Node& n, Range r, double fallback) {
+    return n.inRange(r.lo, r.hi, fallback);
+  }
   static std::string text(const Node& n, const std::string& fallback, bool required = false) {
     if (!n.defined() && required) n.fail("missing");
     return n.text(fallback);
   }
   static bool flag(const Node& n, bool fallback) { return n.flag(fallback); }
 
-  /// A scalar (broadcast to size) or a list of `size` finite non-negative numbers.
-  static Eigen::VectorXd gains(const Node& n, int size, const Eigen::VectorXd& fallback) {
+  /// A scalar (broadcast to size) or a list of `size` numbers, each within `r`.
+  static Eigen::VectorXd gains(const Node& n, int size, const Eigen::VectorXd& fallback,
+                               Range r = ranges::kGain) {
     if (!n.defined()) return fallback;
     Eigen::VectorXd out(size);
     if (n.isScalar()) {
-      out.setConstant(n.nonNegative(0.0));
+      out.setConstant(within(n, r, 0.0));
       return out;
     }
     if (!n.isList() || static_cast<int>(n.size()) != size)
       n.fail("'" + n.dump() + "' is not a number or a list of " + std::to_string(size) +
              " numbers");
-    for (int i = 0; i < size; ++i) {
-      const Node x = n[static_cast<std::size_t>(i)];
-      const double v = x.number();
-      if (v < 0.0) x.fail("value " + x.dump() + " must be finite and >= 0");
-      out[i] = v;
-    }
+    for (int i = 0; i < size; ++i) out[i] = within(n[static_cast<std::size_t>(i)], r, 0.0);
     return out;
   }
 };
@@ -64,6 +64,11 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
   const std::string& path = root.file();
   if (!root.isMap()) throw ConfigError(path + ": the controller configuration is not a map");
   using R = Reader;
+  // state_source and estimator are read by the control cycle (components/control)
+  root.onlyKeys({"mode", "contact_mode", "port_torque", "dt", "force_regularisation",
+                 "acceleration_regularisation", "fallback_damping", "qp_warm_start",
+                 "balance_damping", "tank", "contacts", "tasks", "force_tasks", "state_source",
+                 "estimator"});
 
   ControllerSettings s;
   // the words in the order of the enums
@@ -72,10 +77,12 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
   s.port_torque = static_cast<PortTorque>(root["port_torque"].choice({"measured", "commanded"}, 0));
   s.dt = R::number(root["dt"], s.dt);
   if (!(s.dt > 0.0)) root["dt"].fail("value " + root["dt"].dump() + " must be > 0");
-  s.force_regularisation = R::nonNegative(root["force_regularisation"], s.force_regularisation);
-  s.acceleration_regularisation =
-      R::nonNegative(root["acceleration_regularisation"], s.acceleration_regularisation);
-  s.fallback_damping = R::nonNegative(root["fallback_damping"], s.fallback_damping);
+  s.force_regularisation =
+      R::within(root["force_regularisation"], ranges::kRegularisation, s.force_regularisation);
+  s.acceleration_regularisation = R::within(root["acceleration_regularisation"],
+                                            ranges::kRegularisation, s.acceleration_regularisation);
+  s.fallback_damping =
+      R::within(root["fallback_damping"], ranges::kRegularisation, s.fallback_damping);
   s.qp_warm_start = R::flag(root["qp_warm_start"], s.qp_warm_start);
   s.balance_damping = R::number(root["balance_damping"], s.balance_damping);
   // D dt <= 0.5: the sampled decay xdot_{k+1} = (1 - D dt) xdot_k stays monotone and well damped.
@@ -83,18 +90,23 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
     root["balance_damping"].fail("value " + root["balance_damping"].dump() + " must be in [0, " +
                                  std::to_string(0.5 / s.dt) + "] 1/s (D dt <= 0.5)");
   if (const Node t = root["tank"]; t.defined()) {
-    s.tank.e_max = R::number(t["e_max"], s.tank.e_max);
-    s.tank.e_min = R::number(t["e_min"], s.tank.e_min);
-    s.tank.p_low = R::number(t["p_low"], s.tank.p_low);
-    s.tank.e_init = R::number(t["e_init"], s.tank.e_init);
-    s.tank.energy_band = R::number(t["energy_band"], s.tank.energy_band);
-    s.tank.power_band = R::number(t["power_band"], s.tank.power_band);
-    s.tank.reserve = R::number(t["reserve"], s.tank.reserve);
-    s.tank.valve_reopen_time = R::number(t["valve_reopen_time"], s.tank.valve_reopen_time);
+    if (!t.isMap()) t.fail("'" + t.dump() + "' is not a map");
+    t.onlyKeys({"e_max", "e_min", "p_low", "e_init", "energy_band", "power_band", "reserve",
+                "valve_reopen_time", "power_limit"});
+    s.tank.e_max = R::within(t["e_max"], ranges::kTankEnergy, s.tank.e_max);
+    s.tank.e_min = R::within(t["e_min"], ranges::kTankEnergy, s.tank.e_min);
+    s.tank.p_low = R::within(t["p_low"], ranges::kTankPower, s.tank.p_low);
+    s.tank.e_init = R::within(t["e_init"], ranges::kTankEnergy, s.tank.e_init);
+    s.tank.energy_band = R::within(t["energy_band"], ranges::kTankBand, s.tank.energy_band);
+    s.tank.power_band = R::within(t["power_band"], ranges::kTankBand, s.tank.power_band);
+    s.tank.reserve = R::within(t["reserve"], ranges::kTankEnergy, s.tank.reserve);
+    s.tank.valve_reopen_time =
+        R::within(t["valve_reopen_time"], ranges::kRampTime, s.tank.valve_reopen_time);
     s.tank.power_limit = static_cast<PowerLimit>(
         t["power_limit"].choice({"constant", "reference"}, static_cast<int>(s.tank.power_limit)));
   }
-  if (const std::string why = s.tank.validate(); !why.empty()) throw ConfigError(path + ": " + why);
+  if (const std::string why = s.tank.validate(); !why.empty())
+    throw ConfigError(root["tank"].source() + ": " + why);
 
   auto controller = std::make_unique<Controller>(model, s);
   dynamics::Data data(model);
@@ -104,6 +116,8 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
   const Node contacts = root["contacts"];
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const Node c = contacts[k];
+    c.onlyKeys({"name", "frame", "vertices", "mu", "min_normal_force", "max_normal_force", "weight",
+                "kp", "kd", "active"});
     ContactConfig cc;
     cc.name = R::text(c["name"], "", true);
     if (controller->contact(cc.name)) c["name"].fail("'" + cc.name + "' names two contacts");
@@ -120,12 +134,12 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
         cc.vertices(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(i)) = v[j].number();
       }
     }
-    cc.mu = R::number(c["mu"], cc.mu);
-    cc.min_normal_force = R::nonNegative(c["min_normal_force"], cc.min_normal_force);
-    cc.max_normal_force = R::nonNegative(c["max_normal_force"], cc.max_normal_force);
-    cc.weight = R::nonNegative(c["weight"], cc.weight);
-    cc.kp = R::nonNegative(c["kp"], cc.kp);
-    cc.kd = R::number(c["kd"], -1.0);
+    cc.mu = R::within(c["mu"], ranges::kFriction, cc.mu);
+    cc.min_normal_force = R::within(c["min_normal_force"], ranges::kForce, cc.min_normal_force);
+    cc.max_normal_force = R::within(c["max_normal_force"], ranges::kForce, cc.max_normal_force);
+    cc.weight = R::within(c["weight"], ranges::kWeight, cc.weight);
+    cc.kp = R::within(c["kp"], ranges::kGain, cc.kp);
+    cc.kd = c["kd"].isNull() ? -1.0 : R::within(c["kd"], ranges::kGain, 0.0);  // -1: 2 sqrt(kp)
     try {
       controller->addContact(cc);
     } catch (const std::invalid_argument& e) {
@@ -137,6 +151,7 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
   const Node tasks = root["tasks"];
   for (std::size_t k = 0; k < tasks.size(); ++k) {
     const Node t = tasks[k];
+    t.onlyKeys({"name", "type", "frame", "kp", "kd", "weight", "mask", "active"});
     const std::string name = R::text(t["name"], "", true);
     if (controller->task(name)) t["name"].fail("'" + name + "' names two tasks");
     const std::string type = R::text(t["type"], "", true);
@@ -157,7 +172,7 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
       task = &p;
     } else if (type == "angular_momentum") {
       AngularMomentumTask& am = controller->addAngularMomentumTask(name);
-      am.setGain(R::nonNegative(t["kp"], 10.0));
+      am.setGain(R::within(t["kp"], ranges::kGain, 10.0));
       task = &am;
     } else {
       t["type"].fail("'" + type + "' is not com, se3, posture or angular_momentum");
@@ -168,9 +183,9 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
       Eigen::VectorXd kd = R::gains(t["kd"], d, Eigen::VectorXd(2.0 * kp.array().sqrt()));
       task->setGains(kp, kd);
     }
-    task->setWeight(R::nonNegative(t["weight"], 1.0));
+    task->setWeight(R::within(t["weight"], ranges::kWeight, 1.0));
     if (t["mask"].defined()) {
-      const Eigen::VectorXd mask = R::gains(t["mask"], d, Eigen::VectorXd::Ones(d));
+      const Eigen::VectorXd mask = R::gains(t["mask"], d, Eigen::VectorXd::Ones(d), {0.0, 1.0});
       task->setMask(mask.cast<int>());
     }
     controller->setTaskActive(name, R::flag(t["active"], true));
@@ -179,16 +194,17 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
   const Node forces = root["force_tasks"];
   for (std::size_t k = 0; k < forces.size(); ++k) {
     const Node t = forces[k];
+    t.onlyKeys({"name", "contact", "weight", "kp", "ki", "windup_limit", "mask", "active"});
     const std::string name = R::text(t["name"], "", true);
     if (controller->forceTask(name)) t["name"].fail("'" + name + "' names two force tasks");
     const std::string contact = R::text(t["contact"], "", true);
     if (!controller->contact(contact)) t["contact"].fail("no contact named '" + contact + "'");
     ForceTask& ft = controller->addForceTask(name, contact);
-    ft.setWeight(R::nonNegative(t["weight"], ft.weight()));
+    ft.setWeight(R::within(t["weight"], ranges::kWeight, ft.weight()));
     ft.setGains(R::gains(t["kp"], 6, Eigen::VectorXd::Constant(6, 10.0)),
                 R::gains(t["ki"], 6, Eigen::VectorXd::Constant(6, 5.0)));
-    ft.setWindupLimit(R::nonNegative(t["windup_limit"], 20.0));
-    ft.setMask(R::gains(t["mask"], 6, Eigen::VectorXd::Ones(6)));
+    ft.setWindupLimit(R::within(t["windup_limit"], ranges::kForce, 20.0));
+    ft.setMask(R::gains(t["mask"], 6, Eigen::VectorXd::Ones(6), {0.0, 1.0}));
     controller->setForceTaskActive(name, R::flag(t["active"], false));
   }
   controller->prepare();  // the first step allocates nothing

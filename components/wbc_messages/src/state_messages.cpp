@@ -28,6 +28,32 @@ std::string stateToVectors(const msg::RobotState& s, int nj, Eigen::Ref<Eigen::V
   return {};
 }
 
+const char* stateProblem(const msg::RobotState& s) {
+  using std::isfinite;
+  if (s.nj() > s.q().size()) return "joint count beyond the arrays";
+  if (s.n_wrenches() > s.wrench().size()) return "wrench count beyond the array";
+  auto finite3 = [](const msg::Vector3& x) {
+    return isfinite(x.x()) && isfinite(x.y()) && isfinite(x.z());
+  };
+  auto finite4 = [](const msg::Quaternion& x) {
+    return isfinite(x.x()) && isfinite(x.y()) && isfinite(x.z()) && isfinite(x.w());
+  };
+  if (!isfinite(s.t())) return "non-finite time";
+  if (!finite3(s.base_position()) || !finite4(s.base_orientation()) ||
+      !finite3(s.base_linear_velocity()) || !finite3(s.base_angular_velocity()))
+    return "non-finite base";
+  for (std::size_t i = 0; i < s.nj(); ++i)
+    if (!isfinite(s.q()[i]) || !isfinite(s.v()[i]) || !isfinite(s.tau()[i]))
+      return "non-finite joint value";
+  for (std::size_t i = 0; i < s.n_wrenches(); ++i)
+    if (!finite3(s.wrench()[i].force()) || !finite3(s.wrench()[i].torque()))
+      return "non-finite wrench";
+  if (!finite4(s.imu_orientation()) || !finite3(s.imu_angular_velocity()) ||
+      !finite3(s.imu_linear_acceleration()))
+    return "non-finite IMU value";
+  return nullptr;
+}
+
 void setBase(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,
              msg::Vector3& position, msg::Quaternion& orientation, msg::Vector3& linear,
              msg::Vector3& angular) {

@@ -2,6 +2,7 @@
 #include "passid/cli/recorder.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <utility>
@@ -79,12 +80,20 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
         run_.states.push_back(
             {s.seq(), s.t(), s.base_position().z(), s.flags(), point(s.base_position()), q, v});
       },
-      [](const msg::RobotState& s) { return s.seq(); }));
+      [](const msg::RobotState& s) { return s.seq(); },
+      [](const msg::RobotState& s) { return wbc_messages::stateProblem(s); }));
   sinks_.push_back(std::make_unique<TopicRecorder<msg::JointCommandPubSubType>>(
       p, topics::kJointCommand, topics::kJointCommandRecorderProfile,
       csvPath(dir, topics::kJointCommand), capacity, msg::JointCommand{}, nullptr,
       [this](const msg::JointCommand& c) { run_.command_seqs.push_back(c.seq()); },
-      [](const msg::JointCommand& c) { return c.seq(); }));
+      [](const msg::JointCommand& c) { return c.seq(); },
+      [](const msg::JointCommand& c) -> const char* {
+        if (!std::isfinite(c.t())) return "non-finite time";
+        if (c.nj() > c.tau().size()) return "joint count beyond the array";
+        for (std::size_t i = 0; i < c.nj(); ++i)
+          if (!std::isfinite(c.tau()[i])) return "non-finite torque";
+        return nullptr;
+      }));
   sinks_.push_back(std::make_unique<TopicRecorder<msg::TankStatePubSubType>>(
       p, topics::kTankState, topics::kTelemetryRecorderProfile, csvPath(dir, topics::kTankState),
       capacity, msg::TankState{},
@@ -178,6 +187,12 @@ void Recorder::onEvent(const msg::Event& e) {
   if (std::strcmp(e.kind().c_str(), "fell") == 0) markFell(e.t());
 }
 
+std::string Recorder::writeError() const {
+  for (const auto& sink : sinks_)
+    if (std::string e = sink->writeError(); !e.empty()) return e;
+  return {};
+}
+
 RecorderProgress Recorder::progress() const {
   RecorderProgress p;
   p.states = states_.load();
@@ -206,6 +221,7 @@ RecordedRun Recorder::finish() {
     sink->close();
     run_.topics.push_back(sink->stats());
   }
+  run_.write_error = writeError();
   events_.reset();
   const double wall = static_cast<double>(last_wall_ns_.load() - first_wall_ns_.load()) * 1e-9;
   run_.wall_time_s = states_.load() > 0 ? wall : 0.0;

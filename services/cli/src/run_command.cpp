@@ -17,7 +17,9 @@
 #include "passid/cli/run_folder.hpp"
 #include "passid/cli/run_summary.hpp"
 #include "passid/dds/shutdown_signal.hpp"
+#include "passid/inprocess/run_inprocess.hpp"
 #include "passid/scenario/scenario.hpp"
+#include "passid/sim_bridge/plant.hpp"
 #include "passid/sim_bridge/scenario_plant_config.hpp"
 
 namespace passid::cli {
@@ -43,17 +45,24 @@ struct ChildGroup {
   }
 };
 
+/// Every file the services will read, and every override, checked before any service starts:
+/// the scenario, the plant file and the robot's URDF (the plant is built), the controller file
+/// (the control cycle is built) and the plan (the planner's work is done once here).
 scenario::Scenario validate(const std::string& path, const std::vector<std::string>& sets) {
   if (!fs::exists(path)) throw scenario::ScenarioError(path + ": no such scenario file");
+  // a message that names its file or its --set already says where; others get the scenario's
+  auto where = [&](const std::string& what) {
+    const bool named = what.rfind("--set ", 0) == 0 || what.rfind('/', 0) == 0 ||
+                       what.find(path) != std::string::npos;
+    return named ? what : path + ": " + what;
+  };
   try {
     scenario::Scenario s = scenario::loadScenario(path, sets);
-    sim_bridge::scenarioPlantConfig(s);  // the plant file with its overrides, before any service
+    sim_bridge::Plant plant(sim_bridge::scenarioPlantConfig(s));
+    inprocess::prepare(s, plant);
     return s;
-  } catch (const scenario::ScenarioError& e) {
-    const std::string what = e.what();
-    throw scenario::ScenarioError(what.find(path) == std::string::npos ? path + ": " + what : what);
   } catch (const std::exception& e) {
-    throw scenario::ScenarioError(path + ": " + e.what());
+    throw scenario::ScenarioError(where(e.what()));
   }
 }
 
@@ -134,26 +143,36 @@ Outcome runOnce(const RunOptions& o, const scenario::Scenario& scenario,
   std::string end_reason;
   int code = 0;
   const auto start = Clock::now();
-  auto last_print = start, last_state_wall = start;
-  std::uint64_t last_states = 0;
+  // progress is sim time moving on: a lockstep sim re-sending its state to a stopped controller
+  // is no progress
+  auto last_print = start, last_progress_wall = start;
+  double last_sim_time = -1.0;
   while (end_reason.empty()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(recorder.readyOnceMatched() ? 50 : 5));
     const RecorderProgress p = recorder.progress();
     const auto now = Clock::now();
-    if (p.states != last_states) {
-      last_states = p.states;
-      last_state_wall = now;
+    if (p.any_state && p.sim_time > last_sim_time) {
+      last_sim_time = p.sim_time;
+      last_progress_wall = now;
     }
-    if (dds::ShutdownSignal::requested()) {
+    if (const std::string e = recorder.writeError(); !e.empty()) {
+      end_reason = "write_error";
+      code = 1;
+      std::cerr << "\npassid: error: the run folder cannot be written: " << e
+                << "; stopping the run (incomplete)\n";
+    } else if (dds::ShutdownSignal::requested()) {
       end_reason = "interrupted";
       code = 130;
     } else if (recorder.scenarioEnded()) {
       end_reason = "scenario_end";
     } else if (recorder.fellAt() >= 0.0 && p.sim_time >= recorder.fellAt() + 1.0) {
       end_reason = "fell";
-    } else if (std::chrono::duration<double>(now - last_state_wall).count() > o.stall_timeout) {
+    } else if (std::chrono::duration<double>(now - last_progress_wall).count() > o.stall_timeout) {
       end_reason = "stalled";
-      std::cerr << "\npassid: error: no robot_state for " << o.stall_timeout << " s\n";
+      std::cerr << "\npassid: error: no progress in sim time for " << o.stall_timeout << " s"
+                << (p.any_state ? " (last robot_state at t = " + std::to_string(p.sim_time) + " s)"
+                                : " (no robot_state)")
+                << "\n";
       code = 1;
     } else {
       for (auto& c : group.children)
@@ -190,7 +209,12 @@ Outcome runOnce(const RunOptions& o, const scenario::Scenario& scenario,
   out.code = code;
   out.summary = summaryJson(scenario, run, (fs::path(dir) / "monitor.json").string(), end_reason);
   out.summary["run_folder"] = fs::absolute(dir).string();
-  writeJsonFile((fs::path(dir) / "summary.json").string(), out.summary);
+  try {
+    writeJsonFile((fs::path(dir) / "summary.json").string(), out.summary);
+  } catch (const std::exception& e) {  // the figures still reach the terminal
+    std::cerr << "passid: error: " << e.what() << "\n";
+    out.code = 1;
+  }
   std::cout << describeSummary(out.summary);
   const std::string warning = makePlots(dir);
   if (warning.empty())
@@ -263,7 +287,7 @@ void addRunCommand(CLI::App& app) {
       ->capture_default_str();
   run->add_flag("--pin", o->pin, "the sim on the first CPU, the controller on the last");
   run->add_option("--stall-timeout", o->stall_timeout,
-                  "s of wall time without a robot_state before the run is abandoned")
+                  "s of wall time without progress in sim time before the run is abandoned")
       ->capture_default_str();
   run->callback([o] {
     if (const int code = runCommand(*o); code != 0) throw ExitStatus{code};

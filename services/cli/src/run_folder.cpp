@@ -1,9 +1,10 @@
 // Run folder names and layout.
 #include "passid/cli/run_folder.hpp"
 
+#include "passid/config/atomic_file.hpp"
+
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 namespace passid::cli {
@@ -29,9 +30,7 @@ void makeRunFolder(const std::string& dir) {
 }
 
 void writeJsonFile(const std::string& path, const nlohmann::json& j) {
-  std::ofstream f(path);
-  f << j.dump(2) << "\n";
-  if (!f) throw std::runtime_error("cannot write " + path);
+  config::writeFileAtomically(path, j.dump(2) + "\n");
 }
 
 }  // namespace passid::cli

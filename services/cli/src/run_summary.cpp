@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -115,19 +116,21 @@ CommandCheck checkCommandsPerState(const RecordedRun& run) {
   if (!states.empty()) states.pop_back();
   std::unordered_map<std::uint64_t, int> commands;
   for (std::uint64_t seq : run.command_seqs) ++commands[seq];
-  std::vector<std::uint64_t> recorded(run.command_seqs);
-  std::sort(recorded.begin(), recorded.end());
+  std::uint64_t lost = 0;  // commands the controller wrote that the recorder never received
+  for (const TopicStats& t : run.topics)
+    if (t.topic == "joint_command") lost = t.lost + t.dropped;
   CommandCheck check;
   check.states = states.size();
+  std::uint64_t absent = 0;
   for (std::uint64_t seq : states) {
     const auto it = commands.find(seq);
-    if (it == commands.end()) {
-      // inside a gap of the recorded commands: the recorder lost it (a counted seq gap)
-      const bool in_gap = !recorded.empty() && seq > recorded.front() && seq < recorded.back();
-      ++(in_gap ? check.unrecorded : check.missing);
-    } else if (it->second > 1)
+    if (it == commands.end())
+      ++absent;
+    else if (it->second > 1)
       check.duplicate += static_cast<std::uint64_t>(it->second - 1);
   }
+  check.lost_by_recorder = std::min(absent, lost);
+  check.not_sent = absent - check.lost_by_recorder;
   return check;
 }
 
@@ -159,6 +162,21 @@ json summaryJson(const scenario::Scenario& s, const RecordedRun& run,
         events.contact_loss_reason = "controller_status.contact_lost";
         break;
       }
+
+  // the robot's height from every robot_state, not only where the controller published a status
+  // (a stopped or killed controller publishes none while the robot goes down)
+  const double ground = groundHeight(s);
+  double state_min_height = std::numeric_limits<double>::infinity(), state_fall_time = -1.0;
+  for (const StateRow& st : run.states) {
+    const double h = st.base_z - ground;
+    state_min_height = std::min(state_min_height, h);
+    if (h < s.monitor.fall_height && state_fall_time < 0.0) state_fall_time = st.t;
+  }
+  if (state_fall_time >= 0.0 && (!events.fell || state_fall_time < events.fall_time)) {
+    events.fell = true;
+    events.fall_time = state_fall_time;
+    events.fall_reason = "base below monitor.fall_height (robot_state)";
+  }
 
   const run_analysis::RunSamples samples = toRunSamples(s, run);
   run_analysis::RunSummary sum;
@@ -195,20 +213,35 @@ json summaryJson(const scenario::Scenario& s, const RecordedRun& run,
     balance_max = monitor.value("balance_max", json(nullptr));
     storage_floor_min = monitor.value("storage_floor_min", json(nullptr));
     passivity_source = "monitor.json";
-  } else if (run.last_report) {
-    independent_violations = run.last_report->independent_violations;
-    consistency_violations = run.last_report->consistency_violations;
-    passivity_source = "passivity_report";
   }
+  // Without monitor.json the run was not checked to its end (the monitor stopped, or never
+  // wrote its summary): the verdicts stay null; its last report is kept as what it is, partial.
+  json partial_report = nullptr;
+  if (passivity_source == "none" && run.last_report)
+    partial_report = {{"t", run.last_report->t},
+                      {"independent_violations", run.last_report->independent_violations},
+                      {"consistency_violations", run.last_report->consistency_violations},
+                      {"independent_checked", run.last_report->independent_checked}};
 
-  std::uint64_t dropped = 0, gaps = 0, received = 0;
+  std::uint64_t dropped = 0, lost = 0, gaps = 0, received = 0, rejected = 0;
   json topics = json::object();
   for (const TopicStats& t : run.topics) {
     dropped += t.dropped;
+    lost += t.lost;
     gaps += t.seq_gaps;
     received += t.received;
-    topics[t.topic] = {{"received", t.received}, {"written", t.written},   {"dropped", t.dropped},
-                       {"seq_gaps", t.seq_gaps}, {"repeated", t.repeated}, {"file", t.file}};
+    rejected += t.invalid + t.implausible;
+    topics[t.topic] = {
+        {"received", t.received},
+        {"written", t.written},
+        {"dropped", t.dropped},
+        {"lost", t.lost},
+        {"seq_gaps", t.seq_gaps},
+        {"repeated", t.repeated},
+        {"invalid", t.invalid},
+        {"implausible", t.implausible},
+        {"file", t.file},
+        {"rejected_file", t.rejected_file.empty() ? json(nullptr) : json(t.rejected_file)}};
   }
   const CommandCheck cmd = checkCommandsPerState(run);
   double duration = 0.0;
@@ -217,13 +250,36 @@ json summaryJson(const scenario::Scenario& s, const RecordedRun& run,
   json j;
   j["scenario"] = s.name;
   j["scenario_file"] = s.file;
-  j["mode"] = s.mode;
+  // the mode as it was: the controller's own report of each cycle (tank_state.mode)
+  json mode_changes = json::array();
+  std::string mode = s.mode;
+  for (std::size_t k = 0; k < run.tanks.size(); ++k) {
+    const std::string m = run.tanks[k].mode == 0 ? "passive" : "classic";
+    if (k == 0)
+      mode = m;
+    else if (m != (run.tanks[k - 1].mode == 0 ? "passive" : "classic"))
+      mode_changes.push_back({{"t", run.tanks[k].t}, {"mode", m}});
+  }
+  j["mode"] = mode;
+  j["mode_changes"] = mode_changes;
   j["end_reason"] = end_reason;
+  j["complete"] = (end_reason == "scenario_end" || end_reason == "fell") && run.write_error.empty();
+  j["write_error"] = run.write_error.empty() ? json(nullptr) : json(run.write_error);
   if (!analysis_error.empty()) j["analysis_error"] = analysis_error;
-  j["fell"] = sum.fell;
-  j["fall_time"] = sum.fell ? timeOrNull(sum.fall_time) : json(nullptr);
-  j["fall_reason"] = sum.fall_reason;
-  j["min_base_height"] = sum.cycles > 0 ? numberOrNull(sum.min_base_height) : json(nullptr);
+  // summarise() saw the events above; without a status sample it ran on nothing: the states say
+  const bool fell = sum.fell || events.fell;
+  const double fall_time = sum.fell && (!events.fell || sum.fall_time < events.fall_time)
+                               ? sum.fall_time
+                               : events.fall_time;
+  j["fell"] = fell;
+  j["fall_time"] = fell ? timeOrNull(fall_time) : json(nullptr);
+  j["fall_reason"] = !fell                                    ? ""
+                     : sum.fell && fall_time == sum.fall_time ? sum.fall_reason
+                                                              : events.fall_reason;
+  const double min_height =
+      std::min(state_min_height, sum.cycles > 0 ? sum.min_base_height : state_min_height);
+  j["min_base_height"] =
+      run.states.empty() && sum.cycles == 0 ? json(nullptr) : numberOrNull(min_height);
   j["force_rms_10n"] = sum.force_rms_10n >= 0.0 ? json(sum.force_rms_10n) : json(nullptr);
   j["force_rms_30n"] = sum.force_rms_30n >= 0.0 ? json(sum.force_rms_30n) : json(nullptr);
   j["contact_loss_time"] = timeOrNull(sum.contact_loss_time);
@@ -253,6 +309,8 @@ json summaryJson(const scenario::Scenario& s, const RecordedRun& run,
   j["storage_floor_min"] = storage_floor_min;
   j["consistency_violations"] = consistency_violations;
   j["passivity_source"] = passivity_source;
+  j["passivity_checked"] = passivity_source == "monitor.json";
+  j["passivity_partial_report"] = partial_report;
   j["recorded_consistency_violations"] = sum.consistency_violations;
   j["worst_rate_excess"] = sum.worst_rate_excess;
   j["storage_min"] = analysed ? numberOrNull(sum.storage_min) : json(nullptr);
@@ -299,14 +357,18 @@ json summaryJson(const scenario::Scenario& s, const RecordedRun& run,
   j["duration"] = duration;
   j["samples"] = received;
   j["control_cycles"] = sum.cycles;
-  j["dropped_samples"] = dropped + gaps;
+  // lost: what the writers wrote and the recorder never got (their DDS sequence numbers); a gap
+  // in the samples' own seq may also be a state the controller skipped (seq_gaps, information)
+  j["dropped_samples"] = dropped + lost;
   j["recorder_queue_drops"] = dropped;
+  j["lost_samples"] = lost;
   j["seq_gaps"] = gaps;
+  j["rejected_samples"] = rejected;
   j["commands_per_state"] = {{"states", cmd.states},
-                             {"missing", cmd.missing},
+                             {"not_sent", cmd.not_sent},
                              {"duplicate", cmd.duplicate},
-                             {"unrecorded", cmd.unrecorded},
-                             {"ok", cmd.missing == 0 && cmd.states > 0}};
+                             {"lost_by_recorder", cmd.lost_by_recorder},
+                             {"ok", cmd.not_sent == 0 && cmd.states > 0}};
   j["topics"] = topics;
   return j;
 }
@@ -320,8 +382,13 @@ std::string describeSummary(const json& j) {
     return o.str();
   };
   std::ostringstream o;
-  o << "mode " << j["mode"].get<std::string>() << ": " << j["end_reason"].get<std::string>() << ", "
-    << num(j["duration"], 2) << " s sim in " << num(j["wall_time_s"], 2)
+  std::string changes;
+  for (const auto& c : j.value("mode_changes", json::array()))
+    changes += ", " + c["mode"].get<std::string>() + " from " + num(c["t"]) + " s";
+  o << "mode " << j["mode"].get<std::string>()
+    << (changes.empty() ? "" : " (" + changes.substr(2) + ")") << ": "
+    << j["end_reason"].get<std::string>() << (j.value("complete", true) ? "" : " (incomplete)")
+    << ", " << num(j["duration"], 2) << " s sim in " << num(j["wall_time_s"], 2)
     << " s wall (real-time factor " << num(j["real_time_factor"], 2) << ")\n"
     << "  fell: " << (j["fell"].get<bool>() ? "yes at " + num(j["fall_time"]) + " s" : "no")
     << ", min base height " << num(j["min_base_height"]) << " m\n";
@@ -335,6 +402,15 @@ std::string describeSummary(const json& j) {
       << "  contact loss detected " << num(j["contact_loss_detect_delay"])
       << " s after the block's removal\n";
   auto count = [](const json& x) { return x.is_null() ? std::string("-") : x.dump(); };
+  if (!j.value("passivity_checked", true)) {
+    o << "  passivity: NOT CHECKED to the end (no monitor.json: the monitor stopped or never "
+         "wrote its summary)";
+    const json& r = j["passivity_partial_report"];
+    if (!r.is_null())
+      o << "; its last report, at t = " << num(r["t"])
+        << " s: " << count(r["independent_violations"]) << " independent violations";
+    o << "\n";
+  }
   o << "  passivity, independent check: " << count(j["independent_violations"])
     << " violations, margin min " << num(j["independent_margin_min"], 4) << " J, delivered "
     << num(j["independent_work"], 4) << " J, unchecked " << num(j["unchecked_time"], 3)
@@ -359,11 +435,15 @@ std::string describeSummary(const json& j) {
     << count(j.value("late_commands", json(nullptr))) << " of "
     << count(j.value("timed_cycles", json(nullptr))) << "\n"
     << "  samples " << j["samples"].get<std::uint64_t>() << ", dropped "
-    << j["dropped_samples"].get<std::uint64_t>()
-    << "; commands per state: " << j["commands_per_state"]["missing"].get<std::uint64_t>()
-    << " missing, " << j["commands_per_state"]["unrecorded"].get<std::uint64_t>()
-    << " lost by the recorder, " << j["commands_per_state"]["duplicate"].get<std::uint64_t>()
-    << " duplicate of " << j["commands_per_state"]["states"].get<std::uint64_t>() << "\n";
+    << j["dropped_samples"].get<std::uint64_t>() << ", rejected "
+    << j.value("rejected_samples", std::uint64_t{0})
+    << "; commands per state: " << j["commands_per_state"]["not_sent"].get<std::uint64_t>()
+    << " not sent by the controller, "
+    << j["commands_per_state"]["lost_by_recorder"].get<std::uint64_t>() << " lost by the recorder, "
+    << j["commands_per_state"]["duplicate"].get<std::uint64_t>() << " duplicate of "
+    << j["commands_per_state"]["states"].get<std::uint64_t>() << "\n";
+  if (const json e = j.value("write_error", json(nullptr)); !e.is_null())
+    o << "  the run folder is incomplete: " << e.get<std::string>() << "\n";
   return o.str();
 }
 

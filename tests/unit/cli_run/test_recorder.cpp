@@ -226,7 +226,7 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   EXPECT_EQ(run.states.size(), static_cast<std::size_t>(kSamples) + 1);  // the repeat is recorded
   const pc::CommandCheck check = pc::checkCommandsPerState(run);
   EXPECT_EQ(check.states, static_cast<std::uint64_t>(kSamples - 1));
-  EXPECT_EQ(check.missing, 0u);
+  EXPECT_EQ(check.not_sent, 0u);
   EXPECT_EQ(check.duplicate, 0u);
   const auto scenario = passid::scenario::loadScenario(std::string(PASSID_CONFIG_DIR) +
                                                        "/scenarios/force_contact.yaml");
@@ -263,31 +263,40 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   EXPECT_DOUBLE_EQ(summary["tank_max"].get<double>(), 3.0);
   EXPECT_GE(summary["step_time_median_us"].get<double>(), 100.0);
   EXPECT_LE(summary["step_time_p99_us"].get<double>(), 109.0);
-  // no monitor.json: the verdicts come from the last report (0 of each here)
-  EXPECT_EQ(summary["passivity_source"], "passivity_report");
-  EXPECT_EQ(summary["independent_violations"], 0);
-  EXPECT_EQ(summary["consistency_violations"], 0);
+  // no monitor.json: not checked to the end; the last report is kept as partial, never as 0
+  EXPECT_EQ(summary["passivity_source"], "none");
+  EXPECT_FALSE(summary["passivity_checked"].get<bool>());
+  EXPECT_TRUE(summary["independent_violations"].is_null());
+  EXPECT_TRUE(summary["consistency_violations"].is_null());
+  EXPECT_EQ(summary["passivity_partial_report"]["independent_violations"], 0);
   EXPECT_NEAR(summary["duration"].get<double>(), 0.001 * (kSamples - 1), 1e-9);
   EXPECT_GT(summary["real_time_factor"].get<double>(), 0.0);
   fs::remove_all(dir);
 }
 
-// A command the recorder lost inside a gap of its joint_command seqs is unrecorded (counted in
-// the seq gaps); one missing before the first recorded command (the recorder was not yet
-// listening) or never sent is missing.
-TEST(CommandCheck, GapsOfTheRecordingAreNotMissingCommands) {
+// A state without a recorded command: lost by the recorder as far as joint_command's writer
+// sequence numbers account for it (`lost`), else not sent by the controller (before it started,
+// or while it was stopped), wherever the gap is.
+TEST(CommandCheck, LostCommandsAreTheWritersGapsTheRestWereNotSent) {
   pc::RecordedRun run;
   for (std::uint64_t k = 0; k <= 20; ++k) run.states.push_back({k, 0.001 * k, 1.0, 0, {}});
   for (std::uint64_t k = 3; k <= 20; ++k)
-    if (k < 8 || k > 11) run.command_seqs.push_back(k);  // 8..11 lost by the recorder
+    if (k < 8 || k > 11) run.command_seqs.push_back(k);  // 8..11: lost, or not sent
+  pc::TopicStats commands;
+  commands.topic = "joint_command";
+  run.topics.push_back(commands);
   pc::CommandCheck check = pc::checkCommandsPerState(run);
   EXPECT_EQ(check.states, 20u);  // the last state's command may still be on its way
-  EXPECT_EQ(check.unrecorded, 4u);
-  EXPECT_EQ(check.missing, 3u);  // 0, 1, 2: before the first recorded command
+  EXPECT_EQ(check.lost_by_recorder, 0u);  // the writer's sequence numbers have no gap
+  EXPECT_EQ(check.not_sent, 7u);          // 0, 1, 2 and 8..11
+  run.topics.back().lost = 4;             // the writer wrote 4 that never arrived
+  check = pc::checkCommandsPerState(run);
+  EXPECT_EQ(check.lost_by_recorder, 4u);
+  EXPECT_EQ(check.not_sent, 3u);
   run.command_seqs.insert(run.command_seqs.begin(), {0, 1, 2});
   run.command_seqs.push_back(5);  // a command sent twice
   check = pc::checkCommandsPerState(run);
-  EXPECT_EQ(check.missing, 0u);
-  EXPECT_EQ(check.unrecorded, 4u);
+  EXPECT_EQ(check.not_sent, 0u);
+  EXPECT_EQ(check.lost_by_recorder, 4u);
   EXPECT_EQ(check.duplicate, 1u);
 }

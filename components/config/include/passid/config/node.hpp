@@ -33,11 +33,14 @@ class Node {
   /// An empty map named `file`.
   static Node emptyMap(const std::string& file);
 
-  const std::string& file() const;
+  const std::string& file() const;  ///< the document's file
   const std::string& field() const;
+  /// Where this value came from: the file it was read from (a merge keeps each value's file)
+  /// or the `--set key=value` that put it there; errors name it.
+  std::string source() const;
   /// field() + "." + key (or key at the top).
   std::string fieldOf(const std::string& key) const;
-  /// ConfigError "<file>: <field>: <what>" (the key's field with the second form).
+  /// ConfigError "<source>: <field>: <what>" (the key's field with the second form).
   [[noreturn]] void fail(const std::string& what) const;
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
 
@@ -84,7 +87,8 @@ class Node {
   /// The result keeps base's file and field.
   static Node merged(const Node& base, const Node& over);
 
-  /// Fails on a key of this map that is not in `known`: "unknown key (known: a, b, ...)".
+  /// Fails on a key of this map that is not in `known`: "unknown key (did you mean 'b'?)
+  /// (known: a, b, ...)", the suggestion when a known key is at most two edits away.
   void onlyKeys(const std::vector<std::string>& known) const;
 
   struct Impl;
@@ -104,6 +108,9 @@ struct SetRules {
   std::string scope;
   /// Missing maps on the way are created; otherwise the path must exist except its last key.
   bool create_missing = false;
+  /// Put before the assignment where errors name the override as the value's source
+  /// ("controller." for the part of an override that reaches the controller file).
+  std::string shown_prefix;
 };
 /// Applies every override of `sets` to `root` in order; ConfigError "<file>: override
 /// '<assignment>': <why>" naming the key that does not exist, the list without that index, or

@@ -17,6 +17,10 @@ namespace passid::wbc_messages {
 /// to NaN): what a controller that estimates its base gets.
 std::string stateToVectors(const msg::RobotState& state, int nj, Eigen::Ref<Eigen::VectorXd> q,
                            Eigen::Ref<Eigen::VectorXd> v, bool ground_truth_base = true);
+/// Why a received state cannot be data, or nullptr when it can: a joint count beyond the
+/// arrays, or a non-finite time, base, joint, torque, wrench or IMU value (static text).
+const char* stateProblem(const msg::RobotState& state);
+
 /// A base pose and twist (q[0..6]: position, quaternion xyzw; v[0..5]: base-frame linear,
 /// angular velocity) into the four base fields of a message (RobotState's, ControllerStatus's).
 void setBase(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,

@@ -42,6 +42,8 @@ class Recorder {
   /// before its first step, so nothing of the run is missed. Call until it returns true.
   bool readyOnceMatched();
   RecorderProgress progress() const;
+  /// The first failed write to the run folder's topic files ("" while none).
+  std::string writeError() const;
   /// The sim published "scenario_end".
   bool scenarioEnded() const { return scenario_end_.load(); }
   /// The sim time of the first "fell" event (or STATE_FALLEN flag), < 0 when none.

@@ -48,12 +48,15 @@ struct ReportRow {
       tank_violations, samples;
 };
 
-/// Per topic: samples received, dropped by the recorder's queue, gaps in seq (samples that
-/// never reached the recorder), and repeats (a seq not above the last one: a sample the lockstep
-/// sim sent again, or a stale one).
+/// Per topic: samples received; dropped by the recorder's queue; lost (written by their writer,
+/// never received: gaps in the writer's DDS sequence numbers); gaps in the samples' own seq
+/// (lost, or never sent: a controller that skipped a state); repeats (a seq not above the last
+/// one: a sample the lockstep sim sent again, or a stale one); invalid (a non-finite field) and
+/// implausible (a seq far ahead) samples, kept out of `file` and written to `rejected_file`.
 struct TopicStats {
-  std::string topic, file;
-  std::uint64_t received = 0, dropped = 0, seq_gaps = 0, written = 0, repeated = 0;
+  std::string topic, file, rejected_file;
+  std::uint64_t received = 0, dropped = 0, lost = 0, seq_gaps = 0, written = 0, repeated = 0,
+                invalid = 0, implausible = 0;
 };
 
 struct RecordedRun {
@@ -66,6 +69,7 @@ struct RecordedRun {
   std::vector<TopicStats> topics;
   double real_time_factor = 0.0;  ///< sim time / wall time between the first and last state
   double wall_time_s = 0.0;       ///< since the first state
+  std::string write_error;        ///< the first failed write to a topic file ("" if none)
 };
 
 }  // namespace passid::cli

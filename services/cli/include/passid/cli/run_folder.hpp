@@ -10,7 +10,7 @@ namespace passid::cli {
 std::string defaultRunDirectory(const std::string& scenario_name);
 /// Creates DIR, DIR/topics, DIR/logs and DIR/plots; throws naming the folder on failure.
 void makeRunFolder(const std::string& dir);
-/// Writes pretty JSON to path (throws naming it on failure).
+/// Writes pretty JSON to path, whole or not at all (throws naming it and the reason).
 void writeJsonFile(const std::string& path, const nlohmann::json& j);
 
 }  // namespace passid::cli

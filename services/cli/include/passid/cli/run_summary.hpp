@@ -22,13 +22,14 @@ run_analysis::RunSamples toRunSamples(const scenario::Scenario& scenario, const 
 /// Every robot_state seq (the last one excepted: its command may still be in flight when the
 /// run stops) against the joint_command seqs: states without a command, and extra commands.
 struct CommandCheck {
+  /// For each recorded state but the last (whose command may still be on its way): its command
+  /// was recorded; or it was lost by the recorder (the controller wrote it: a gap in its
+  /// writer's DDS sequence numbers, joint_command's `lost`, accounts for it); or it was not
+  /// sent (the controller skipped the state: stopped, killed, or before it started).
   /// duplicate: commands seen again for a state (the controller re-sends the same command when
   /// the lockstep sim re-sends a state whose command was lost on the best-effort 1 kHz topics;
   /// it never computes a state twice). ok means no state went without a command.
-  /// unrecorded: states whose command fell in a gap of the recorded joint_command seqs (the
-  /// recorder lost it, counted in seq_gaps), not missing; a command missing before the first
-  /// or after the last recorded one is missing.
-  std::uint64_t states = 0, missing = 0, duplicate = 0, unrecorded = 0;
+  std::uint64_t states = 0, not_sent = 0, duplicate = 0, lost_by_recorder = 0;
 };
 CommandCheck checkCommandsPerState(const RecordedRun& run);
 
