@@ -8,7 +8,7 @@ namespace passid::passivity_monitor {
 MonitorConfig loadMonitorConfig(const std::string& file, const std::vector<std::string>& sets) {
   config::Node root = config::Node::loadFile(file);
   if (!root.isMap()) throw ConfigError(file + ": the top level is not a map");
-  config::applySets(root, sets, config::SetRules{"monitor", true});
+  config::applySets(root, sets, config::SetRules{"monitor", true, ""});
   const config::MonitorSection m = config::readMonitorSection(root);
   MonitorConfig c;
   c.tolerances.rate = m.tolerance;

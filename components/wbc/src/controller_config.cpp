@@ -105,8 +105,12 @@ std::unique_ptr<Controller> buildControllerFromConfig(const dynamics::Model& mod
     s.tank.power_limit = static_cast<PowerLimit>(
         t["power_limit"].choice({"constant", "reference"}, static_cast<int>(s.tank.power_limit)));
   }
-  if (const std::string why = s.tank.validate(); !why.empty())
-    throw ConfigError(root["tank"].source() + ": " + why);
+  if (const std::string why = s.tank.validate(); !why.empty()) {
+    // "tank.<key> = ...": named with the source of the value the message starts with
+    const std::size_t end = why.find(' ');
+    const std::string key = why.rfind("tank.", 0) == 0 ? why.substr(5, end - 5) : "";
+    throw ConfigError(root["tank"][key].source() + ": " + why);
+  }
 
   auto controller = std::make_unique<Controller>(model, s);
   dynamics::Data data(model);

@@ -242,6 +242,10 @@ int runCommand(const RunOptions& o) {
     std::cerr << "passid: error: " << e.what() << "\n";
     return 2;
   }
+  if (o.check) {
+    std::cout << scenario.file << ": valid (scenario, plant, robot, controller, plan)\n";
+    return 0;
+  }
   dds::ShutdownSignal::install();
   const std::string dir = o.out.empty() ? defaultRunDirectory(scenario.name) : o.out;
   try {
@@ -281,6 +285,8 @@ void addRunCommand(CLI::App& app) {
   run->add_option("--domain", o->domain, "DDS domain id")->capture_default_str();
   run->add_option("--namespace", o->ns, "topic namespace")->capture_default_str();
   run->add_flag("--quiet", o->quiet, "no progress line");
+  run->add_flag("--check", o->check,
+                "validate the scenario, every file it names and the overrides, then exit (0 or 2)");
   run->add_option("--rt-priority", o->rt_priority,
                   "SCHED_FIFO priority 1..99 of the sim and the controller (0: default)")
       ->check(CLI::Range(0, 99))

@@ -51,7 +51,7 @@ TEST(ConfigSets, StrictByDefaultScopedAndCreatingForAComponent) {
             std::string::npos);
   // a component's scope: other keys are skipped unread, missing maps are created
   Node m = Node::parse("{name: x}", "m.yaml");
-  applySets(m, {"other.thing", "monitor.match_window=32"}, SetRules{"monitor", true});
+  applySets(m, {"other.thing", "monitor.match_window=32"}, SetRules{"monitor", true, ""});
   EXPECT_EQ(readMonitorSection(m).match_window, 32);
 }
 
@@ -65,6 +65,46 @@ TEST(ConfigMerge, MapsByKeyNamedListsByName) {
   EXPECT_EQ(m["tasks"][1]["w"].number(), 5.0);
   EXPECT_EQ(m["tasks"][2]["name"].text(), "c");
   EXPECT_EQ(base["tasks"][1]["w"].number(), 2.0);  // the base is not changed
+}
+
+// A value's source survives the scenario's way of building the controller document: the
+// scenario's section set into a map, merged by name into the controller file, then an override.
+TEST(ConfigSources, MergesAndOverridesKeepEachValuesSource) {
+  const Node base = Node::parse(
+      "{dt: 0.001, tank: {e_max: 5, e_min: 0.1}, tasks: [{name: a, kp: 1}, "
+      "{name: b, kp: 2}]}",
+      "controller.yaml");
+  Node scenario =
+      Node::parse("{controller: {tank: {e_max: 9}, tasks: [{name: b, kp: 3}]}}", "scenario.yaml");
+  applySets(scenario, {"controller.tank.e_min=0.2"});
+  Node over = Node::emptyMap("scenario.yaml");
+  for (const std::string& k : scenario["controller"].keys()) over.set(k, scenario["controller"][k]);
+  Node merged = Node::merged(base, over);
+  applySets(merged, {"tasks.a.kp=7"}, SetRules{"", false, "controller."});
+  EXPECT_EQ(merged["dt"].source(), "controller.yaml");
+  EXPECT_EQ(merged["tank"]["e_max"].source(), "scenario.yaml");
+  EXPECT_EQ(merged["tank"]["e_min"].source(), "--set controller.tank.e_min=0.2");
+  EXPECT_EQ(merged["tasks"][1]["kp"].source(), "scenario.yaml");  // b: merged by name
+  EXPECT_EQ(merged["tasks"][0]["name"].source(), "controller.yaml");  // a: not in the scenario
+  EXPECT_EQ(merged["tasks"][0]["kp"].source(), "--set controller.tasks.a.kp=7");
+  EXPECT_EQ(errorOf([&] { merged["tank"]["e_min"].fail("too small"); }),
+            "--set controller.tank.e_min=0.2: tank.e_min: too small");
+  // a clone keeps the sources; a new document has only its file
+  EXPECT_EQ(merged.clone()["tank"]["e_max"].source(), "scenario.yaml");
+  EXPECT_EQ(Node::parse("{x: 1}", "other.yaml")["x"].source(), "other.yaml");
+}
+
+TEST(ConfigKeys, UnknownKeysSuggestTheNearestKnownOne) {
+  const Node n = Node::parse("{e_mni: 1}", "f.yaml");
+  EXPECT_EQ(errorOf([&] {
+              n.onlyKeys({"e_max", "e_min"});
+            }),
+            "f.yaml: e_mni: unknown key (did you mean 'e_min'?) (known: e_max, e_min)");
+  const Node far = Node::parse("{weird: 1}", "f.yaml");  // no known key within two edits
+  EXPECT_EQ(errorOf([&] {
+              far.onlyKeys({"e_max", "e_min"});
+            }),
+            "f.yaml: weird: unknown key (known: e_max, e_min)");
 }
 
 }  // namespace
