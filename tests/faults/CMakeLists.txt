@@ -7,3 +7,6 @@ function(passid_add_fault_test name)
 endfunction()
 
 passid_add_fault_test(test_bad_configuration SOURCES test_bad_configuration.cpp SERVICES passid)
+passid_add_fault_test(test_truthful_reports SOURCES test_truthful_reports.cpp
+  LIBS passid::dds passid::sim_bridge_core
+  SERVICES passid passid-sim passid-controller passid-planner passid-monitor)
