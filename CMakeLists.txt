@@ -41,6 +41,7 @@ set(PASSID_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/passid)
 # Every dependency, found once, here.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)  # the URDF loader checks every number in the XML itself
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)

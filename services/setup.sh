@@ -4,7 +4,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build ccache pkg-config git clang-format
-  libeigen3-dev liburdfdom-dev liburdfdom-headers-dev
+  libeigen3-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml2-dev
   libbullet-dev libbullet-extras-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   cyclonedds-dev cyclonedds-tools

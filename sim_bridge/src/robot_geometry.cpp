@@ -60,9 +60,13 @@ std::vector<LinkGeometry> readRobotGeometry(const std::string& urdf_path) {
                                    "' has a mesh collision; the plant takes boxes, cylinders "
                                    "and spheres only");
       }
-      if (!(s.size.minCoeff() > 0.0))
+      // the model loader checked every number of this file; this guards the plant's own read
+      if (!s.size.allFinite() || !(s.size.minCoeff() > 0.0))
         throw std::runtime_error("sim_bridge: " + urdf_path + ": link '" + link->name +
-                                 "' has a collision shape with a non-positive size");
+                                 "' has a collision shape with a non-positive or non-finite size");
+      if (!s.link_M_shape.R.allFinite() || !s.link_M_shape.p.allFinite())
+        throw std::runtime_error("sim_bridge: " + urdf_path + ": link '" + link->name +
+                                 "' has a collision origin that is not finite");
       g.shapes.push_back(s);
     }
     out.push_back(std::move(g));

@@ -1,19 +1,25 @@
-// URDF -> Model: walks the urdfdom tree depth-first, merges fixed joints, checks inertias.
+// URDF -> Model: checks every number in the XML, walks the urdfdom tree depth-first, merges
+// fixed joints, checks masses and inertias.
 #include "passid/dynamics/urdf_loader.hpp"
 
 #include <console_bridge/console.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
 namespace passid::dynamics {
 namespace {
 
-/// Collects urdfdom's console messages so that errors can name the fault.
+/// Collects urdfdom's console messages so that errors can name the fault. urdfdom 3 logs an
+/// error for a number it cannot read (e.g. mass "inf") and goes on with 0 in its place, so any
+/// error it logged fails the load.
 class CapturingOutputHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
@@ -21,9 +27,78 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
       if (!messages.empty()) messages += "; ";
       messages += text;
     }
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors = true;
   }
   std::string messages;
+  bool errors = false;
 };
+
+std::string show(double x) {
+  std::ostringstream o;
+  o << std::setprecision(10) << x;
+  return o.str();
+}
+
+/// Attributes that hold numbers (one or several, space separated) in the URDF elements that
+/// passid reads: origins, axes, masses, inertias, limits, dynamics, geometry, colours.
+bool isNumericAttribute(const std::string& name) {
+  static const std::string kNames =
+      " xyz rpy value ixx ixy ixz iyy iyz izz lower upper effort velocity damping friction size"
+      " radius length scale rgba rising falling soft_lower_limit soft_upper_limit k_position"
+      " k_velocity multiplier offset ";
+  return name.find(' ') == std::string::npos && kNames.find(" " + name + " ") != std::string::npos;
+}
+
+/// Every number in `element` and its descendants must be finite: urdfdom replaces a number it
+/// cannot read by 0 (and strtod-like readers take "nan" and "inf"). `where` names the link or
+/// joint, `path` the elements down to this one (e.g. "inertial/origin").
+void checkNumbers(const tinyxml2::XMLElement& element, const std::string& where,
+                  const std::string& path, const std::string& source) {
+  for (const tinyxml2::XMLAttribute* a = element.FirstAttribute(); a != nullptr; a = a->Next()) {
+    if (!isNumericAttribute(a->Name())) continue;
+    const std::string text = a->Value();
+    std::istringstream words(text);
+    std::string word;
+    int count = 0;
+    while (words >> word) {
+      ++count;
+      char* end = nullptr;
+      const double x = std::strtod(word.c_str(), &end);
+      if (end == word.c_str() || *end != '\0' || !std::isfinite(x))
+        throw ModelError(source + ": " + where + ": " + path + " " + a->Name() + "=\"" + text +
+                         "\": '" + word + "' is not a finite number");
+    }
+    if (count == 0)
+      throw ModelError(source + ": " + where + ": " + path + " " + a->Name() +
+                       " is empty (a number is expected)");
+  }
+  for (const tinyxml2::XMLElement* c = element.FirstChildElement(); c != nullptr;
+       c = c->NextSiblingElement())
+    checkNumbers(*c, where, path.empty() ? c->Name() : path + "/" + c->Name(), source);
+}
+
+/// Runs checkNumbers on every link and joint of the robot (before urdfdom reads it).
+void checkAllNumbers(const std::string& urdf_xml, const std::string& source) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(urdf_xml.c_str(), urdf_xml.size()) != tinyxml2::XML_SUCCESS)
+    throw ModelError(source + ": not a valid URDF (XML: " + std::string(doc.ErrorStr()) + ")");
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  if (robot == nullptr) throw ModelError(source + ": not a valid URDF (no <robot> element)");
+  for (const char* kind : {"link", "joint"}) {
+    for (const tinyxml2::XMLElement* e = robot->FirstChildElement(kind); e != nullptr;
+         e = e->NextSiblingElement(kind)) {
+      const char* name = e->Attribute("name");
+      const std::string where = std::string(kind) + " '" + (name ? name : "?") + "'";
+      for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c != nullptr;
+           c = c->NextSiblingElement())
+        checkNumbers(*c, where, c->Name(), source);
+    }
+  }
+}
+
+/// Tolerance of the triangle inequalities on the principal moments, relative to their sum (see
+/// the README: talos-data's gripper motor links break them by 1.3 %).
+constexpr double kTriangleTolerance = 0.02;
 
 SE3 toSE3(const urdf::Pose& pose) {
   SE3 M;
@@ -49,19 +124,36 @@ class TreeBuilder {
   }
 
  private:
+  /// The link's inertia; a link whose <inertial> is all zero (mass and tensor) is massless,
+  /// like one without <inertial>. The tensor is symmetric by construction (URDF gives 6 values).
   Inertia linkInertia(const urdf::Link& link) const {
     const urdf::Inertial& in = *link.inertial;
     Matrix3 I;
     I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     const SE3 lMc = toSE3(in.origin);
-    if (!std::isfinite(in.mass) || in.mass < 0.0)
-      fail("link '" + link.name + "' has an invalid mass " + std::to_string(in.mass));
-    if (!I.allFinite() || !allFinite(lMc))
-      fail("link '" + link.name + "' has a non-finite inertia or inertial origin");
+    const std::string what = "link '" + link.name + "': ";
+    if (!std::isfinite(in.mass)) fail(what + "inertial mass " + show(in.mass) + " is not finite");
+    if (!I.allFinite()) fail(what + "inertia is not finite");
+    if (!allFinite(lMc)) fail(what + "inertial origin is not finite");
+    if (in.mass == 0.0 && I.isZero(0.0)) return Inertia::Zero();
+    if (!(in.mass > 0.0))
+      fail(what + "inertial mass " + show(in.mass) +
+           " is not positive (a massless link has no <inertial>, or mass and inertia 0)");
     const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Matrix3>(I).eigenvalues();
-    const double tol = 1e-12 * std::max(1.0, eig.cwiseAbs().maxCoeff());
-    if (eig.minCoeff() < -tol)
-      fail("link '" + link.name + "' has an inertia tensor that is not positive semi-definite");
+    const std::string moments = "principal moments (" + show(eig[0]) + ", " + show(eig[1]) + ", " +
+                                show(eig[2]) + ") kg m^2";
+    // a point mass (all zero, e.g. TALOS's F/T sensor links) is a legitimate limit; the body it
+    // is merged into must be positive definite (checked on the bodies)
+    if (eig[0] < -1e-12 * std::max(1e-12, eig.cwiseAbs().maxCoeff()))
+      fail(what + "inertia (ixx " + show(in.ixx) + ", iyy " + show(in.iyy) + ", izz " +
+           show(in.izz) + ") is not positive semi-definite: " + moments);
+    // each principal moment <= the sum of the other two: the largest is the binding one
+    const double excess = eig[2] - (eig[0] + eig[1]);
+    if (excess > kTriangleTolerance * eig.sum())
+      fail(what + "inertia (ixx " + show(in.ixx) + ", iyy " + show(in.iyy) + ", izz " +
+           show(in.izz) + ") breaks the triangle inequality: " + moments +
+           ", the largest exceeds " + "the sum of the other two by " + show(excess) +
+           " (no rigid body has this inertia)");
     return Inertia::FromCom(in.mass, lMc.p, lMc.R * I * lMc.R.transpose());
   }
 
@@ -90,6 +182,9 @@ class TreeBuilder {
     const double inf = std::numeric_limits<double>::infinity();
     double lower = -inf, upper = inf, velocity = inf, effort = inf;
     if (joint.limits) {
+      if (!(joint.limits->velocity >= 0.0) || !(joint.limits->effort >= 0.0))
+        fail("joint '" + joint.name + "': limit velocity " + show(joint.limits->velocity) +
+             " and effort " + show(joint.limits->effort) + " must be >= 0 (0: no limit)");
       velocity = joint.limits->velocity > 0.0 ? joint.limits->velocity : inf;
       effort = joint.limits->effort > 0.0 ? joint.limits->effort : inf;
       if (joint.type == urdf::Joint::REVOLUTE) {
@@ -136,11 +231,12 @@ class TreeBuilder {
 }  // namespace
 
 Model buildModelFromUrdfString(const std::string& urdf_xml, const std::string& source) {
+  checkAllNumbers(urdf_xml, source);
   CapturingOutputHandler handler;
   console_bridge::useOutputHandler(&handler);
   urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(urdf_xml);
   console_bridge::restorePreviousOutputHandler();
-  if (!urdf)
+  if (!urdf || handler.errors)
     throw ModelError(source + ": not a valid URDF" +
                      (handler.messages.empty() ? std::string() : " (" + handler.messages + ")"));
   const urdf::LinkConstSharedPtr root = urdf->getRoot();
@@ -180,6 +276,17 @@ Model buildModelFromUrdfString(const std::string& urdf_xml, const std::string& s
           b == 0 ? "the free-flyer" : "joint '" + model.joint_names[b - 1] + "'";
       builder.fail("link '" + model.body_names[b] + "' (moved by " + joint +
                    ") and the links fixed to it have no inertia");
+    }
+    const Eigen::Vector3d eig =
+        Eigen::SelfAdjointEigenSolver<Matrix3>(I.inertiaAtCom()).eigenvalues();
+    if (!(eig[0] > 1e-12 * eig[2])) {
+      const std::string joint =
+          b == 0 ? "the free-flyer" : "joint '" + model.joint_names[b - 1] + "'";
+      builder.fail("link '" + model.body_names[b] + "' (moved by " + joint +
+                   ") and the links fixed to it have an inertia that is not positive definite: "
+                   "principal moments (" +
+                   show(eig[0]) + ", " + show(eig[1]) + ", " + show(eig[2]) +
+                   ") kg m^2 at their centre of mass");
     }
     model.total_mass += I.mass;
     for (int a = b; a >= 0; a = model.parent[a]) model.support[b].push_back(a);
