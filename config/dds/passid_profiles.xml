@@ -219,14 +219,61 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
     </data_reader>
 
-    <!-- parameter_request: reliable, volatile -->
+    <!-- parameter_request: reliable, volatile, keep-all within 256 samples: a request is never
+         overwritten before it is acknowledged; a full history holds the writer back (its write
+         waits up to 100 ms, then fails and the tool says so) instead of dropping a request -->
     <data_writer profile_name="parameter_request">
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>256</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+          <allocated_samples>32</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
     </data_writer>
     <data_reader profile_name="parameter_request">
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>256</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+          <allocated_samples>32</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+    </data_reader>
+
+    <!-- parameter_verdict: one answer per request; unkeyed, volatile, reliable, keep-last 1024
+         (never blocks the control loop that writes it; a verdict is lost only to a requester
+         that has not acknowledged the 1024 written after it) -->
+    <data_writer profile_name="parameter_verdict">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>1024</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>1024</max_samples_per_instance>
+          <allocated_samples>64</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <times><heartbeatPeriod><nanosec>100000000</nanosec></heartbeatPeriod></times>
+    </data_writer>
+    <data_reader profile_name="parameter_verdict">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>1024</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>1024</max_samples_per_instance>
+          <allocated_samples>64</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
     </data_reader>
 
     <!-- parameter_event: keyed by (component, name); the last event of each kept for late joiners -->

@@ -8,3 +8,5 @@ endfunction()
 
 passid_add_fault_test(test_bad_urdf SOURCES test_bad_urdf.cpp LIBS passid::dynamics
   SERVICES passid)
+passid_add_fault_test(test_parameter_flood SOURCES test_parameter_flood.cpp LIBS passid::dds
+  SERVICES passid passid-sim passid-controller passid-planner)

@@ -44,7 +44,7 @@ std::vector<std::string> serviceArgs(const std::string& exe) {
 
 struct Seen {
   std::mutex m;
-  std::map<unsigned, pm::ParameterEvent> answers;        // by request_id
+  std::map<unsigned, pm::ParameterVerdict> answers;      // by request_id
   std::map<std::string, pm::ParameterEvent> parameters;  // latest per name
   std::vector<std::string> events;                       // source:kind: text
   double tank_t = 0.0, tank_min_margin = 1e9, s_last = 0.0;
@@ -82,7 +82,13 @@ TEST(RuntimeParameters, GainChangesRampedRejectedReportedAndPassive) {
         if (e.component_name().to_string() != "controller") return;
         std::lock_guard<std::mutex> l(seen.m);
         seen.parameters[e.name().to_string()] = e;
-        if (e.request_id() != 0) seen.answers[e.request_id()] = e;
+      });
+  pd::Reader<pm::ParameterVerdictPubSubType> verdicts(
+      p, pd::topics::kParameterVerdict, pd::topics::kParameterVerdict,
+      [&](const pm::ParameterVerdict& v, const eprosima::fastdds::dds::SampleInfo&) {
+        if (v.component_name().to_string() != "controller") return;
+        std::lock_guard<std::mutex> l(seen.m);
+        seen.answers[v.request_id()] = v;
       });
   pd::Reader<pm::TankStatePubSubType> tank(
       p, pd::topics::kTankState, pd::topics::kTelemetryRecorderProfile,
@@ -131,6 +137,7 @@ TEST(RuntimeParameters, GainChangesRampedRejectedReportedAndPassive) {
   // (the controller's and the monitor's parameter servers read parameter_request)
   ASSERT_TRUE(requests.waitForReaders(2, 60s)) << tail("controller") << tail("monitor");
   ASSERT_TRUE(tank.waitForWriters(1, 60s)) << tail("controller");
+  ASSERT_TRUE(verdicts.waitForWriters(2, 60s)) << tail("controller") << tail("monitor");
   const auto param_end = Clock::now() + 30s;
   for (;;) {
     {
@@ -199,8 +206,8 @@ TEST(RuntimeParameters, GainChangesRampedRejectedReportedAndPassive) {
       }
       std::this_thread::sleep_for(5ms);
     }
-    ADD_FAILURE() << "no ParameterEvent for request " << id;
-    return pm::ParameterEvent();
+    ADD_FAILURE() << "no ParameterVerdict for request " << id;
+    return pm::ParameterVerdict();
   };
 
   ASSERT_TRUE(waitSimTime(1.0)) << tail("sim");
@@ -210,7 +217,7 @@ TEST(RuntimeParameters, GainChangesRampedRejectedReportedAndPassive) {
   std::vector<double> kp_posture1 = kp_posture0;
   for (double& k : kp_posture1) k *= 1.5;
   const unsigned id_kp = send("tasks.posture.kp", kp_posture1);
-  const pm::ParameterEvent a_kd = answer(id_kd), a_kp = answer(id_kp);
+  const pm::ParameterVerdict a_kd = answer(id_kd), a_kp = answer(id_kp);
   const double t_accepted = a_kp.t();
   EXPECT_EQ(a_kd.kind(), pm::PARAM_ACCEPTED) << a_kd.reason().to_string();
   EXPECT_EQ(a_kd.values(), kd_com1);
@@ -239,7 +246,7 @@ TEST(RuntimeParameters, GainChangesRampedRejectedReportedAndPassive) {
       {"tasks.com.kp", {1.0, 2.0}, "values given", kp_com0},
   };
   for (const auto& b : bad) {
-    const pm::ParameterEvent e = answer(send(b.name, b.values));
+    const pm::ParameterVerdict e = answer(send(b.name, b.values));
     EXPECT_EQ(e.kind(), pm::PARAM_REJECTED) << b.name;
     EXPECT_NE(e.reason().to_string().find(b.why), std::string::npos)
         << b.name << ": " << e.reason().to_string();
@@ -258,7 +265,7 @@ TEST(RuntimeParameters, GainChangesRampedRejectedReportedAndPassive) {
   std::vector<double> kp_com_big = kp_com0;
   for (double& k : kp_com_big) k *= factor;
   if (kp_com_big[0] <= 1e5) {
-    const pm::ParameterEvent e = answer(send("tasks.com.kp", kp_com_big));
+    const pm::ParameterVerdict e = answer(send("tasks.com.kp", kp_com_big));
     EXPECT_EQ(e.kind(), pm::PARAM_REJECTED);
     EXPECT_NE(e.reason().to_string().find("cannot pay"), std::string::npos)
         << e.reason().to_string();
@@ -286,7 +293,7 @@ TEST(RuntimeParameters, GainChangesRampedRejectedReportedAndPassive) {
   // ---- pricing and pausing: a ramp pauses while E_tank - E_min < gains.ramp_margin, and a
   // change whose estimated cost exceeds E_tank - E_min - margin is refused up front ----
   auto sendAccepted = [&](const std::string& name, const std::vector<double>& values) {
-    const pm::ParameterEvent e = answer(send(name, values));
+    const pm::ParameterVerdict e = answer(send(name, values));
     EXPECT_EQ(e.kind(), pm::PARAM_ACCEPTED) << name << ": " << e.reason().to_string();
     return e;
   };
@@ -301,7 +308,7 @@ TEST(RuntimeParameters, GainChangesRampedRejectedReportedAndPassive) {
   {
     std::vector<double> kp_posture2 = kp_posture1;
     for (double& k : kp_posture2) k *= 2.0;
-    const pm::ParameterEvent e = answer(send("tasks.posture.kp", kp_posture2));
+    const pm::ParameterVerdict e = answer(send("tasks.posture.kp", kp_posture2));
     EXPECT_EQ(e.kind(), pm::PARAM_REJECTED);
     EXPECT_NE(e.reason().to_string().find("cannot pay"), std::string::npos)
         << e.reason().to_string();

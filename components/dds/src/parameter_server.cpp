@@ -20,8 +20,16 @@ struct ParameterServer::Entry {
 
 struct ParameterServer::Endpoints {
   std::unique_ptr<Writer<msg::ParameterEventPubSubType>> events;
+  std::unique_ptr<Writer<msg::ParameterVerdictPubSubType>> verdicts;
   std::unique_ptr<Reader<msg::ParameterRequestPubSubType>> requests;
 };
+
+std::string expects(const ParameterSpec& s) {
+  std::string r = s.size == 1   ? "expects 1 number"
+                  : s.size == 0 ? "expects 1 or more numbers"
+                                : "expects " + std::to_string(s.size) + " numbers, or 1 for all";
+  return s.unit.empty() ? r : r + ", " + s.unit;
+}
 
 ParameterServer::ParameterServer(Participant& participant, std::string component)
     : participant_(participant), component_(std::move(component)) {}
@@ -54,6 +62,8 @@ void ParameterServer::start() {
   endpoints_ = std::make_unique<Endpoints>();
   endpoints_->events = std::make_unique<Writer<msg::ParameterEventPubSubType>>(
       participant_, topics::kParameterEvent, topics::kParameterEvent);
+  endpoints_->verdicts = std::make_unique<Writer<msg::ParameterVerdictPubSubType>>(
+      participant_, topics::kParameterVerdict, topics::kParameterVerdict);
   for (const auto& e : entries_) publish(*e, msg::PARAM_DECLARED, 0, 0.0, "");
   endpoints_->requests = std::make_unique<Reader<msg::ParameterRequestPubSubType>>(
       participant_, topics::kParameterRequest, topics::kParameterRequest,
@@ -72,9 +82,17 @@ std::string ParameterServer::validate(const std::string& name, const std::vector
       if (c == text) return "";
     std::string all;
     for (const auto& c : s.choices) all += (all.empty() ? "" : "|") + c;
+    if (text.empty() && !values.empty()) {
+      std::ostringstream v;
+      for (std::size_t i = 0; i < values.size(); ++i) v << (i ? " " : "") << values[i];
+      return name + ": " + v.str() + " is a number, not a word (expects one of " + all + ")";
+    }
     return name + ": '" + text + "' is not one of " + all;
   }
-  if (values.empty()) return name + ": no value given";
+  if (values.empty()) {
+    if (!text.empty()) return name + ": '" + text + "' is not a number (" + expects(s) + ")";
+    return name + ": no value given (" + expects(s) + ")";
+  }
   if (s.size > 0 && static_cast<int>(values.size()) != s.size && values.size() != 1)
     return name + ": " + std::to_string(values.size()) + " values given, " +
            std::to_string(s.size) + " (or 1 for all) expected";
@@ -96,28 +114,23 @@ std::string ParameterServer::validate(const std::string& name, const std::vector
 
 void ParameterServer::onRequest(const msg::ParameterRequest& request) {
   if (request.component_name().to_string() != component_) return;
-  const std::string name = request.name().to_string();
-  const std::vector<double> values = request.values();
-  const std::string text = request.text().to_string();
-  const std::string error = validate(name, values, text);
+  Pending p{request.request_id(), request.requester().to_string(), request.name().to_string(),
+            request.text().to_string(), request.values()};
+  const Entry* e = find(p.name);
+  const std::string error = validate(p.name, p.values, p.text);
   if (!error.empty()) {
-    if (const Entry* e = find(name); e != nullptr) {
-      publish(*e, msg::PARAM_REJECTED, request.request_id(), last_t_, error);
-    } else {
-      Entry unknown;
-      unknown.spec.name = name;
-      unknown.spec.size = 0;
-      publish(unknown, msg::PARAM_REJECTED, request.request_id(), last_t_, error);
-    }
+    answer(p, e, msg::PARAM_REJECTED, last_t_, error);  // e == nullptr: no trace but the verdict
     return;
   }
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (pending_.size() >= 64) {
-    publish(*find(name), msg::PARAM_REJECTED, request.request_id(), last_t_,
-            "too many pending requests");
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (pending_.size() >= kMaxPending) {
+    lock.unlock();
+    answer(p, e, msg::PARAM_REJECTED, last_t_,
+           "busy: " + std::to_string(kMaxPending) +
+               " requests are waiting for the next cycle; send it again later");
     return;
   }
-  pending_.push_back(Pending{request.request_id(), name, text, values});
+  pending_.push_back(std::move(p));
 }
 
 int ParameterServer::applyPending(double t) {
@@ -136,12 +149,30 @@ int ParameterServer::applyPending(double t) {
     std::string detail;
     const std::string refused = e->apply(values, p.text, detail);
     if (refused.empty())
-      publish(*e, msg::PARAM_ACCEPTED, p.request_id, t, detail);
+      answer(p, e, msg::PARAM_ACCEPTED, t, detail);
     else
-      publish(*e, msg::PARAM_REJECTED, p.request_id, t, refused);
+      answer(p, e, msg::PARAM_REJECTED, t, refused);
     ++handled;
   }
   return handled;
+}
+
+void ParameterServer::answer(const Pending& request, const Entry* entry, int kind, double t,
+                             const std::string& reason) {
+  if (!endpoints_ || !endpoints_->verdicts) return;
+  msg::ParameterVerdict v;
+  v.request_id(request.request_id);
+  v.requester(request.requester.substr(0, 63));
+  v.component_name(component_);
+  v.name(request.name.substr(0, 127));
+  v.kind(static_cast<uint8_t>(kind));
+  v.t(t);
+  if (entry != nullptr && entry->get) v.values(entry->get());
+  if (entry != nullptr && entry->get_text) v.text(entry->get_text().substr(0, 63));
+  v.reason(reason.substr(0, 255));
+  endpoints_->verdicts->write(v);
+  // the declared name's lasting record: its value in force and how it got there
+  if (entry != nullptr) publish(*entry, kind, request.request_id, t, reason);
 }
 
 void ParameterServer::publish(const Entry& entry, int kind, unsigned request_id, double t,

@@ -1,5 +1,6 @@
-// param: list/get read the transient-local parameter_event topic; set sends a ParameterRequest
-// and waits for the ParameterEvent with its request_id.
+// param: list/get read the transient-local parameter_event topic; set checks the value against
+// the parameter's description, sends a ParameterRequest and waits for the ParameterVerdict with
+// its request_id.
 #include "passid/cli/param_command.hpp"
 
 #include <unistd.h>
@@ -17,6 +18,7 @@
 
 #include "passid/cli/exit_status.hpp"
 #include "passid/cli/msg_json.hpp"
+#include "passid/dds/parameter_server.hpp"
 #include "passid/dds/reader.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
@@ -51,8 +53,14 @@ class ParameterView {
           if (e.component_name().to_string() != options_.component) return;
           std::lock_guard<std::mutex> l(mutex_);
           latest_[e.name().to_string()] = e;
-          if (e.request_id() != 0) answers_[e.request_id()] = e;
           last_arrival_ = Clock::now();
+        });
+    verdicts_ = std::make_unique<dds::Reader<msg::ParameterVerdictPubSubType>>(
+        *participant_, t::kParameterVerdict, t::kParameterVerdict,
+        [this](const msg::ParameterVerdict& v, const eprosima::fastdds::dds::SampleInfo&) {
+          if (v.component_name().to_string() != options_.component) return;
+          std::lock_guard<std::mutex> l(mutex_);
+          verdicts_by_id_[v.request_id()] = v;
         });
   }
   dds::Participant& participant() { return *participant_; }
@@ -78,10 +86,24 @@ class ParameterView {
     }
     return false;
   }
-  std::optional<msg::ParameterEvent> answer(unsigned id) {
+  /// The parameter's description (its latest event), waiting for it until `end`.
+  std::optional<msg::ParameterEvent> parameter(const std::string& name, Clock::time_point end) {
+    for (;;) {
+      {
+        std::lock_guard<std::mutex> l(mutex_);
+        if (const auto it = latest_.find(name); it != latest_.end()) return it->second;
+      }
+      if (Clock::now() >= end) return std::nullopt;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  bool waitForVerdictWriter(std::chrono::milliseconds timeout) {
+    return verdicts_->waitForWriters(1, timeout);
+  }
+  std::optional<msg::ParameterVerdict> verdict(unsigned id) {
     std::lock_guard<std::mutex> l(mutex_);
-    const auto it = answers_.find(id);
-    if (it == answers_.end()) return std::nullopt;
+    const auto it = verdicts_by_id_.find(id);
+    if (it == verdicts_by_id_.end()) return std::nullopt;
     return it->second;
   }
   static std::chrono::milliseconds ms(double s) {
@@ -92,13 +114,15 @@ class ParameterView {
   ParamOptions options_;
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::Reader<msg::ParameterEventPubSubType>> reader_;
+  std::unique_ptr<dds::Reader<msg::ParameterVerdictPubSubType>> verdicts_;
   std::mutex mutex_;
   std::map<std::string, msg::ParameterEvent> latest_;
-  std::map<unsigned, msg::ParameterEvent> answers_;
+  std::map<unsigned, msg::ParameterVerdict> verdicts_by_id_;
   Clock::time_point last_arrival_ = Clock::now();
 };
 
-std::string valueText(const msg::ParameterEvent& e) {
+template <class Msg>
+std::string valueText(const Msg& e) {
   std::ostringstream o;
   if (!e.text().to_string().empty()) return e.text().to_string();
   o << "[";
@@ -149,32 +173,44 @@ unsigned freshRequestId() {
   return d(gen);
 }
 
+/// Why `values` do not fit the parameter `e` describes ("" when they do): text for a number,
+/// a number for a text parameter, or several words.
+std::string mismatch(const std::string& name, const msg::ParameterEvent& e,
+                     const std::vector<std::string>& values, const std::vector<bool>& numeric) {
+  const bool text_parameter = e.values().empty() && !e.text().to_string().empty();
+  if (text_parameter) {
+    if (values.size() != 1)
+      return name + ": " + std::to_string(values.size()) +
+             " values given; it takes one word (now '" + e.text().to_string() + "')";
+    if (numeric[0])
+      return name + ": '" + values[0] + "' is a number; it takes a word (now '" +
+             e.text().to_string() + "')";
+    return "";
+  }
+  dds::ParameterSpec spec;
+  spec.size = e.size();
+  spec.unit = e.unit().to_string();
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (!numeric[i])
+      return name + ": '" + values[i] + "' is not a number (" + dds::expects(spec) + ")";
+  return "";
+}
+
 int set(const ParamOptions& o) {
-  msg::ParameterRequest request;
-  request.request_id(freshRequestId());
-  request.requester("passid-cli-" + std::to_string(::getpid()));
-  request.component_name(o.component);
-  request.name(o.name);
   std::vector<double> numbers;
-  bool numeric = true;
+  std::vector<bool> numeric;
   for (const std::string& v : o.values) {
     try {
       std::size_t used = 0;
       const double x = std::stod(v, &used);
       if (used != v.size()) throw std::invalid_argument(v);
       numbers.push_back(x);
+      numeric.push_back(true);
     } catch (const std::exception&) {
-      numeric = false;
+      numeric.push_back(false);
     }
   }
-  if (numeric) {
-    request.values(numbers);
-  } else if (o.values.size() == 1) {
-    request.text(o.values[0]);
-  } else {
-    std::cerr << "passid: error: param set: give numbers, or one word for a text parameter\n";
-    return 2;
-  }
+  const bool all_numbers = numbers.size() == o.values.size();
 
   const auto end = Clock::now() + ParameterView::ms(o.timeout);
   ParameterView view(o);
@@ -183,16 +219,47 @@ int set(const ParamOptions& o) {
   const auto left = [&] {
     return std::chrono::duration_cast<std::chrono::milliseconds>(end - Clock::now());
   };
-  // The component's request reader matched and its events reached us: it can hear and answer.
-  if (!writer.waitForReaders(1, left()) || !view.waitForComponent(end)) {
+  // The component's request reader and verdict writer matched and its events reached us: it can
+  // hear and answer.
+  if (!writer.waitForReaders(1, left()) || !view.waitForComponent(end) ||
+      !view.waitForVerdictWriter(left())) {
     std::cerr << "passid: param: no answer from '" << o.component << "' within " << o.timeout
               << " s (is it running on domain " << o.domain << ", namespace " << o.ns << "?)\n";
     return 4;
   }
+  // The value checked against the parameter's description (an unknown name goes to the
+  // component, which answers it).
+  const auto described =
+      view.parameter(o.name, std::min(end, Clock::now() + std::chrono::seconds(1)));
+  if (described) {
+    if (const std::string why = mismatch(o.name, *described, o.values, numeric); !why.empty()) {
+      std::cerr << "passid: error: param set: " << why << "\n";
+      return 2;
+    }
+  }
+  msg::ParameterRequest request;
+  request.request_id(freshRequestId());
+  request.requester("passid-cli-" + std::to_string(::getpid()));
+  request.component_name(o.component);
+  request.name(o.name);
+  const bool text_parameter =
+      described && described->values().empty() && !described->text().to_string().empty();
+  if (all_numbers && !text_parameter) {
+    request.values(numbers);
+  } else if (o.values.size() == 1) {
+    request.text(o.values[0]);
+  } else {
+    std::cerr << "passid: error: param set: " << o.name
+              << ": give numbers, or one word for a text parameter\n";
+    return 2;
+  }
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // samples right after matching
-  writer.write(request);
+  if (!writer.write(request)) {
+    std::cerr << "passid: param: the request could not be sent\n";
+    return 4;
+  }
   while (Clock::now() < end) {
-    if (const auto a = view.answer(request.request_id())) {
+    if (const auto a = view.verdict(request.request_id())) {
       if (a->kind() == msg::PARAM_ACCEPTED) {
         std::cout << "accepted: " << o.component << " " << o.name << " = " << valueText(*a);
         if (!a->reason().to_string().empty()) std::cout << " (" << a->reason().to_string() << ")";
@@ -236,7 +303,9 @@ void addParamCommand(CLI::App& app) {
     if (const int code = get(*o); code != 0) throw ExitStatus{code};
   });
   CLI::App* st = param->add_subcommand(
-      "set", "Request a change; prints accepted/rejected (exit 0 / 3; 4: no answer)");
+      "set",
+      "Request a change; prints accepted/rejected (exit 0 / 3; 2: a value of the wrong kind; 4: no "
+      "answer)");
   st->add_option("component", o->component, "component")->required();
   st->add_option("name", o->name, "parameter name")->required();
   st->add_option("values", o->values, "numbers, or one word for a text parameter")->required();

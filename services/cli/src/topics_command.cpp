@@ -42,6 +42,8 @@ void printTopics(const std::string& ns) {
        "parameter_request"},
       {t::kParameterEvent, "passid::msg::ParameterEvent", "every component", "parameter_event",
        "parameter_event"},
+      {t::kParameterVerdict, "passid::msg::ParameterVerdict", "param servers", "parameter_verdict",
+       "parameter_verdict"},
       {t::kEvents, "passid::msg::Event", "every component", "events", "events"},
   };
   std::printf("%-20s %-26s %-31s %-17s %-18s %s\n", "topic", "DDS topic", "type", "writer",

@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -135,9 +136,17 @@ TEST(DdsRuntime, ParametersAreValidatedAppliedAndReadableByLateJoiners) {
     ASSERT_EQ(events[0].values().size(), 3u);
     EXPECT_EQ(events[0].values()[0], 50.0);
   }
+  std::vector<pm::ParameterVerdict> verdicts;
+  pd::Reader<pm::ParameterVerdictPubSubType> verdict_reader(
+      tool, pd::topics::kParameterVerdict, pd::topics::kParameterVerdict,
+      [&](const pm::ParameterVerdict& v, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> l(m);
+        verdicts.push_back(v);
+      });
   pd::Writer<pm::ParameterRequestPubSubType> requests(tool, pd::topics::kParameterRequest,
                                                       pd::topics::kParameterRequest);
   ASSERT_TRUE(requests.waitForReaders(1, 10s));
+  ASSERT_TRUE(verdict_reader.waitForWriters(1, 10s));
   std::this_thread::sleep_for(200ms);
   auto send = [&](unsigned id, const std::string& name, std::vector<double> v) {
     pm::ParameterRequest r;
@@ -152,10 +161,15 @@ TEST(DdsRuntime, ParametersAreValidatedAppliedAndReadableByLateJoiners) {
   send(3, "tasks.com.kp", {-1.0});
   send(4, "tasks.com.kp", {1.0, 2.0});
   send(5, "no.such", {1.0});
-  auto verdict = [&](unsigned id) -> const pm::ParameterEvent* {
-    for (const auto& e : events)
-      if (e.request_id() == id) return &e;
-    return nullptr;
+  // one verdict per request on parameter_verdict
+  auto verdict = [&](unsigned id) -> const pm::ParameterVerdict* {
+    const pm::ParameterVerdict* found = nullptr;
+    for (const auto& v : verdicts)
+      if (v.request_id() == id) {
+        EXPECT_EQ(found, nullptr) << "two verdicts for request " << id;
+        found = &v;
+      }
+    return found;
   };
   // invalid ones are answered at once; the valid one waits for applyPending (between cycles)
   ASSERT_TRUE(waitUntil(
@@ -173,7 +187,10 @@ TEST(DdsRuntime, ParametersAreValidatedAppliedAndReadableByLateJoiners) {
     }
     EXPECT_NE(verdict(2)->reason().to_string().find("not finite"), std::string::npos);
     EXPECT_NE(verdict(5)->reason().to_string().find("unknown"), std::string::npos);
+    EXPECT_EQ(verdict(5)->name().to_string(), "no.such");
     EXPECT_EQ(verdict(1), nullptr);
+    // an unknown name leaves no trace on parameter_event (it keeps declared names only)
+    for (const auto& e : events) EXPECT_EQ(e.name().to_string(), "tasks.com.kp");
   }
   EXPECT_EQ(kp[0], 50.0);
   ASSERT_TRUE(waitUntil([&] { return params.applyPending(1.5) == 1; }, 5s));
@@ -188,6 +205,82 @@ TEST(DdsRuntime, ParametersAreValidatedAppliedAndReadableByLateJoiners) {
   EXPECT_EQ(verdict(1)->kind(), pm::PARAM_ACCEPTED);
   EXPECT_EQ(verdict(1)->values()[2], 62.0);
   EXPECT_DOUBLE_EQ(verdict(1)->t(), 1.5);
+}
+
+// Issue #20: the queue of valid requests is bounded (kMaxPending); a request beyond it is
+// answered "busy" at once, never dropped; every request gets exactly one verdict.
+TEST(DdsRuntime, RequestsBeyondTheQueueBoundAreRefusedBusy) {
+  pd::Participant server_side(options("server", 184)), tool(options("tool", 184));
+  pd::ParameterServer params(server_side, "controller");
+  double gain = 1.0;
+  pd::ParameterSpec spec;
+  spec.name = "gain";
+  spec.min_value = 0.0;
+  spec.max_value = 1e4;
+  params.declare(
+      spec,
+      [&](const std::vector<double>& v, const std::string&, std::string&) {
+        gain = v[0];
+        return std::string();
+      },
+      [&] { return std::vector<double>{gain}; });
+  params.start();
+  std::mutex m;
+  std::map<unsigned, std::vector<pm::ParameterVerdict>> verdicts;
+  pd::Reader<pm::ParameterVerdictPubSubType> verdict_reader(
+      tool, pd::topics::kParameterVerdict, pd::topics::kParameterVerdict,
+      [&](const pm::ParameterVerdict& v, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> l(m);
+        verdicts[v.request_id()].push_back(v);
+      });
+  pd::Writer<pm::ParameterRequestPubSubType> requests(tool, pd::topics::kParameterRequest,
+                                                      pd::topics::kParameterRequest);
+  ASSERT_TRUE(requests.waitForReaders(1, 10s));
+  ASSERT_TRUE(verdict_reader.waitForWriters(1, 10s));
+  std::this_thread::sleep_for(200ms);
+  constexpr unsigned kExtra = 10;
+  const unsigned total = static_cast<unsigned>(pd::ParameterServer::kMaxPending) + kExtra;
+  for (unsigned id = 1; id <= total; ++id) {  // no cycle runs meanwhile: all wait in the queue
+    pm::ParameterRequest r;
+    r.request_id(id);
+    r.component_name("controller");
+    r.name("gain");
+    r.values({static_cast<double>(id)});
+    ASSERT_TRUE(requests.write(r)) << id;
+  }
+  // the 10 beyond the bound are refused at once
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        std::lock_guard<std::mutex> l(m);
+        return verdicts.size() == kExtra;
+      },
+      10s))
+      << verdicts.size();
+  {
+    std::lock_guard<std::mutex> l(m);
+    for (const auto& [id, vs] : verdicts) {
+      EXPECT_GT(id, pd::ParameterServer::kMaxPending) << "a request within the bound was refused";
+      ASSERT_EQ(vs.size(), 1u);
+      EXPECT_EQ(vs[0].kind(), pm::PARAM_REJECTED);
+      EXPECT_EQ(vs[0].reason().to_string().rfind("busy: ", 0), 0u) << vs[0].reason().to_string();
+    }
+  }
+  EXPECT_EQ(params.applyPending(2.0), static_cast<int>(pd::ParameterServer::kMaxPending));
+  EXPECT_EQ(gain, static_cast<double>(pd::ParameterServer::kMaxPending));  // in arrival order
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        std::lock_guard<std::mutex> l(m);
+        return verdicts.size() == total;
+      },
+      10s))
+      << verdicts.size();
+  std::lock_guard<std::mutex> l(m);
+  for (const auto& [id, vs] : verdicts) {
+    ASSERT_EQ(vs.size(), 1u) << id;
+    if (id <= pd::ParameterServer::kMaxPending) {
+      EXPECT_EQ(vs[0].kind(), pm::PARAM_ACCEPTED) << id;
+    }
+  }
 }
 
 // The profiles file sets what its comments say: announcements every 200 ms, 1 kHz topics

@@ -16,6 +16,8 @@ inline constexpr const char* kControllerStatus = "controller_status";
 inline constexpr const char* kPassivityReport = "passivity_report";
 inline constexpr const char* kParameterRequest = "parameter_request";
 inline constexpr const char* kParameterEvent = "parameter_event";
+// one ParameterVerdict per ParameterRequest (unknown names included); not kept for late joiners
+inline constexpr const char* kParameterVerdict = "parameter_verdict";
 inline constexpr const char* kEvents = "events";
 
 // QoS profile names (data_writer / data_reader profiles of the XML file)
