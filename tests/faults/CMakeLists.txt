@@ -10,3 +10,7 @@ passid_add_fault_test(test_bad_configuration SOURCES test_bad_configuration.cpp 
 passid_add_fault_test(test_truthful_reports SOURCES test_truthful_reports.cpp
   LIBS passid::dds passid::sim_bridge_core
   SERVICES passid passid-sim passid-controller passid-planner passid-monitor)
+passid_add_fault_test(test_bad_urdf SOURCES test_bad_urdf.cpp LIBS passid::dynamics
+  SERVICES passid)
+passid_add_fault_test(test_parameter_flood SOURCES test_parameter_flood.cpp LIBS passid::dds
+  SERVICES passid passid-sim passid-controller passid-planner)
