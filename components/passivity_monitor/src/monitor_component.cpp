@@ -64,7 +64,7 @@ void MonitorComponent::configure() {
       [this, sink](const msg::RobotState& s, const SampleInfo&) {
         if (!active_.load()) return;
         std::lock_guard<std::mutex> lock(mutex_);
-        if (!active_.load()) return;
+        if (!active_.load() || !state_gate_.accept(s.seq())) return;
         const std::uint64_t before =
             independent_->totals().violations + independent_->totals().balance_violations;
         independent_->addState(PlantState{s.seq(), s.t(), s.nj(), s.q().data(), s.tau().data(),
@@ -77,7 +77,8 @@ void MonitorComponent::configure() {
       [this, sink](const msg::JointCommand& c, const SampleInfo&) {
         if (!active_.load()) return;
         std::lock_guard<std::mutex> lock(mutex_);
-        if (active_.load()) matcher_->addCommand(c.seq(), c.nj(), c.tau().data(), sink);
+        if (active_.load() && command_gate_.accept(c.seq()))
+          matcher_->addCommand(c.seq(), c.nj(), c.tau().data(), sink);
       });
   dds_->tanks = std::make_unique<dds::Reader<msg::TankStatePubSubType>>(
       p, topics::kTankState, topics::kTelemetryRecorderProfile,
@@ -87,7 +88,7 @@ void MonitorComponent::configure() {
         const StorageDeclaration declared{
             k.seq(), k.h(), k.port_power(), k.e_min(), k.storage_initial(), k.first_seq()};
         std::lock_guard<std::mutex> lock(mutex_);
-        if (!active_.load()) return;
+        if (!active_.load() || !tank_gate_.accept(k.seq())) return;
         const std::uint64_t before =
             independent_->totals().violations + independent_->totals().balance_violations;
         independent_->addDeclaration(declared);
@@ -234,6 +235,8 @@ void MonitorComponent::deactivate() {
     s.missing_samples = matcher_->missing();
     s.invalid_samples = matcher_->invalid();
     s.stale_samples = matcher_->stale();
+    s.implausible_samples =
+        state_gate_.implausible() + command_gate_.implausible() + tank_gate_.implausible();
     s.pending_at_end = matcher_->pendingAtEnd();
   }
   std::cout << summaryLine(s) << std::endl;

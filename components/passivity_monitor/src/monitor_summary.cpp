@@ -66,6 +66,7 @@ void writeSummaryJson(const std::string& file, const Summary& s) {
   j["missing_samples"] = s.missing_samples;
   j["invalid_samples"] = s.invalid_samples;
   j["stale_samples"] = s.stale_samples;
+  j["implausible_samples"] = s.implausible_samples;
   j["pending_at_end"] = s.pending_at_end;
   j["tolerance"] = s.tolerances.rate;
   j["independent_tolerance"] = s.tolerances.independent;

@@ -10,6 +10,7 @@
 #include "passid/dds/parameter_server.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
+#include "passid/dds/seq_gate.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
 #include "passid_msgs/EventsPubSubTypes.h"
@@ -317,4 +318,17 @@ TEST(DdsRuntime, ProfilesGiveTheDocumentedQos) {
     EXPECT_EQ(hb.seconds, 0);
     EXPECT_EQ(hb.nanosec, 100000000u) << "heartbeat of " << w->get_topic()->get_name();
   }
+}
+
+// A buggy peer's sample far ahead of a stream is refused and counted; the stream goes on.
+TEST(SeqGate, RefusesAJumpFarAheadAndKeepsFollowingTheStream) {
+  passid::dds::SeqGate gate(1000);
+  EXPECT_TRUE(gate.accept(5));  // the first sample sets the stream
+  EXPECT_TRUE(gate.accept(6));
+  EXPECT_FALSE(gate.accept(6 + 1000000000ull));
+  EXPECT_TRUE(gate.accept(7));     // the real stream, not stale behind the jump
+  EXPECT_TRUE(gate.accept(1007));  // a gap of 1000: plausible (lost samples)
+  EXPECT_TRUE(gate.accept(3));     // older: passed on, the caller calls it stale
+  EXPECT_FALSE(gate.accept(2008));
+  EXPECT_EQ(gate.implausible(), 2u);
 }

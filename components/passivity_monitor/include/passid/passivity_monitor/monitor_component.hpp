@@ -9,6 +9,7 @@
 
 #include "passid/dds/command_line.hpp"
 #include "passid/dds/component.hpp"
+#include "passid/dds/seq_gate.hpp"
 #include "passid/passivity_monitor/consistency_check.hpp"
 #include "passid/passivity_monitor/independent_check.hpp"
 #include "passid/passivity_monitor/monitor_config.hpp"
@@ -54,6 +55,9 @@ class MonitorComponent : public dds::Component {
   ReportSchedule schedule_;              // reports; the consistency check's alarms
   ReportSchedule independent_schedule_;  // the independent check's alarms
   std::mutex mutex_;                     // matcher_, balance_, schedule_, the writers' samples
+  // a state, command or tank sample far ahead of its stream (a buggy peer's) is refused before
+  // it reaches the checks: adopted, it would make every real sample after it stale (under mutex_)
+  dds::SeqGate state_gate_, command_gate_, tank_gate_;
   std::atomic<bool> active_{false};
   std::atomic<double> last_t_{0.0};
   bool summarized_ = false;

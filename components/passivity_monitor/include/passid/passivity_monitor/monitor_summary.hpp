@@ -13,10 +13,11 @@ struct Summary {
   Totals totals;  ///< the consistency check
   IndependentTotals independent;
   Tolerances tolerances;
-  std::uint64_t missing_samples = 0;  ///< seqs in the observed range that found no partner
-  std::uint64_t invalid_samples = 0;  ///< matched, but nj out of range or state/command differ
-  std::uint64_t stale_samples = 0;    ///< parts older than the cycles already checked
-  std::uint64_t pending_at_end = 0;   ///< incomplete cycles after the last complete one
+  std::uint64_t missing_samples = 0;      ///< seqs in the observed range that found no partner
+  std::uint64_t invalid_samples = 0;      ///< matched, but nj out of range or state/command differ
+  std::uint64_t stale_samples = 0;        ///< parts older than the cycles already checked
+  std::uint64_t implausible_samples = 0;  ///< refused: a seq far ahead of its stream (SeqGate)
+  std::uint64_t pending_at_end = 0;       ///< incomplete cycles after the last complete one
 };
 
 std::string summaryLine(const Summary& s);

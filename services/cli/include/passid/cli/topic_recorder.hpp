@@ -18,6 +18,7 @@
 #include "passid/cli/run_data.hpp"
 #include "passid/cli/sample_ring.hpp"
 #include "passid/dds/reader.hpp"
+#include "passid/dds/seq_gate.hpp"
 
 namespace passid::cli {
 
@@ -37,10 +38,6 @@ class TopicSink {
   /// The first failed write to the topic's files ("" while none): errno's text, at once.
   virtual std::string writeError() const = 0;
 };
-
-/// A seq more than this ahead of the last one is not believed (a minute at 1 kHz): the sample
-/// is kept out of the data and the gap count, and recorded as implausible.
-inline constexpr std::uint64_t kMaxSeqJump = 60000;
 
 template <class PST>
 class TopicRecorder : public TopicSink {
@@ -179,14 +176,9 @@ class TopicRecorder : public TopicSink {
         return why;
       }
     }
-    if (seq_of_) {
-      const std::uint64_t seq = seq_of_(s);
-      if (have_listener_seq_ && seq > listener_seq_ + kMaxSeqJump) {
-        implausible_.fetch_add(1);
-        return "seq jump";
-      }
-      if (!have_listener_seq_ || seq > listener_seq_) listener_seq_ = seq;
-      have_listener_seq_ = true;
+    if (seq_of_ && !seq_gate_.accept(seq_of_(s))) {  // more than dds::kMaxSeqJump ahead
+      implausible_.fetch_add(1);
+      return "seq jump";
     }
     return nullptr;
   }
@@ -220,8 +212,7 @@ class TopicRecorder : public TopicSink {
   std::string rejected_path_;
   std::array<WriterSequence, kWriters> writers_{};  // listener thread only
   std::atomic<std::uint64_t> lost_{0}, invalid_{0}, implausible_{0};
-  std::uint64_t listener_seq_ = 0;
-  bool have_listener_seq_ = false;
+  dds::SeqGate seq_gate_;  // listener thread only
   mutable std::mutex error_mutex_;
   std::string write_error_;
   std::string line_;
