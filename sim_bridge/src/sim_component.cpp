@@ -131,11 +131,59 @@ void SimComponent::shutdown() {
   dds_.reset();
 }
 
+std::string SimComponent::commandProblem(long seq, const double* tau, int nj) const {
+  const dynamics::Model& model = plant_->model();
+  std::ostringstream o;
+  o.precision(6);
+  if (nj != model.nj) {
+    o << "seq " << seq << ": " << nj << " joints, the robot has " << model.nj;
+    return o.str();
+  }
+  for (int i = 0; i < nj; ++i) {
+    const double limit = model.effort_limit[i];
+    // the controller saturates its torques at these limits itself: beyond them (past rounding)
+    // is a peer that does not know this robot
+    if (std::isfinite(tau[i]) && std::abs(tau[i]) <= limit * (1.0 + 1e-9) + 1e-9) continue;
+    o << "seq " << seq << ": joint " << i << " (" << model.joint_names[static_cast<size_t>(i)]
+      << ") tau=" << tau[i];
+    if (std::isfinite(tau[i])) o << " N.m beyond its effort limit " << limit << " N.m";
+    return o.str();
+  }
+  return "";
+}
+
+void SimComponent::reportRejected(const std::string& problem) {
+  long unreported = 0, total = 0;
+  {
+    std::lock_guard<std::mutex> lock(reject_mutex_);
+    ++rejected_total_;
+    ++rejected_unreported_;
+    rejected_latest_ = problem;
+    const auto now = Clock::now();
+    // the first rejection at once, then one event a second at most: a stream of bad commands
+    // must not flood the events topic
+    if (rejected_total_ > 1 && now - rejected_reported_at_ < std::chrono::seconds(1)) return;
+    rejected_reported_at_ = now;
+    unreported = rejected_unreported_;
+    total = rejected_total_;
+    rejected_unreported_ = 0;
+  }
+  dds_->events->publish(plant_->time(), "command_rejected",
+                        std::to_string(unreported) + " rejected (" + std::to_string(total) +
+                            " in all), the latest: " + problem,
+                        static_cast<double>(total));
+}
+
 void SimComponent::onCommand(long seq, const double* tau, int nj) {
+  // validated where it is received: a bad command is never applied nor repaired; it counts as
+  // no command (real time: the damping fallback after the deadline; lockstep: the state waits)
+  if (const std::string problem = commandProblem(seq, tau, nj); !problem.empty()) {
+    reportRejected(problem);
+    return;
+  }
   {
     std::lock_guard<std::mutex> lock(command_mutex_);
-    if (nj != command_tau_.size()) return;  // a command for another robot: ignored
-    for (int i = 0; i < nj; ++i) command_tau_[i] = std::isfinite(tau[i]) ? tau[i] : 0.0;
+    for (int i = 0; i < nj; ++i) command_tau_[i] = tau[i];
     command_seq_ = seq;
     command_time_ = Clock::now();
     // real time: the latency of a command that answers one of the last states published
@@ -368,8 +416,14 @@ void SimComponent::runRealtime() {
       for (int i = 0; i < nj; ++i) tau_[i] = -options_.damping * plant_->v()[6 + i];
       if (!damping_) {
         damping_ = true;
+        long rejected;
+        {
+          std::lock_guard<std::mutex> lock(reject_mutex_);
+          rejected = rejected_total_;
+        }
         dds_->events->publish(plant_->time(), "damping_on",
-                              "no command for " + std::to_string(options_.deadline_ms) + " ms");
+                              "no valid command for " + std::to_string(options_.deadline_ms) +
+                                  " ms (" + std::to_string(rejected) + " rejected so far)");
       }
     } else if (damping_) {
       damping_ = false;
@@ -384,10 +438,17 @@ void SimComponent::runRealtime() {
 }
 
 void SimComponent::publishTiming() {
-  // "late_commands=N cycles=M state_to_command_p50_us=X state_to_command_p99_us=Y" (the run
-  // summary reads it); lockstep: no step is ever taken without its command
+  // "late_commands=N cycles=M rejected_commands=R state_to_command_p50_us=X
+  // state_to_command_p99_us=Y" (the run summary reads it); lockstep: no step is ever taken
+  // without its command
   std::ostringstream o;
-  o << "late_commands=" << late_commands_ << " cycles=" << steps_.load();
+  long rejected;
+  {
+    std::lock_guard<std::mutex> lock(reject_mutex_);
+    rejected = rejected_total_;
+  }
+  o << "late_commands=" << late_commands_ << " cycles=" << steps_.load()
+    << " rejected_commands=" << rejected;
   if (!wait_us_.empty())
     o << " state_to_command_p50_us=" << run_analysis::quantile(wait_us_, 0.5)
       << " state_to_command_p99_us=" << run_analysis::quantile(wait_us_, 0.99);

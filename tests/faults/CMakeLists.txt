@@ -5,3 +5,6 @@ function(passid_add_fault_test name)
   passid_add_integration_test(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration)
 endfunction()
+
+passid_add_fault_test(test_hostile_peer SOURCES test_hostile_peer.cpp LIBS passid::dds
+  SERVICES passid passid-sim passid-controller passid-planner passid-monitor)

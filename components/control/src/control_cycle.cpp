@@ -189,6 +189,15 @@ const wbc::ControllerOutput& ControlCycle::update(PlantState& s) {
   ++cycles_;
   if (ramps_.anyFinished())
     for (auto& line : ramps_.takeFinished()) event(s.t, "gain_ramp_done", std::move(line));
+  if (supervisor_->detector().gaps() != gaps_reported_) {
+    // a hole in the state stream (README.md, "A gap in the state stream")
+    gaps_reported_ = supervisor_->detector().gaps();
+    const wbc::ContactLossParameters& p = supervisor_->detector().parameters();
+    event(s.t, "state_gap",
+          "no state for " +
+              std::to_string(static_cast<int>(supervisor_->detector().lastGap() * 1e3)) +
+              " ms; the contact-loss force test waits " + std::to_string(p.gap_settle) + " s");
+  }
   if (supervisor_->detector().lost() && !loss_reported_) {
     loss_reported_ = true;
     event(s.t, "contact_lost", supervisor_->detector().reason());

@@ -2,7 +2,10 @@
 #include "passid/controller/controller_component.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <iostream>
+#include <limits>
+#include <sstream>
 #include <thread>
 
 #include "passid/controller/controller_parameters.hpp"
@@ -24,6 +27,9 @@ namespace passid::controller {
 
 namespace topics = dds::topics;
 using Clock = std::chrono::steady_clock;
+/// [s] of plant time a state may lead the stream by beyond twice the wall time since the last
+/// one, and a reordering may lag it by (README.md, "Untrusted states").
+constexpr double kPlausibleLead = 1.0;
 
 struct ControllerComponent::Dds {
   std::unique_ptr<dds::Participant> participant;
@@ -163,6 +169,10 @@ void ControllerComponent::configure() {
       robot.force_torque.push_back(
           {d.wrench_names()[k].to_string(),
            k < d.wrench_frames().size() ? d.wrench_frames()[k].to_string() : std::string()});
+    plant_dt_ = d.time_step();
+    if (!std::isfinite(plant_dt_) || plant_dt_ <= 0.0)
+      throw std::runtime_error("robot_description: time_step " + std::to_string(plant_dt_) +
+                               " s is not a step (> 0)");
     robot.initial_q = Eigen::Map<const Eigen::VectorXd>(
         d.initial_q().data(), static_cast<Eigen::Index>(d.initial_q().size()));
   }
@@ -251,14 +261,26 @@ bool ControllerComponent::spinOnce() {
 void ControllerComponent::onState(const msg::RobotState& state) {
   if (!active_) return;
   const auto t0 = Clock::now();
-  const long seq = static_cast<long>(state.seq());
-  if (seq <= last_seq_) {
+  if (last_seq_ >= 0 && state.seq() <= static_cast<std::uint64_t>(last_seq_)) {
     // stale, or re-sent by the lockstep sim because our command was lost (best-effort 1 kHz
     // topics): each state is computed once; the same command is sent again for a re-sent one
-    if (seq == last_seq_) dds_->command->write(dds_->command_msg);
+    const std::uint64_t behind = static_cast<std::uint64_t>(last_seq_) - state.seq();
+    if (behind == 0)
+      dds_->command->write(dds_->command_msg);
+    else if (static_cast<double>(behind) * plant_dt_ > kPlausibleLead)  // not a reordering
+      reportRejectedState("seq " + std::to_string(state.seq()) + " is " + std::to_string(behind) +
+                          " behind the stream's " + std::to_string(last_seq_) +
+                          " (a restarted plant is not followed: restart the controller)");
     return;
   }
+  if (const std::string problem = implausibleState(state.seq(), state.t()); !problem.empty()) {
+    reportRejectedState(problem);  // not adopted: the real stream goes on being followed
+    return;
+  }
+  const long seq = static_cast<long>(state.seq());
   last_seq_ = seq;
+  adopted_t_ = state.t();
+  adopted_at_ = t0;
   parameters_->applyPending(state.t());  // runtime parameters, between two cycles
   port_->state = &state;
   const wbc::ControllerOutput& out = cycle_->cycle(*port_);  // the one control cycle
@@ -271,6 +293,63 @@ void ControllerComponent::onState(const msg::RobotState& state) {
   dds_->status->write(dds_->status_msg);
   if (cycle_->hasEvents())
     for (const auto& e : cycle_->takeEvents()) dds_->events->publish(e.t, e.kind, e.detail);
+}
+
+std::string ControllerComponent::implausibleState(std::uint64_t seq, double t) const {
+  const double dt = plant_dt_;
+  // the plant's clock: t = seq dt (seq 0 at t 0), up to rounding
+  const double tolerance = 0.5 * dt + 1e-9 * std::abs(t);
+  std::ostringstream o;
+  o.precision(10);
+  o << "seq " << seq << " t=" << t << " s: ";
+  if (!std::isfinite(t)) return o.str() + "t is not finite";
+  if (seq > static_cast<std::uint64_t>(std::numeric_limits<long>::max() / 2))
+    return o.str() + "seq out of range";
+  if (last_seq_ < 0) {
+    // the first state has no history: it must be on the plant's clock and within the run
+    const double expected = static_cast<double>(seq) * dt;
+    if (std::abs(t - expected) > tolerance) {
+      o << "the first state's t is not seq x the plant's step " << dt << " s (" << expected
+        << " s)";
+      return o.str();
+    }
+    if (t > scenario_.duration + kPlausibleLead) {
+      o << "the first state is beyond the run's duration " << scenario_.duration << " s";
+      return o.str();
+    }
+    return "";
+  }
+  const double jump = static_cast<double>(seq - static_cast<std::uint64_t>(last_seq_));
+  // the plant steps in real time at most (lockstep: only on our commands): a jump beyond what
+  // it can have stepped since the last state (twice the wall time, plus a second) is not it
+  const double elapsed = std::chrono::duration<double>(Clock::now() - adopted_at_).count();
+  if (jump * dt > kPlausibleLead + 2.0 * elapsed) {
+    o << static_cast<long long>(jump) << " steps ahead of seq " << last_seq_ << " after " << elapsed
+      << " s: more than the plant can have stepped";
+    return o.str();
+  }
+  const double expected = adopted_t_ + jump * dt;
+  if (std::abs(t - expected) > tolerance) {
+    o << "t does not follow seq " << last_seq_ << " t=" << adopted_t_ << " s at the plant's step "
+      << dt << " s (" << expected << " s)";
+    return o.str();
+  }
+  return "";
+}
+
+void ControllerComponent::reportRejectedState(const std::string& problem) {
+  ++rejected_total_;
+  ++rejected_unreported_;
+  const auto now = Clock::now();
+  // the first rejection at once, then one event a second at most (a stream of bad states must
+  // not flood the events topic)
+  if (rejected_total_ > 1 && now - rejected_reported_at_ < std::chrono::seconds(1)) return;
+  rejected_reported_at_ = now;
+  dds_->events->publish(last_t_, "state_rejected",
+                        std::to_string(rejected_unreported_) + " rejected (" +
+                            std::to_string(rejected_total_) + " in all), the latest: " + problem,
+                        static_cast<double>(rejected_total_));
+  rejected_unreported_ = 0;
 }
 
 void ControllerComponent::publish(const msg::RobotState& state, const wbc::ControllerOutput& out) {

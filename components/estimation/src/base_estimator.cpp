@@ -105,10 +105,14 @@ bool BaseEstimator::update(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<E
   const Eigen::Vector3d omega = R * omega_b;  // world axes
   // Prediction: the IMU point moves with the measured specific force plus gravity.
   const double dt = started_ ? t - t_last_ : 0.0;
-  if (dt > 0.0) {
+  // a hole in the stream: one acceleration sample says nothing of it (no dead reckoning on it)
+  const bool gap = dt > settings_.stream_gap;
+  if (dt > 0.0 && !gap) {
     const Eigen::Vector3d a = R_wi * imu.linear_acceleration + settings_.gravity;
     p_ += v_ * dt + 0.5 * a * dt * dt;
     v_ += a * dt;
+  } else if (gap) {
+    p_ += v_ * dt;
   }
   // Contacts (hysteresis on the normal force); a touch-down anchors the sole where the
   // estimate puts it.
@@ -137,9 +141,9 @@ bool BaseEstimator::update(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<E
     v_meas += w * (-omega.cross(f.r) - R * f.rdot);
     weight += w;
   }
-  if (weight > 0.0 && dt > 0.0) {
-    p_ += blend(settings_.position_crossover, dt) * (p_meas / weight - p_);
-    v_ += blend(settings_.velocity_crossover, dt) * (v_meas / weight - v_);
+  if (weight > 0.0 && dt > 0.0) {  // after a hole: the legs' measurement whole
+    p_ += (gap ? 1.0 : blend(settings_.position_crossover, dt)) * (p_meas / weight - p_);
+    v_ += (gap ? 1.0 : blend(settings_.velocity_crossover, dt)) * (v_meas / weight - v_);
   }
   unsupported_time_ = weight > 0.0 ? 0.0 : unsupported_time_ + std::max(dt, 0.0);
   // Settling feet: the anchor follows where the settled feet's kinematics put the sole (the

@@ -7,7 +7,7 @@ EstimatorSettings EstimatorSettings::fromConfig(const config::Node& n) {
   EstimatorSettings s;
   if (n.isNull()) return s;
   n.onlyKeys({"imu_frame", "feet", "contact_force_on", "contact_force_off", "anchor_settle_time",
-              "velocity_crossover", "position_crossover", "gravity"});
+              "velocity_crossover", "position_crossover", "gravity", "stream_gap"});
   s.imu_frame = n["imu_frame"].text(s.imu_frame);
   if (n.has("feet")) {
     s.feet.clear();
@@ -26,6 +26,7 @@ EstimatorSettings EstimatorSettings::fromConfig(const config::Node& n) {
   s.anchor_settle_time = n["anchor_settle_time"].positive(s.anchor_settle_time);
   s.velocity_crossover = n["velocity_crossover"].positive(s.velocity_crossover);
   s.position_crossover = n["position_crossover"].positive(s.position_crossover);
+  s.stream_gap = n["stream_gap"].positive(s.stream_gap);
   if (n.has("gravity")) {
     const std::vector<double> g = n["gravity"].numbers(3);
     s.gravity = Eigen::Vector3d(g[0], g[1], g[2]);

@@ -279,6 +279,8 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     s.contact_loss.force_floor = need(cl, "force_floor").number();
     s.contact_loss.debounce = need(cl, "debounce").number();
     s.contact_loss.max_normal_travel = need(cl, "max_normal_travel").number();
+    s.contact_loss.stream_gap = cl["stream_gap"].number(s.contact_loss.stream_gap);
+    s.contact_loss.gap_settle = cl["gap_settle"].number(s.contact_loss.gap_settle);
     if (const std::string why = s.contact_loss.validate(); !why.empty())
       cl.fail(why.substr(0, why.find(':')), why.substr(why.find(':') + 2));
     const Node resp = need(ctl, "response");

@@ -19,20 +19,36 @@ std::string ContactLossParameters::validate() const {
   if (!std::isfinite(debounce) || debounce < 0.0) return bad("debounce", debounce, "must be >= 0");
   if (!std::isfinite(max_normal_travel) || max_normal_travel < 0.0)
     return bad("max_normal_travel", max_normal_travel, "must be >= 0");
+  if (!std::isfinite(stream_gap) || stream_gap <= 0.0)
+    return bad("stream_gap", stream_gap, "must be > 0");
+  if (!std::isfinite(gap_settle) || gap_settle < 0.0)
+    return bad("gap_settle", gap_settle, "must be >= 0");
   return "";
 }
 
 ContactLossDetector::ContactLossDetector(const ContactLossParameters& p) : p_(p) {}
 
 void ContactLossDetector::reset() {
-  armed_ = lost_ = below_ = false;
+  armed_ = lost_ = below_ = settling_ = false;
   lost_time_ = below_since_ = 0.0;
+  settle_until_ = -std::numeric_limits<double>::infinity();
   reason_ = "";
 }
 
 bool ContactLossDetector::update(double t, bool force_task_active, double desired_normal,
                                  double measured_normal, const Eigen::Vector3d& contact_point,
                                  const Eigen::Vector3d& normal) {
+  // A gap in the stream: no sample of the force in between, and the plant was not under this
+  // controller meanwhile. The low-force count restarts, and low force counts again only
+  // gap_settle after the gap (the contact rings after it); the travel test goes on.
+  if (!std::isnan(last_t_) && t - last_t_ > p_.stream_gap) {
+    ++gaps_;
+    last_gap_ = t - last_t_;
+    below_ = false;
+    settle_until_ = t + p_.gap_settle;
+  }
+  last_t_ = t;
+  settling_ = t < settle_until_ - 1e-9;
   if (lost_) return true;
   const bool should_arm = force_task_active && desired_normal >= p_.min_desired_force;
   if (!should_arm) {
@@ -45,7 +61,7 @@ bool ContactLossDetector::update(double t, bool force_task_active, double desire
     below_ = false;
   }
   const double threshold = std::max(p_.force_floor, p_.force_fraction * desired_normal);
-  if (measured_normal < threshold) {
+  if (measured_normal < threshold && !settling_) {
     if (!below_) {
       below_ = true;
       below_since_ = t;

@@ -273,6 +273,7 @@ json summaryJson(const scenario::Scenario& s, const RecordedRun& run,
   // the sim's own timing (event `timing`): steps taken without the command for their state,
   // and the state-to-command latency it measured; null when the run has no such event
   j["late_commands"] = nullptr;
+  j["rejected_commands"] = nullptr;  // commands the sim refused (non-finite, beyond the limits)
   j["timed_cycles"] = nullptr;
   j["state_to_command_p50_us"] = nullptr;
   j["state_to_command_p99_us"] = nullptr;
@@ -286,7 +287,7 @@ json summaryJson(const scenario::Scenario& s, const RecordedRun& run,
       char* end = nullptr;
       const double x = std::strtod(value.c_str(), &end);
       if (end == value.c_str() || *end != '\0' || !std::isfinite(x)) continue;  // not a number
-      if (key == "late_commands" || key == "cycles")
+      if (key == "late_commands" || key == "cycles" || key == "rejected_commands")
         j[key == "cycles" ? "timed_cycles" : key] = static_cast<long long>(x);
       else if (key == "state_to_command_p50_us" || key == "state_to_command_p99_us")
         j[key] = x;

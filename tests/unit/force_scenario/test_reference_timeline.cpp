@@ -204,8 +204,8 @@ TEST(ContactLossDetector, DebouncedLowForceOrTravelThroughTheSurface) {
   // Not armed below the minimum desired force, nor with the force task off.
   for (int k = 0; k < 200; ++k) EXPECT_FALSE(d.update(k * 1e-3, true, 3.0, 0.0, x0, n));
   for (int k = 0; k < 200; ++k) EXPECT_FALSE(d.update(k * 1e-3, false, 30.0, 0.0, x0, n));
-  // A 40 ms dip below 9 N (= 0.3 x 30 N) is not a loss; 50 ms is.
-  double t = 1.0;
+  // A 40 ms dip below 9 N (= 0.3 x 30 N) is not a loss; 50 ms is (no gap in the updates).
+  double t = 0.2;
   for (int k = 0; k < 40; ++k, t += 1e-3) EXPECT_FALSE(d.update(t, true, 30.0, 5.0, x0, n));
   EXPECT_FALSE(d.update(t, true, 30.0, 30.0, x0, n));
   t += 1e-3;
@@ -224,6 +224,37 @@ TEST(ContactLossDetector, DebouncedLowForceOrTravelThroughTheSurface) {
   EXPECT_STREQ(d.reason(), "travel");
   p.force_fraction = 1.5;
   EXPECT_NE(p.validate().find("force_fraction"), std::string::npos);
+}
+
+// Issue #20: a hole in the stream of updates (a stalled controller) is not a loss: the low-force
+// count restarts and resumes gap_settle after the gap; the travel test does not wait.
+TEST(ContactLossDetector, AGapInTheStreamIsNotALossTheForceCountsAgainAfterTheSettle) {
+  wbc::ContactLossParameters p;  // 5 N to arm, 0.3 x desired or 2 N, 50 ms, 3 cm
+  p.stream_gap = 0.02;
+  p.gap_settle = 0.5;
+  ASSERT_EQ(p.validate(), "");
+  const Eigen::Vector3d n = Eigen::Vector3d::UnitZ(), x0 = Eigen::Vector3d::Zero();
+  wbc::ContactLossDetector d(p);
+  double t = 0.0;
+  for (int k = 0; k < 100; ++k, t += 1e-3) EXPECT_FALSE(d.update(t, true, 10.0, 10.0, x0, n));
+  EXPECT_FALSE(d.update(t, true, 10.0, 0.5, x0, n));  // low force, then 200 ms of nothing
+  t += 0.2;
+  const double resumed = t;
+  // low force from then on: counted again only after the settle, then debounced
+  while (!d.update(t, true, 10.0, 0.5, x0, n) && t < resumed + 2.0) t += 1e-3;
+  EXPECT_EQ(d.gaps(), 1);
+  EXPECT_STREQ(d.reason(), "force");
+  EXPECT_NEAR(d.lostTime() - resumed, 0.55, 1.5e-3);
+  // the travel through the surface during the settle: at once
+  wbc::ContactLossDetector e(p);
+  for (t = 0.0; t < 0.1; t += 1e-3) EXPECT_FALSE(e.update(t, true, 10.0, 10.0, x0, n));
+  t += 0.2;
+  EXPECT_FALSE(e.update(t, true, 10.0, 0.0, -0.01 * n, n));
+  EXPECT_TRUE(e.settling());
+  EXPECT_TRUE(e.update(t + 1e-3, true, 10.0, 0.0, -0.031 * n, n));
+  EXPECT_STREQ(e.reason(), "travel");
+  p.stream_gap = 0.0;
+  EXPECT_NE(p.validate().find("stream_gap"), std::string::npos);
 }
 
 TEST(Scenario, LoadsWithOverridesAndMergesTheControllerSection) {

@@ -58,6 +58,12 @@ class SimComponent : public dds::Component {
   void publishState(long seq);
   void afterStep();
   void onCommand(long seq, const double* tau, int nj);
+  /// Why a received command cannot be applied ("" when it can): its joint count, or the first
+  /// joint whose torque is non-finite or beyond the URDF effort limit (README.md).
+  std::string commandProblem(long seq, const double* tau, int nj) const;
+  /// Counts a rejected command and publishes `command_rejected`: the first at once, then at
+  /// most one a second with the count since the last one (DDS thread).
+  void reportRejected(const std::string& problem);
   /// Lockstep: the command for the current state arrived (on the DDS thread): step, publish.
   void lockstepStep();
 
@@ -93,6 +99,12 @@ class SimComponent : public dds::Component {
   std::array<Clock::time_point, kPublishRing> publish_time_{};
   long realtime_published_ = -1;  // the newest published state (under command_mutex_)
   long late_commands_ = 0;        // real time: plant steps taken without their state's command
+  // rejected commands (README.md, "Untrusted commands"): the run's total, those since the last
+  // command_rejected event, and when that event went out (under reject_mutex_)
+  std::mutex reject_mutex_;
+  long rejected_total_ = 0, rejected_unreported_ = 0;
+  Clock::time_point rejected_reported_at_{};
+  std::string rejected_latest_;
   /// The run's timing as the sim saw it: an event `timing` (README.md), before scenario_end.
   void publishTiming();
   std::vector<std::pair<std::string, bool>> bodies_present_;

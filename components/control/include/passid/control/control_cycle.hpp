@@ -156,6 +156,7 @@ class ControlCycle {
   double last_t_ = -1e300;
   long cycles_ = 0;
   bool loss_reported_ = false;
+  long gaps_reported_ = 0;  // the detector's stream gaps reported as state_gap events
   std::vector<Event> events_;
 };
 

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -54,6 +56,12 @@ class ControllerComponent : public dds::Component {
   void onState(const msg::RobotState& state);
   void onReferences(const msg::References& part);
   void publish(const msg::RobotState& state, const wbc::ControllerOutput& out);
+  /// Why a state ahead of the last one (or the first) cannot be the plant's ("" when it can):
+  /// seq and t against the stream so far at the plant's step (README.md, "Untrusted states").
+  std::string implausibleState(std::uint64_t seq, double t) const;
+  /// Counts a rejected state and publishes `state_rejected`: the first at once, then at most
+  /// one a second with the count since the last one.
+  void reportRejectedState(const std::string& problem);
 
   ControllerOptions options_;
   scenario::Scenario scenario_;
@@ -65,6 +73,11 @@ class ControllerComponent : public dds::Component {
 
   long last_seq_ = -1;
   double last_t_ = 0.0;
+  // the stream the controller follows (state DDS thread only): the plant's step (the
+  // description's), the last adopted state's t and when it came; rejected states
+  double plant_dt_ = 0.0, adopted_t_ = 0.0;
+  std::chrono::steady_clock::time_point adopted_at_{}, rejected_reported_at_{};
+  long rejected_total_ = 0, rejected_unreported_ = 0;
   std::atomic<long> cycles_{0};
   std::atomic<bool> active_{false}, have_description_{false}, have_plan_{false};
   std::atomic<unsigned> plan_id_{0};

@@ -31,6 +31,10 @@ struct EstimatorSettings {
   /// [Hz] crossover of the complementary filters: below it the leg kinematics rule, above it
   /// the integrated accelerometer.
   double velocity_crossover = 5.0, position_crossover = 1.0;
+  /// [s] a step longer than this is a hole in the state stream (the controller did not run):
+  /// the accelerometer's one sample is not integrated over it (a 200 ms hole put the base
+  /// centimetres off); the legs' measurement, when a foot is in contact, is taken whole.
+  double stream_gap = 0.02;
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< world [m/s^2]
 
   /// The controller file's `estimator` section (absent: these defaults); bad values raise

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 
 namespace passid::wbc {
@@ -18,6 +19,12 @@ struct ContactLossParameters {
   /// or when the contact point moved this far [m] along -normal (through the surface) from
   /// where it was when the detector armed (0 disables).
   double max_normal_travel = 0.03;
+  /// A hole in the stream of updates longer than this [s] (the controller did not run: stopped,
+  /// starved; the plant went on, in real time under the sim's damping fallback) is a gap ...
+  double stream_gap = 0.02;
+  /// ... after which the force criterion waits this long [s] before it counts low force again
+  /// (the contact rings after the plant was left to itself); the travel criterion does not wait.
+  double gap_settle = 0.5;
 
   /// Why the parameters are unusable ("" when fine); names the field and the value.
   std::string validate() const;
@@ -43,11 +50,22 @@ class ContactLossDetector {
   const char* reason() const { return reason_; }
   /// Forget the loss and disarm (a new contact).
   void reset();
+  /// Gaps in the stream of updates seen so far (stream_gap), and whether the force criterion
+  /// is waiting after one (gap_settle).
+  long gaps() const { return gaps_; }
+  double lastGap() const { return last_gap_; }  ///< [s] the last gap's length
+  bool settling() const { return settling_; }
 
  private:
   ContactLossParameters p_;
   bool armed_ = false, lost_ = false, below_ = false;
   double below_since_ = 0.0, lost_time_ = 0.0;
+  // the last update's time (NaN before the first), the end of the wait after a gap
+  double last_t_ = std::numeric_limits<double>::quiet_NaN();
+  double settle_until_ = -std::numeric_limits<double>::infinity();
+  bool settling_ = false;
+  long gaps_ = 0;
+  double last_gap_ = 0.0;
   Eigen::Vector3d anchor_ = Eigen::Vector3d::Zero();
   const char* reason_ = "";
 };
