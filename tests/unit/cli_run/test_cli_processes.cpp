@@ -296,6 +296,7 @@ TEST(PassidRun, ShortLockstepRunWritesTheRunFolder) {
   EXPECT_TRUE(summary["commands_per_state"]["ok"].get<bool>());
   // lockstep: the sim never steps a state without its command; it timed every step's wait
   EXPECT_EQ(summary["late_commands"], 0);
+  EXPECT_EQ(summary["rejected_commands"], 0);  // the controller's commands are all valid (#20)
   EXPECT_EQ(summary["timed_cycles"], summary["commands_per_state"]["states"]);
   EXPECT_GT(summary["state_to_command_p50_us"].get<double>(), 0.0);
   EXPECT_GE(summary["state_to_command_p99_us"].get<double>(),
