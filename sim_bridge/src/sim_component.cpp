@@ -168,7 +168,7 @@ void SimComponent::reportRejected(const std::string& problem) {
     total = rejected_total_;
     rejected_unreported_ = 0;
   }
-  dds_->events->publish(plant_->time(), "command_rejected",
+  dds_->events->publish(plant_time_.load(), "command_rejected",
                         std::to_string(unreported) + " rejected (" + std::to_string(total) +
                             " in all), the latest: " + problem,
                         static_cast<double>(total));
@@ -253,6 +253,7 @@ void SimComponent::publishState(long seq) {
 
 void SimComponent::afterStep() {
   steps_.fetch_add(1);
+  plant_time_ = plant_->time();
   if (plant_->fallen() && !fell_reported_) {
     fell_reported_ = true;
     dds_->events->publish(plant_->time(), "fell", plant_->fallEvent()->reason, plant_->time());

@@ -105,6 +105,8 @@ class SimComponent : public dds::Component {
   long rejected_total_ = 0, rejected_unreported_ = 0;
   Clock::time_point rejected_reported_at_{};
   std::string rejected_latest_;
+  std::atomic<double> plant_time_{
+      0.0};  // the plant's time after the last step (for the DDS thread)
   /// The run's timing as the sim saw it: an event `timing` (README.md), before scenario_end.
   void publishTiming();
   std::vector<std::pair<std::string, bool>> bodies_present_;
