@@ -14,3 +14,5 @@ passid_add_fault_test(test_bad_urdf SOURCES test_bad_urdf.cpp LIBS passid::dynam
   SERVICES passid)
 passid_add_fault_test(test_parameter_flood SOURCES test_parameter_flood.cpp LIBS passid::dds
   SERVICES passid passid-sim passid-controller passid-planner)
+passid_add_fault_test(test_hostile_peer SOURCES test_hostile_peer.cpp LIBS passid::dds
+  SERVICES passid passid-sim passid-controller passid-planner passid-monitor)
