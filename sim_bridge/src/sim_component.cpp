@@ -132,10 +132,11 @@ void SimComponent::shutdown() {
 }
 
 std::string SimComponent::commandProblem(long seq, const double* tau, int nj) const {
+  // judged on numbers; the text is made only for a refused command (a valid one, every cycle,
+  // allocates nothing)
   const dynamics::Model& model = plant_->model();
-  std::ostringstream o;
-  o.precision(6);
   if (nj != model.nj) {
+    std::ostringstream o;
     o << "seq " << seq << ": " << nj << " joints, the robot has " << model.nj;
     return o.str();
   }
@@ -144,12 +145,14 @@ std::string SimComponent::commandProblem(long seq, const double* tau, int nj) co
     // the controller saturates its torques at these limits itself: beyond them (past rounding)
     // is a peer that does not know this robot
     if (std::isfinite(tau[i]) && std::abs(tau[i]) <= limit * (1.0 + 1e-9) + 1e-9) continue;
+    std::ostringstream o;
+    o.precision(6);
     o << "seq " << seq << ": joint " << i << " (" << model.joint_names[static_cast<size_t>(i)]
       << ") tau=" << tau[i];
     if (std::isfinite(tau[i])) o << " N.m beyond its effort limit " << limit << " N.m";
     return o.str();
   }
-  return "";
+  return {};
 }
 
 void SimComponent::reportRejected(const std::string& problem) {

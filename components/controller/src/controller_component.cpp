@@ -296,45 +296,43 @@ void ControllerComponent::onState(const msg::RobotState& state) {
 }
 
 std::string ControllerComponent::implausibleState(std::uint64_t seq, double t) const {
+  // judged on numbers only; the text is made when a state is refused (the accepted path, every
+  // cycle, allocates nothing)
   const double dt = plant_dt_;
+  auto refuse = [&](const auto&... why) {
+    std::ostringstream o;
+    o.precision(10);
+    o << "seq " << seq << " t=" << t << " s: ";
+    (o << ... << why);
+    return o.str();
+  };
   // the plant's clock: t = seq dt (seq 0 at t 0), up to rounding
   const double tolerance = 0.5 * dt + 1e-9 * std::abs(t);
-  std::ostringstream o;
-  o.precision(10);
-  o << "seq " << seq << " t=" << t << " s: ";
-  if (!std::isfinite(t)) return o.str() + "t is not finite";
+  if (!std::isfinite(t)) return refuse("t is not finite");
   if (seq > static_cast<std::uint64_t>(std::numeric_limits<long>::max() / 2))
-    return o.str() + "seq out of range";
+    return refuse("seq out of range");
   if (last_seq_ < 0) {
     // the first state has no history: it must be on the plant's clock and within the run
     const double expected = static_cast<double>(seq) * dt;
-    if (std::abs(t - expected) > tolerance) {
-      o << "the first state's t is not seq x the plant's step " << dt << " s (" << expected
-        << " s)";
-      return o.str();
-    }
-    if (t > scenario_.duration + kPlausibleLead) {
-      o << "the first state is beyond the run's duration " << scenario_.duration << " s";
-      return o.str();
-    }
-    return "";
+    if (std::abs(t - expected) > tolerance)
+      return refuse("the first state's t is not seq x the plant's step ", dt, " s (", expected,
+                    " s)");
+    if (t > scenario_.duration + kPlausibleLead)
+      return refuse("the first state is beyond the run's duration ", scenario_.duration, " s");
+    return {};
   }
   const double jump = static_cast<double>(seq - static_cast<std::uint64_t>(last_seq_));
   // the plant steps in real time at most (lockstep: only on our commands): a jump beyond what
   // it can have stepped since the last state (twice the wall time, plus a second) is not it
   const double elapsed = std::chrono::duration<double>(Clock::now() - adopted_at_).count();
-  if (jump * dt > kPlausibleLead + 2.0 * elapsed) {
-    o << static_cast<long long>(jump) << " steps ahead of seq " << last_seq_ << " after " << elapsed
-      << " s: more than the plant can have stepped";
-    return o.str();
-  }
+  if (jump * dt > kPlausibleLead + 2.0 * elapsed)
+    return refuse(static_cast<long long>(jump), " steps ahead of seq ", last_seq_, " after ",
+                  elapsed, " s: more than the plant can have stepped");
   const double expected = adopted_t_ + jump * dt;
-  if (std::abs(t - expected) > tolerance) {
-    o << "t does not follow seq " << last_seq_ << " t=" << adopted_t_ << " s at the plant's step "
-      << dt << " s (" << expected << " s)";
-    return o.str();
-  }
-  return "";
+  if (std::abs(t - expected) > tolerance)
+    return refuse("t does not follow seq ", last_seq_, " t=", adopted_t_, " s at the plant's step ",
+                  dt, " s (", expected, " s)");
+  return {};
 }
 
 void ControllerComponent::reportRejectedState(const std::string& problem) {

@@ -286,7 +286,7 @@ TEST(CommandCheck, LostCommandsAreTheWritersGapsTheRestWereNotSent) {
   commands.topic = "joint_command";
   run.topics.push_back(commands);
   pc::CommandCheck check = pc::checkCommandsPerState(run);
-  EXPECT_EQ(check.states, 20u);  // the last state's command may still be on its way
+  EXPECT_EQ(check.states, 20u);           // the last state's command may still be on its way
   EXPECT_EQ(check.lost_by_recorder, 0u);  // the writer's sequence numbers have no gap
   EXPECT_EQ(check.not_sent, 7u);          // 0, 1, 2 and 8..11
   run.topics.back().lost = 4;             // the writer wrote 4 that never arrived

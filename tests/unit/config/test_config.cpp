@@ -84,7 +84,7 @@ TEST(ConfigSources, MergesAndOverridesKeepEachValuesSource) {
   EXPECT_EQ(merged["dt"].source(), "controller.yaml");
   EXPECT_EQ(merged["tank"]["e_max"].source(), "scenario.yaml");
   EXPECT_EQ(merged["tank"]["e_min"].source(), "--set controller.tank.e_min=0.2");
-  EXPECT_EQ(merged["tasks"][1]["kp"].source(), "scenario.yaml");  // b: merged by name
+  EXPECT_EQ(merged["tasks"][1]["kp"].source(), "scenario.yaml");      // b: merged by name
   EXPECT_EQ(merged["tasks"][0]["name"].source(), "controller.yaml");  // a: not in the scenario
   EXPECT_EQ(merged["tasks"][0]["kp"].source(), "--set controller.tasks.a.kp=7");
   EXPECT_EQ(errorOf([&] { merged["tank"]["e_min"].fail("too small"); }),

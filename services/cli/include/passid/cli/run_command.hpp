@@ -16,7 +16,7 @@ struct RunOptions {
   int domain = 0;
   std::string ns = "/talos";
   bool quiet = false;
-  bool check = false;  ///< validate everything the services would read, start nothing
+  bool check = false;           ///< validate everything the services would read, start nothing
   double stall_timeout = 60.0;  ///< [s] wall time without progress in sim time before giving up
   int rt_priority = 0;          ///< SCHED_FIFO priority of the sim and the controller (0: default)
   bool pin = false;             ///< the sim on the first CPU, the controller on the last
