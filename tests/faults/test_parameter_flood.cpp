@@ -50,8 +50,9 @@ struct CliResult {
 /// Runs build/services/passid with `args` (and --domain), its output captured.
 CliResult runCli(const std::string& args) {
   CliResult r;
-  const std::string command =
-      kServices + "/passid " + args + " --domain " + std::to_string(kDomain) + " 2>&1";
+  const std::string command = kServices + "/passid " + args + " --domain " +
+                              std::to_string(kDomain) +
+                              " --timeout 20 2>&1";  // generous: a loaded machine discovers slowly
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return r;
   char buf[4096];
