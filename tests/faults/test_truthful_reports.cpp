@@ -85,6 +85,12 @@ class PassidRun {
   ~PassidRun() {
     for (const char* exe : {"passid-controller", "passid-monitor"})
       if (const int pid = pidOf(exe, domain_); pid > 0) ::kill(pid, SIGCONT);
+    child_.reset();
+    if (!::testing::Test::HasFailure()) {  // kept for a look when the test failed
+      std::error_code ec;
+      fs::remove_all(out_, ec);
+      fs::remove(log_, ec);
+    }
   }
 
   /// Waits (bounded) until the plant's time passes `t`; false on timeout or a finished run.
@@ -159,7 +165,8 @@ std::pair<double, bool> recordedBaseHeight(const fs::path& csv) {
 }
 
 fs::path tempDir(const std::string& name) {
-  return fs::path(::testing::TempDir()) / ("passid_reports_" + std::to_string(::getpid())) / name;
+  return fs::path(::testing::TempDir()) /
+         ("passid_reports_" + name + "_" + std::to_string(::getpid()));
 }
 
 }  // namespace
@@ -193,18 +200,21 @@ TEST(TruthfulReports, AKilledControllerAndMonitorAreNotReportedAsAHealthyRun) {
                            s["commands_per_state"]["lost_by_recorder"].get<long>()));
 }
 
-// The controller stopped for 0.3 s in real time: the ~300 states it never answered are commands
-// not sent; lost_by_recorder is what the controller's writer sequence numbers say was lost.
+// The controller stopped for 0.2 s in real time: the ~200 states it never answered are commands
+// not sent; lost_by_recorder is what the controller's writer sequence numbers say was lost. The
+// robot sags under the sim's damping meanwhile and is caught again (0.3 s is not survived:
+// tests/faults/README.md).
 TEST(TruthfulReports, CommandsAStoppedControllerNeverSentAreNotCountedAsLost) {
   PassidRun run(tempDir("stopped"), 222, {"--mode", "realtime", "--set", "duration=6"});
   ASSERT_TRUE(run.waitSimTime(2.0)) << run.log();
   ASSERT_GT(run.signal("passid-controller", SIGSTOP), 0);
-  std::this_thread::sleep_for(300ms);
+  std::this_thread::sleep_for(200ms);
   run.signal("passid-controller", SIGCONT);
   EXPECT_EQ(run.wait(60.0), 0) << run.log();
   const json s = run.summary();
+  EXPECT_FALSE(s["fell"].get<bool>()) << s["min_base_height"];
   const json& c = s["commands_per_state"];
-  EXPECT_GE(c["not_sent"].get<long>(), 150) << c << s["topics"].dump(1);
+  EXPECT_GE(c["not_sent"].get<long>(), 100) << c << s["topics"].dump(1);
   EXPECT_LE(c["lost_by_recorder"].get<long>(),
             s["topics"]["joint_command"]["lost"].get<long>() +
                 s["topics"]["joint_command"]["dropped"].get<long>());
@@ -286,22 +296,25 @@ TEST(TruthfulReports, AFullDiskEndsTheRunIncompleteWithNoTruncatedResultFile) {
     GTEST_SKIP() << "cannot mount a tmpfs here (needs CAP_SYS_ADMIN): " << std::strerror(errno);
   struct Unmount {
     fs::path p;
-    ~Unmount() { ::umount2(p.c_str(), MNT_DETACH); }
+    ~Unmount() {
+      ::umount2(p.c_str(), MNT_DETACH);
+      std::error_code ec;
+      fs::remove_all(p, ec);
+    }
   } unmount{mount_point};
-  int code = -2;
-  std::string log;
-  {
-    PassidRun run(mount_point / "run", 225, {"--set", "duration=45"});
-    code = run.wait(120.0);
-    log = run.log();
-  }
+  PassidRun run(mount_point / "run", 225, {"--set", "duration=45"});
+  const int code = run.wait(120.0);
+  const std::string log = run.log();
   EXPECT_EQ(code, 1) << log;
   EXPECT_NE(log.find("the run folder cannot be written"), std::string::npos) << log;
   EXPECT_NE(log.find("No space left on device"), std::string::npos) << log;
+  int whole = 0;
   for (const char* file : {"summary.json", "monitor.json"}) {
     const fs::path p = mount_point / "run" / file;
     if (!fs::exists(p)) continue;  // not written at all: the disk was full
     EXPECT_GT(fs::file_size(p), 0u) << p;
     EXPECT_NO_THROW(readJson(p)) << p << " is not whole";
+    ++whole;
   }
+  std::cout << whole << " of 2 result files written whole, the others absent\n";
 }
