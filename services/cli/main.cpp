@@ -24,12 +24,12 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
-  } catch (const passid::dynamics::ModelError& e) {
+  } catch (const passid::dynamics::ModelError& e) {  // bad input: 2, as for a scenario
     std::cerr << "passid: error: " << e.what() << "\n";
-    return 1;
+    return 2;
   } catch (const passid::cli::InputError& e) {
     std::cerr << "passid: error: " << e.what() << "\n";
-    return 1;
+    return 2;
   } catch (const passid::cli::ExitStatus& e) {
     return e.code;
   } catch (const std::exception& e) {

@@ -150,7 +150,7 @@ TEST(BadUrdf, NegativeEffortLimitIsRejected) {
                  {"joint 'leg_left_1_joint'", "effort -100 must be >= 0"});
 }
 
-TEST(BadUrdf, ModelInspectExitsNonZeroNamingLinkAndField) {
+TEST(BadUrdf, ModelInspectExitsTwoNamingLinkAndField) {
   const std::string path = mutatedTalos("inspect_triangle", kBaseIzz, "izz=\"0.30000000000\"");
   FILE* pipe = ::popen((kPassid + " model inspect '" + path + "' 2>&1").c_str(), "r");
   ASSERT_NE(pipe, nullptr);
@@ -163,7 +163,7 @@ TEST(BadUrdf, ModelInspectExitsNonZeroNamingLinkAndField) {
   }
   const int status = ::pclose(pipe);
   ASSERT_TRUE(WIFEXITED(status)) << out;
-  EXPECT_NE(WEXITSTATUS(status), 0) << out;
+  EXPECT_EQ(WEXITSTATUS(status), 2) << out;  // bad input, as for `passid run`
   EXPECT_NE(out.find(path), std::string::npos) << out;
   EXPECT_NE(out.find("link 'base_link'"), std::string::npos) << out;
   EXPECT_NE(out.find("triangle inequality"), std::string::npos) << out;
