@@ -30,3 +30,5 @@ passid_add_integration_test(test_gain_ramp_allocation SOURCES test_gain_ramp_all
 passid_add_integration_test(test_external_walk_plan SOURCES test_external_walk_plan.cpp
   LIBS passid::dds passid::planner_bridge passid::sim_bridge_core SERVICES passid-sim
   passid-planner)
+passid_add_integration_test(test_stress_lockstep SOURCES test_stress_lockstep.cpp
+  SERVICES passid passid-sim passid-controller passid-planner passid-monitor)
