@@ -155,33 +155,11 @@ std::string SimComponent::commandProblem(long seq, const double* tau, int nj) co
   return {};
 }
 
-void SimComponent::reportRejected(const std::string& problem) {
-  long unreported = 0, total = 0;
-  {
-    std::lock_guard<std::mutex> lock(reject_mutex_);
-    ++rejected_total_;
-    ++rejected_unreported_;
-    rejected_latest_ = problem;
-    const auto now = Clock::now();
-    // the first rejection at once, then one event a second at most: a stream of bad commands
-    // must not flood the events topic
-    if (rejected_total_ > 1 && now - rejected_reported_at_ < std::chrono::seconds(1)) return;
-    rejected_reported_at_ = now;
-    unreported = rejected_unreported_;
-    total = rejected_total_;
-    rejected_unreported_ = 0;
-  }
-  dds_->events->publish(plant_time_.load(), "command_rejected",
-                        std::to_string(unreported) + " rejected (" + std::to_string(total) +
-                            " in all), the latest: " + problem,
-                        static_cast<double>(total));
-}
-
 void SimComponent::onCommand(long seq, const double* tau, int nj) {
   // validated where it is received: a bad command is never applied nor repaired; it counts as
   // no command (real time: the damping fallback after the deadline; lockstep: the state waits)
   if (const std::string problem = commandProblem(seq, tau, nj); !problem.empty()) {
-    reportRejected(problem);
+    rejected_.add(*dds_->events, plant_time_.load(), problem);
     return;
   }
   {
@@ -420,14 +398,10 @@ void SimComponent::runRealtime() {
       for (int i = 0; i < nj; ++i) tau_[i] = -options_.damping * plant_->v()[6 + i];
       if (!damping_) {
         damping_ = true;
-        long rejected;
-        {
-          std::lock_guard<std::mutex> lock(reject_mutex_);
-          rejected = rejected_total_;
-        }
         dds_->events->publish(plant_->time(), "damping_on",
                               "no valid command for " + std::to_string(options_.deadline_ms) +
-                                  " ms (" + std::to_string(rejected) + " rejected so far)");
+                                  " ms (" + std::to_string(rejected_.total()) +
+                                  " rejected so far)");
       }
     } else if (damping_) {
       damping_ = false;
@@ -446,13 +420,8 @@ void SimComponent::publishTiming() {
   // state_to_command_p99_us=Y" (the run summary reads it); lockstep: no step is ever taken
   // without its command
   std::ostringstream o;
-  long rejected;
-  {
-    std::lock_guard<std::mutex> lock(reject_mutex_);
-    rejected = rejected_total_;
-  }
   o << "late_commands=" << late_commands_ << " cycles=" << steps_.load()
-    << " rejected_commands=" << rejected;
+    << " rejected_commands=" << rejected_.total();
   if (!wait_us_.empty())
     o << " state_to_command_p50_us=" << run_analysis::quantile(wait_us_, 0.5)
       << " state_to_command_p99_us=" << run_analysis::quantile(wait_us_, 0.99);

@@ -16,33 +16,14 @@
 #include "integration_util.hpp"
 
 namespace fs = std::filesystem;
-using passid::itest::Clock;
 
 namespace {
 
 const std::string kConfig = PASSID_CONFIG_DIR;
 const std::string kPassid = std::string(PASSID_SERVICES_DIR) + "/passid";
 
-struct Result {
-  int code = -1;
-  std::string output;
-  double seconds = 0.0;
-};
-
-/// Runs a command with its stderr and stdout captured; its exit code and wall time.
-Result runCaptured(const std::string& command) {
-  Result r;
-  const auto t0 = Clock::now();
-  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
-  if (p == nullptr) return r;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, p)) > 0;)
-    r.output.append(buffer, n);
-  const int status = ::pclose(p);
-  r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = passid::itest::Captured;
+using passid::itest::runCaptured;
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);

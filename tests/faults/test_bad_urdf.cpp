@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "integration_util.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
 
 namespace {
@@ -152,18 +153,10 @@ TEST(BadUrdf, NegativeEffortLimitIsRejected) {
 
 TEST(BadUrdf, ModelInspectExitsTwoNamingLinkAndField) {
   const std::string path = mutatedTalos("inspect_triangle", kBaseIzz, "izz=\"0.30000000000\"");
-  FILE* pipe = ::popen((kPassid + " model inspect '" + path + "' 2>&1").c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  char buf[4096];
-  for (int i = 0; i < 10000; ++i) {  // bounded: the output is a few lines
-    const std::size_t n = std::fread(buf, 1, sizeof buf, pipe);
-    if (n == 0) break;
-    out.append(buf, n);
-  }
-  const int status = ::pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status)) << out;
-  EXPECT_EQ(WEXITSTATUS(status), 2) << out;  // bad input, as for `passid run`
+  const passid::itest::Captured r =
+      passid::itest::runCaptured(kPassid + " model inspect '" + path + "'");
+  const std::string& out = r.output;
+  EXPECT_EQ(r.code, 2) << out;  // bad input, as for `passid run`
   EXPECT_NE(out.find(path), std::string::npos) << out;
   EXPECT_NE(out.find("link 'base_link'"), std::string::npos) << out;
   EXPECT_NE(out.find("triangle inequality"), std::string::npos) << out;

@@ -42,11 +42,24 @@ const std::string kServices = PASSID_SERVICES_DIR;
 
 std::vector<std::string> serviceArgs(const std::string& exe, int domain,
                                      const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> a = {kServices + "/" + exe, "--config", kScenario, "--domain",
-                                std::to_string(domain)};
-  a.insert(a.end(), extra.begin(), extra.end());
-  return a;
+  return it::serviceArgs(exe, kScenario, domain, extra);
 }
+
+/// The planner, the controller and the sim (in `mode`, waiting for this test's ready too) on
+/// `domain` with the overrides `set`; logs under `logs`.
+struct Loop {
+  Loop(int domain, const std::vector<std::string>& set, const char* mode, const std::string& logs)
+      : planner("planner", serviceArgs("passid-planner", domain, set), logs + "planner.log"),
+        controller("controller", serviceArgs("passid-controller", domain, set),
+                   logs + "controller.log"),
+        sim("sim", serviceArgs("passid-sim", domain, simArgs(set, mode)), logs + "sim.log") {}
+  static std::vector<std::string> simArgs(std::vector<std::string> set, const char* mode) {
+    for (const char* a : {"--mode", mode, "--wait-for", "controller,planner,test"})
+      set.push_back(a);
+    return set;
+  }
+  passid::cli::ChildProcess planner, controller, sim;
+};
 
 std::string logPrefix(const char* tag) {
   return ::testing::TempDir() + "/passid_" + tag + "_" + std::to_string(::getpid()) + "_";
@@ -250,15 +263,7 @@ TEST(HostilePeer, AStateFarAheadIsRejectedAndTheLoopGoesOn) {
   };
   pd::Writer<pm::EventPubSubType> ready(p, pd::topics::kEvents, pd::topics::kEvents);
   const std::vector<std::string> set = {"--set", "duration=" + std::to_string(kDuration)};
-  passid::cli::ChildProcess planner("planner", serviceArgs("passid-planner", domain, set),
-                                    logs + "planner.log");
-  passid::cli::ChildProcess controller("controller", serviceArgs("passid-controller", domain, set),
-                                       logs + "controller.log");
-  auto sim_args = set;
-  for (const char* a : {"--mode", "lockstep", "--wait-for", "controller,planner,test"})
-    sim_args.push_back(a);
-  passid::cli::ChildProcess sim("sim", serviceArgs("passid-sim", domain, sim_args),
-                                logs + "sim.log");
+  Loop loop(domain, set, "lockstep", logs);
   ASSERT_TRUE(states.waitForWriters(1, 30s)) << passid::cli::fileTail(logs + "sim.log", 20);
   ASSERT_TRUE(hostile.waitForReaders(2, 60s))  // the controller's and ours
       << passid::cli::fileTail(logs + "controller.log", 20);
@@ -283,18 +288,18 @@ TEST(HostilePeer, AStateFarAheadIsRejectedAndTheLoopGoesOn) {
 
   const auto rejected = events.wait("controller:state_rejected", 5s);
   // the loop keeps advancing: the sim reaches the end of the run
-  const bool ended = sim.waitFor(30s);
+  const bool ended = loop.sim.waitFor(30s);
   const double t_end = simT();
   ASSERT_TRUE(rejected) << "no state_rejected\n" << events.dump();
   EXPECT_NE(rejected->text.find("ahead"), std::string::npos) << rejected->text;
   ASSERT_TRUE(ended) << "the lockstep loop stopped at t=" << t_end << " s after the hostile state"
                      << " (written at t=" << t_bad << " s)\n"
                      << passid::cli::fileTail(logs + "sim.log", 20);
-  EXPECT_EQ(sim.exitCode(), 0);
+  EXPECT_EQ(loop.sim.exitCode(), 0);
   EXPECT_GE(t_end, kDuration - 0.01);
   EXPECT_TRUE(events.of("sim:deadline_missed").empty()) << events.dump();
-  EXPECT_TRUE(controller.stop(10s));
-  EXPECT_TRUE(planner.stop(10s));
+  EXPECT_TRUE(loop.controller.stop(10s));
+  EXPECT_TRUE(loop.planner.stop(10s));
   std::cout << "hostile state at t=" << t_bad << " s: " << rejected->text
             << "; the loop went on to t=" << t_end << " s\n";
 }
@@ -325,15 +330,7 @@ TEST(HostilePeer, AControllerStallIsNotAContactLoss) {
   pd::Writer<pm::EventPubSubType> ready(p, pd::topics::kEvents, pd::topics::kEvents);
   const std::vector<std::string> set = {"--set", "duration=" + std::to_string(kDuration), "--set",
                                         "sim.bodies.0.remove_at=" + std::to_string(kRemoveAt)};
-  passid::cli::ChildProcess planner("planner", serviceArgs("passid-planner", domain, set),
-                                    logs + "planner.log");
-  passid::cli::ChildProcess controller("controller", serviceArgs("passid-controller", domain, set),
-                                       logs + "controller.log");
-  auto sim_args = set;
-  for (const char* a : {"--mode", "realtime", "--wait-for", "controller,planner,test"})
-    sim_args.push_back(a);
-  passid::cli::ChildProcess sim("sim", serviceArgs("passid-sim", domain, sim_args),
-                                logs + "sim.log");
+  Loop loop(domain, set, "realtime", logs);
   ASSERT_TRUE(states.waitForWriters(1, 30s)) << passid::cli::fileTail(logs + "sim.log", 20);
   std::this_thread::sleep_for(300ms);
   announceReady(ready);  // the sim starts once the controller and the planner are ready too
@@ -343,17 +340,17 @@ TEST(HostilePeer, AControllerStallIsNotAContactLoss) {
     for (const auto end = it::Clock::now() + 30s; max_t.load() < at && it::Clock::now() < end;)
       std::this_thread::sleep_for(1ms);
     ASSERT_GE(max_t.load(), at);
-    controller.sendSignal(SIGSTOP);
+    loop.controller.sendSignal(SIGSTOP);
     const double t_stop = max_t.load();
     std::this_thread::sleep_for(200ms);
-    controller.sendSignal(SIGCONT);
+    loop.controller.sendSignal(SIGCONT);
     stall_list << " " << t_stop << "-" << max_t.load() << " s";
   }
   const std::string stalls = stall_list.str();
-  ASSERT_TRUE(sim.waitFor(30s)) << passid::cli::fileTail(logs + "sim.log", 20);
+  ASSERT_TRUE(loop.sim.waitFor(30s)) << passid::cli::fileTail(logs + "sim.log", 20);
   std::this_thread::sleep_for(300ms);  // the last events
-  EXPECT_TRUE(controller.stop(10s));
-  EXPECT_TRUE(planner.stop(10s));
+  EXPECT_TRUE(loop.controller.stop(10s));
+  EXPECT_TRUE(loop.planner.stop(10s));
 
   const auto lost = events.of("controller:contact_lost");
   for (const auto& e : lost)

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "integration_util.hpp"
 #include "passid/cli/child_process.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
@@ -39,31 +40,14 @@ const std::string kServices = PASSID_SERVICES_DIR;
 constexpr int kDomain = 195;
 
 std::vector<std::string> serviceArgs(const std::string& exe) {
-  return {kServices + "/" + exe, "--config", kScenario, "--domain", std::to_string(kDomain)};
+  return passid::itest::serviceArgs(exe, kScenario, kDomain);
 }
 
-struct CliResult {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-/// Runs build/services/passid with `args` (and --domain), its output captured.
-CliResult runCli(const std::string& args) {
-  CliResult r;
-  const std::string command = kServices + "/passid " + args + " --domain " +
-                              std::to_string(kDomain) +
-                              " --timeout 20 2>&1";  // generous: a loaded machine discovers slowly
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buf[4096];
-  for (int i = 0; i < 100000; ++i) {  // bounded: a parameter list is a few kB
-    const std::size_t n = std::fread(buf, 1, sizeof buf, pipe);
-    if (n == 0) break;
-    r.output.append(buf, n);
-  }
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+/// build/services/passid with `args` (and --domain), its output captured.
+passid::itest::Captured runCli(const std::string& args) {
+  // generous: a loaded machine discovers slowly
+  return passid::itest::runCaptured(kServices + "/passid " + args + " --domain " +
+                                    std::to_string(kDomain) + " --timeout 20");
 }
 
 /// What this process hears from the controller.
@@ -252,10 +236,10 @@ TEST_F(ParameterFlood, UnknownNamesAreAnsweredOnceAndLeaveNoTrace) {
     EXPECT_EQ(heard_->parameters.size(), declared);
   }
 
-  const CliResult get = runCli("param get controller tasks.com.kd");
+  const passid::itest::Captured get = runCli("param get controller tasks.com.kd");
   EXPECT_EQ(get.code, 0) << get.output;
   EXPECT_NE(get.output.find("tasks.com.kd = ["), std::string::npos) << get.output;
-  const CliResult list = runCli("param list controller");
+  const passid::itest::Captured list = runCli("param list controller");
   EXPECT_EQ(list.code, 0) << list.output;
   EXPECT_EQ(list.output.find("junk"), std::string::npos) << list.output;
   int lines = 0;
@@ -329,24 +313,24 @@ TEST_F(ParameterFlood, BurstOfValidRequestsGetsOneVerdictEach) {
 }
 
 TEST_F(ParameterFlood, CliNamesTextGivenForANumberAndANumberGivenForText) {
-  const CliResult text = runCli("param set controller tasks.com.kd abc");
+  const passid::itest::Captured text = runCli("param set controller tasks.com.kd abc");
   EXPECT_EQ(text.code, 2) << text.output;
   EXPECT_NE(text.output.find(
                 "tasks.com.kd: 'abc' is not a number (expects 3 numbers, or 1 for all, 1/s)"),
             std::string::npos)
       << text.output;
-  const CliResult mixed = runCli("param set controller tasks.com.kd 5 x 5");
+  const passid::itest::Captured mixed = runCli("param set controller tasks.com.kd 5 x 5");
   EXPECT_EQ(mixed.code, 2) << mixed.output;
   EXPECT_NE(mixed.output.find("tasks.com.kd: 'x' is not a number"), std::string::npos)
       << mixed.output;
-  const CliResult number = runCli("param set controller mode 5");
+  const passid::itest::Captured number = runCli("param set controller mode 5");
   EXPECT_EQ(number.code, 2) << number.output;
   EXPECT_NE(number.output.find("mode: '5' is a number; it takes a word (now 'passive')"),
             std::string::npos)
       << number.output;
   EXPECT_EQ(parameter("mode").text().to_string(), "passive");
   // a well-formed request still gets its verdict through the CLI
-  const CliResult ok = runCli("param set controller gains.ramp_margin 0.2");
+  const passid::itest::Captured ok = runCli("param set controller gains.ramp_margin 0.2");
   EXPECT_EQ(ok.code, 0) << ok.output;
   EXPECT_NE(ok.output.find("accepted: controller gains.ramp_margin = [0.2]"), std::string::npos)
       << ok.output;

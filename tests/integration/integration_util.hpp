@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -17,6 +18,40 @@
 namespace passid::itest {
 
 using Clock = std::chrono::steady_clock;
+
+/// argv of a service executable of the build on `scenario` and DDS `domain`, then `extra`.
+inline std::vector<std::string> serviceArgs(const std::string& exe, const std::string& scenario,
+                                            int domain,
+                                            const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> a = {std::string(PASSID_SERVICES_DIR) + "/" + exe, "--config", scenario,
+                                "--domain", std::to_string(domain)};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+/// A command's exit code (-1 if it did not exit), its stdout and stderr, its wall time.
+struct Captured {
+  int code = -1;
+  std::string output;
+  double seconds = 0.0;
+};
+/// Runs a shell command with its output captured (bounded: at most 400 MB read).
+inline Captured runCaptured(const std::string& command) {
+  Captured r;
+  const auto t0 = Clock::now();
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buf[4096];
+  for (int i = 0; i < 100000; ++i) {
+    const std::size_t n = std::fread(buf, 1, sizeof buf, pipe);
+    if (n == 0) break;
+    r.output.append(buf, n);
+  }
+  const int status = ::pclose(pipe);
+  r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
 
 /// Runs a shell command, its output discarded; true on exit code 0.
 inline bool run(const std::string& command) {

@@ -89,7 +89,7 @@ void ForceContactSupervisor::update(double t, const Eigen::VectorXd& q, const Ei
                                     const dynamics::Vector6& wrist_wrench) {
   // A gap in the state stream (the controller did not run; the plant went on without it): the
   // filtered wrench and the force task's integral describe the contact before the gap, not now.
-  const bool gap = !std::isnan(last_t_) && t - last_t_ > settings_.contact_loss.stream_gap;
+  const bool gap = detector_.isGap(t);  // the detector's rule (it is updated below)
   // The plan's time runs at the rate the tank lets the tasks act (beta gamma of the last step,
   // first-order filtered): a plan the tank cannot pay waits for it. Without pacing it is t.
   if (!settings_.pacing.enabled || std::isnan(last_t_)) {
@@ -114,7 +114,7 @@ void ForceContactSupervisor::update(double t, const Eigen::VectorXd& q, const Ei
   const dynamics::SE3 wrist = dynamics::framePlacement(model, data_, wrist_frame_);
   tool_ = dynamics::framePlacement(model, data_, tool_frame_);
   raw_wrench_ = wrenchAtFrame(wrist, tool_, wrist_wrench);
-  if (gap && force_task_) force_task_->resetIntegral();
+  if (gap) force_task_->resetIntegral();
   if (first_ || gap) {
     contact_wrench_ = raw_wrench_;
     first_ = false;

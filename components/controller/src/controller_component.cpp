@@ -268,13 +268,15 @@ void ControllerComponent::onState(const msg::RobotState& state) {
     if (behind == 0)
       dds_->command->write(dds_->command_msg);
     else if (static_cast<double>(behind) * plant_dt_ > kPlausibleLead)  // not a reordering
-      reportRejectedState("seq " + std::to_string(state.seq()) + " is " + std::to_string(behind) +
-                          " behind the stream's " + std::to_string(last_seq_) +
-                          " (a restarted plant is not followed: restart the controller)");
+      rejected_.add(*dds_->events, last_t_,
+                    "seq " + std::to_string(state.seq()) + " is " + std::to_string(behind) +
+                        " behind the stream's " + std::to_string(last_seq_) +
+                        " (a restarted plant is not followed: restart the controller)");
     return;
   }
-  if (const std::string problem = implausibleState(state.seq(), state.t()); !problem.empty()) {
-    reportRejectedState(problem);  // not adopted: the real stream goes on being followed
+  if (const std::string problem = implausibleState(state.seq(), state.t(), t0); !problem.empty()) {
+    rejected_.add(*dds_->events, last_t_,
+                  problem);  // not adopted: the real stream goes on being followed
     return;
   }
   const long seq = static_cast<long>(state.seq());
@@ -295,7 +297,8 @@ void ControllerComponent::onState(const msg::RobotState& state) {
     for (const auto& e : cycle_->takeEvents()) dds_->events->publish(e.t, e.kind, e.detail);
 }
 
-std::string ControllerComponent::implausibleState(std::uint64_t seq, double t) const {
+std::string ControllerComponent::implausibleState(std::uint64_t seq, double t,
+                                                  Clock::time_point now) const {
   // judged on numbers only; the text is made when a state is refused (the accepted path, every
   // cycle, allocates nothing)
   const double dt = plant_dt_;
@@ -324,7 +327,7 @@ std::string ControllerComponent::implausibleState(std::uint64_t seq, double t) c
   const double jump = static_cast<double>(seq - static_cast<std::uint64_t>(last_seq_));
   // the plant steps in real time at most (lockstep: only on our commands): a jump beyond what
   // it can have stepped since the last state (twice the wall time, plus a second) is not it
-  const double elapsed = std::chrono::duration<double>(Clock::now() - adopted_at_).count();
+  const double elapsed = std::chrono::duration<double>(now - adopted_at_).count();
   if (jump * dt > kPlausibleLead + 2.0 * elapsed)
     return refuse(static_cast<long long>(jump), " steps ahead of seq ", last_seq_, " after ",
                   elapsed, " s: more than the plant can have stepped");
@@ -333,21 +336,6 @@ std::string ControllerComponent::implausibleState(std::uint64_t seq, double t) c
     return refuse("t does not follow seq ", last_seq_, " t=", adopted_t_, " s at the plant's step ",
                   dt, " s (", expected, " s)");
   return {};
-}
-
-void ControllerComponent::reportRejectedState(const std::string& problem) {
-  ++rejected_total_;
-  ++rejected_unreported_;
-  const auto now = Clock::now();
-  // the first rejection at once, then one event a second at most (a stream of bad states must
-  // not flood the events topic)
-  if (rejected_total_ > 1 && now - rejected_reported_at_ < std::chrono::seconds(1)) return;
-  rejected_reported_at_ = now;
-  dds_->events->publish(last_t_, "state_rejected",
-                        std::to_string(rejected_unreported_) + " rejected (" +
-                            std::to_string(rejected_total_) + " in all), the latest: " + problem,
-                        static_cast<double>(rejected_total_));
-  rejected_unreported_ = 0;
 }
 
 void ControllerComponent::publish(const msg::RobotState& state, const wbc::ControllerOutput& out) {

@@ -41,7 +41,7 @@ bool ContactLossDetector::update(double t, bool force_task_active, double desire
   // A gap in the stream: no sample of the force in between, and the plant was not under this
   // controller meanwhile. The low-force count restarts, and low force counts again only
   // gap_settle after the gap (the contact rings after it); the travel test goes on.
-  if (!std::isnan(last_t_) && t - last_t_ > p_.stream_gap) {
+  if (isGap(t)) {
     ++gaps_;
     last_gap_ = t - last_t_;
     below_ = false;

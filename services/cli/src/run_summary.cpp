@@ -56,10 +56,13 @@ planning::ScriptInfo scenarioScript(const scenario::Scenario& s) {
 }
 
 run_analysis::RunSamples toRunSamples(const scenario::Scenario& s, const RecordedRun& run) {
+  return toRunSamples(run, groundHeight(s));
+}
+
+run_analysis::RunSamples toRunSamples(const RecordedRun& run, double ground) {
   std::unordered_map<std::uint64_t, std::size_t> state_at, tank_at;
   for (std::size_t k = 0; k < run.states.size(); ++k) state_at.emplace(run.states[k].seq, k);
   for (std::size_t k = 0; k < run.tanks.size(); ++k) tank_at.emplace(run.tanks[k].seq, k);
-  const double ground = groundHeight(s);
   run_analysis::RunSamples r;
   const std::size_t n = run.statuses.size();  // (RunSamples::reserve lives with the plant)
   for (auto* v : {&r.t, &r.force_desired, &r.force_measured, &r.e_tank, &r.alpha, &r.beta, &r.gamma,
@@ -178,7 +181,7 @@ json summaryJson(const scenario::Scenario& s, const RecordedRun& run,
     events.fall_reason = "base below monitor.fall_height (robot_state)";
   }
 
-  const run_analysis::RunSamples samples = toRunSamples(s, run);
+  const run_analysis::RunSamples samples = toRunSamples(run, ground);
   run_analysis::RunSummary sum;
   sum.mode = s.mode;
   std::string analysis_error;

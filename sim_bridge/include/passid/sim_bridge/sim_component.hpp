@@ -14,6 +14,7 @@
 
 #include "passid/dds/command_line.hpp"
 #include "passid/dds/component.hpp"
+#include "passid/dds/rejection_report.hpp"
 #include "passid/sim_bridge/plant.hpp"
 
 namespace passid::sim_bridge {
@@ -61,9 +62,6 @@ class SimComponent : public dds::Component {
   /// Why a received command cannot be applied ("" when it can): its joint count, or the first
   /// joint whose torque is non-finite or beyond the URDF effort limit (README.md).
   std::string commandProblem(long seq, const double* tau, int nj) const;
-  /// Counts a rejected command and publishes `command_rejected`: the first at once, then at
-  /// most one a second with the count since the last one (DDS thread).
-  void reportRejected(const std::string& problem);
   /// Lockstep: the command for the current state arrived (on the DDS thread): step, publish.
   void lockstepStep();
 
@@ -99,14 +97,9 @@ class SimComponent : public dds::Component {
   std::array<Clock::time_point, kPublishRing> publish_time_{};
   long realtime_published_ = -1;  // the newest published state (under command_mutex_)
   long late_commands_ = 0;        // real time: plant steps taken without their state's command
-  // rejected commands (README.md, "Untrusted commands"): the run's total, those since the last
-  // command_rejected event, and when that event went out (under reject_mutex_)
-  std::mutex reject_mutex_;
-  long rejected_total_ = 0, rejected_unreported_ = 0;
-  Clock::time_point rejected_reported_at_{};
-  std::string rejected_latest_;
-  std::atomic<double> plant_time_{
-      0.0};  // the plant's time after the last step (for the DDS thread)
+  // rejected commands (README.md, "Untrusted commands"), reported as command_rejected
+  dds::RejectionReport rejected_{"command_rejected"};
+  std::atomic<double> plant_time_{0.0};  // the plant's time after the last step (DDS thread)
   /// The run's timing as the sim saw it: an event `timing` (README.md), before scenario_end.
   void publishTiming();
   std::vector<std::pair<std::string, bool>> bodies_present_;

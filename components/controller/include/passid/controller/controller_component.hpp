@@ -15,6 +15,7 @@
 #include "passid/dds/component.hpp"
 #include "passid/dds/parameter_server.hpp"
 #include "passid/dds/ready_announcer.hpp"
+#include "passid/dds/rejection_report.hpp"
 #include "passid/scenario/scenario.hpp"
 
 namespace passid::msg {
@@ -58,10 +59,8 @@ class ControllerComponent : public dds::Component {
   void publish(const msg::RobotState& state, const wbc::ControllerOutput& out);
   /// Why a state ahead of the last one (or the first) cannot be the plant's ("" when it can):
   /// seq and t against the stream so far at the plant's step (README.md, "Untrusted states").
-  std::string implausibleState(std::uint64_t seq, double t) const;
-  /// Counts a rejected state and publishes `state_rejected`: the first at once, then at most
-  /// one a second with the count since the last one.
-  void reportRejectedState(const std::string& problem);
+  std::string implausibleState(std::uint64_t seq, double t,
+                               std::chrono::steady_clock::time_point now) const;
 
   ControllerOptions options_;
   scenario::Scenario scenario_;
@@ -76,8 +75,8 @@ class ControllerComponent : public dds::Component {
   // the stream the controller follows (state DDS thread only): the plant's step (the
   // description's), the last adopted state's t and when it came; rejected states
   double plant_dt_ = 0.0, adopted_t_ = 0.0;
-  std::chrono::steady_clock::time_point adopted_at_{}, rejected_reported_at_{};
-  long rejected_total_ = 0, rejected_unreported_ = 0;
+  std::chrono::steady_clock::time_point adopted_at_{};
+  dds::RejectionReport rejected_{"state_rejected"};  // README.md, "Untrusted states"
   std::atomic<long> cycles_{0};
   std::atomic<bool> active_{false}, have_description_{false}, have_plan_{false};
   std::atomic<unsigned> plan_id_{0};

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -53,6 +54,8 @@ class ContactLossDetector {
   /// Gaps in the stream of updates seen so far (stream_gap), and whether the force criterion
   /// is waiting after one (gap_settle).
   long gaps() const { return gaps_; }
+  /// Whether an update at t would follow a gap (more than stream_gap after the last update).
+  bool isGap(double t) const { return !std::isnan(last_t_) && t - last_t_ > p_.stream_gap; }
   double lastGap() const { return last_gap_; }  ///< [s] the last gap's length
   bool settling() const { return settling_; }
 

@@ -18,6 +18,8 @@ planning::ScriptInfo scenarioScript(const scenario::Scenario& scenario);
 /// One entry per controller_status sample, joined by seq with robot_state and tank_state
 /// (NaN where the partner is missing). base_height is the base z minus the scenario's ground.
 run_analysis::RunSamples toRunSamples(const scenario::Scenario& scenario, const RecordedRun& run);
+/// The same with the ground height already known (the plant file is read once).
+run_analysis::RunSamples toRunSamples(const RecordedRun& run, double ground_height);
 
 /// Every robot_state seq (the last one excepted: its command may still be in flight when the
 /// run stops) against the joint_command seqs: states without a command, and extra commands.
