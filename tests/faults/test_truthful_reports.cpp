@@ -252,6 +252,8 @@ TEST(TruthfulReports, BadSamplesStayOutOfTheDataAndTheModeIsReportedAsItWas) {
   const json& st = s["topics"]["robot_state"];
   EXPECT_EQ(st["invalid"].get<long>(), 1) << st;
   EXPECT_EQ(st["implausible"].get<long>(), 1) << st;
+  // the monitor refused the jump too (dds::SeqGate), instead of calling the real states stale
+  EXPECT_EQ(s["monitor"]["implausible_samples"].get<long>(), 1) << s["monitor"].dump(1);
   EXPECT_LE(s["dropped_samples"].get<long>(), s["samples"].get<long>() / 100) << s["topics"];
   EXPECT_LE(st["seq_gaps"].get<long>(), 4500) << st;  // not a billion
   EXPECT_FALSE(recordedBaseHeight(run.out() / "topics/robot_state.csv").second);

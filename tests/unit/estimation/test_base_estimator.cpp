@@ -157,6 +157,31 @@ TEST(BaseEstimator, WithNoFootInContactItIntegratesTheAccelerometerAndSaysSo) {
   EXPECT_NEAR(r.st.v[2], -9.81 * 0.1, 2e-2);                   // base frame ~ world (upright)
 }
 
+// A step longer than stream_gap is a hole in the state stream: one accelerometer sample is not
+// integrated over it (no dead reckoning); with a larger stream_gap the same step is integrated.
+TEST(BaseEstimator, AHoleInTheStreamIsNotDeadReckonedOnOneAccelerometerSample) {
+  for (const double stream_gap : {0.02, 1.0}) {
+    Standing r;
+    EstimatorSettings settings;
+    settings.stream_gap = stream_gap;
+    BaseEstimator estimator{r.plant.model(), settings, sensorNames(r.plant)};
+    estimator.reset(r.plant.q());
+    for (auto& w : r.st.wrenches) w.setZero();  // no foot in contact: nothing to blend in
+    r.st.imu.linear_acceleration.setZero();     // free fall, as read by the accelerometer
+    ASSERT_TRUE(
+        estimator.update(0.0, r.st.q, r.st.v, r.st.imu, r.st.wrenches.data(), r.st.n_wrenches));
+    const double z0 = r.st.q[2], vz0 = r.st.v[2];
+    ASSERT_TRUE(
+        estimator.update(0.2, r.st.q, r.st.v, r.st.imu, r.st.wrenches.data(), r.st.n_wrenches));
+    if (stream_gap < 0.2) {  // a hole: the base moves on at its velocity, nothing more
+      EXPECT_NEAR(r.st.q[2] - z0, vz0 * 0.2, 1e-4) << "dead-reckoned over a hole";  // not 0.196 m
+      EXPECT_NEAR(r.st.v[2], vz0, 1e-3);                                            // not 1.96 m/s
+    } else {  // a step: ballistic
+      EXPECT_NEAR(r.st.q[2] - z0, vz0 * 0.2 - 0.5 * 9.81 * 0.2 * 0.2, 5e-3);
+    }
+  }
+}
+
 TEST(BaseEstimator, ContactFollowsTheNormalForceWithHysteresis) {
   Standing r;
   ASSERT_TRUE(r.update(0.0));
