@@ -103,6 +103,8 @@ bool EqualityReduction::eliminate(const Eigen::Ref<const Eigen::VectorXd>& b, do
       if (std::abs(c_[j]) > 1e-9 * bscale) return false;
   }
   for (int s = 0; s < n_; ++s) position_[colperm_[s]] = s;
+  identity_from_ = n_;
+  while (identity_from_ > 0 && colperm_[identity_from_ - 1] == identity_from_ - 1) --identity_from_;
   const int m = n_ - k_;
   if (k_ > 0) {
     // at_ holds U11^T (lower) and U12^T: T^T = U12^T U11^{-T}, i.e. T^T U11^T = U12^T.
@@ -122,14 +124,18 @@ void EqualityReduction::reduce(const Eigen::Ref<const Eigen::MatrixXd>& H,
   const int n = n_, k = k_, m = n_ - k_;
   // Lower triangle of Hp from the lower triangle of H (the only part read), plus the upper
   // triangle of the small pivot block Hp_BB, which enters a general product.
+  // From position identity_from_ on the permutation is the identity: there column b of Hp is a
+  // contiguous piece of column jb of H whenever jb <= b.
   auto hp = hp_.topLeftCorner(n, n);
   for (int b = 0; b < n; ++b) {
     const int jb = colperm_[b];
     double* out = hp.col(b).data();
-    for (int a = b; a < n; ++a) {
+    const int tail = jb <= std::max(b, identity_from_) ? std::max(b, identity_from_) : n;
+    for (int a = b; a < tail; ++a) {
       const int ja = colperm_[a];
       out[a] = ja >= jb ? H(ja, jb) : H(jb, ja);
     }
+    if (tail < n) hp.col(b).segment(tail, n - tail) = H.col(jb).segment(tail, n - tail);
     out[b] += delta;
   }
   if (k > 1) {

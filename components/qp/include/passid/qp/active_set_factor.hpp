@@ -1,27 +1,31 @@
-// Goldfarb-Idnani factors J = L^{-T} Q and R (J^T N = [R; 0]) with Householder adds, Givens drops.
+// Goldfarb-Idnani factors in product form: Hr = L L^T, and the thin QR Q1 R of L^-1 N.
 #pragma once
 
 #include <Eigen/Core>
 
 namespace passid::qp {
 
-// For a reduced Hessian Hr = L L^T and q active normals N (columns), keeps an m x m matrix J and
-// an upper-triangular R such that J^T Hr J = I and J^T N = [R; 0]. Then, for a new normal n with
-// d = J^T n: the primal step direction is z = J2 d2 (J2: last m - q columns), the dual one is
-// r = R^{-1} d1, and n^T z = |d2|^2. Buffers are sized by resize(); nothing allocates afterwards.
+// For a reduced Hessian Hr = L L^T and q active normals N (columns), keeps L, an m x q matrix Q1
+// with orthonormal columns and an upper-triangular R with L^-1 N = Q1 R. This is the
+// Goldfarb-Idnani J = L^-T [Q1 Q2], J^T N = [R; 0], with J never formed: for a new normal n,
+// b = L^-1 n, d1 = Q1^T b, the part b_perp = b - Q1 d1 outside range(Q1) (|b_perp| = |d2|), the
+// primal step direction is z = J2 d2 = L^-T b_perp, the dual one r = R^-1 d1, and
+// n^T z = |b_perp|^2. Buffers are sized by resize(); nothing allocates afterwards.
 class ActiveSetFactor {
  public:
   void resize(int m);
 
-  // Factor hr (overwritten) and reset to an empty active set. False if hr is not (numerically)
-  // positive definite: a Cholesky pivot <= pd_tol * max diagonal.
-  bool initialise(Eigen::MatrixXd& hr, int m, double pd_tol);
+  // Factor the top-left m x m block of hr (only its lower triangle is read; hr is not modified)
+  // and reset to an empty active set. False if it is not (numerically) positive definite: a
+  // Cholesky pivot L_ii^2 <= pd_tol * max diagonal.
+  bool initialise(const Eigen::MatrixXd& hr, int m, double pd_tol);
 
   int dim() const { return m_; }
   int active() const { return q_; }
 
-  // d = J^T n, z = J2 d2, r = R^{-1} d1 (kept inside; z and r only with steps); returns |d2|^2
-  // and sets |d|^2. With idx, n is known to be zero outside idx[0..nnz) (sparse reduced normal).
+  // b = L^-1 n, d1 = Q1^T b, b_perp; with steps also z = L^-T b_perp and r = R^-1 d1. Returns
+  // |d2|^2 = |b_perp|^2 and sets |d|^2 = |b|^2. With idx, n is known to be zero outside
+  // idx[0..nnz) (a sparse reduced normal): the forward solve starts at its first nonzero.
   double project(const Eigen::VectorXd& n, double& dnorm2, bool steps = true,
                  const int* idx = nullptr, int nnz = 0);
   const Eigen::VectorXd& z() const { return z_; }
@@ -32,17 +36,18 @@ class ActiveSetFactor {
   // Remove active column k (0 <= k < active()).
   void drop(int k);
 
-  // y = -J J^T gr (minimiser without active constraints).
+  // y = -Hr^-1 gr (minimiser without active constraints).
   void unconstrainedMinimiser(const Eigen::VectorXd& gr, Eigen::VectorXd& y);
   // For slacks s of the active rows at y (n_i^T y - b_i), computes the step dy that makes all
   // active rows tight while staying a minimiser on their manifold, and the multipliers u.
   void equalityStep(const Eigen::VectorXd& s, Eigen::VectorXd& dy, Eigen::VectorXd& u);
 
  private:
+  void applyJ(const Eigen::VectorXd& x, Eigen::VectorXd& out) const;  // out = J x = L^-T x
+
   int m_ = 0, q_ = 0, cap_ = 0;
-  bool z_valid_ = false;  // z_ = J2 d2 of the last project() (add() then reuses it)
-  Eigen::MatrixXd j_, r_mat_;
-  Eigen::VectorXd d_, z_, r_, w_, v_;
+  Eigen::MatrixXd l_, j_, q1_, r_mat_;  // L, J = L^-T, Q1, R
+  Eigen::VectorXd b_, d1_, c_, z_, r_, w_;
 };
 
 }  // namespace passid::qp

@@ -60,6 +60,7 @@ class EqualityReduction {
   Eigen::VectorXi rowperm_;    // rowperm_[j] = original equality row at permuted row j
   Eigen::VectorXi colperm_;    // colperm_[s] = original variable at permuted position s
   Eigen::VectorXi position_;   // position_[j] = permuted position of original variable j
+  int identity_from_ = 0;      // colperm_[s] == s for every s >= identity_from_
   Eigen::MatrixXd tt_;         // (n - k) x k: T^T, rows of T contiguous
   Eigen::VectorXd d_;          // k
   Eigen::MatrixXd hp_;         // n x n
