@@ -39,16 +39,6 @@ bool EqualityReduction::factor(const Eigen::Ref<const Eigen::MatrixXd>& A,
   return eliminate(b, rank_tol);
 }
 
-bool EqualityReduction::factorTransposed(const Eigen::Ref<const Eigen::MatrixXd>& At,
-                                         const Eigen::Ref<const Eigen::VectorXd>& b,
-                                         double rank_tol) {
-  p_ = static_cast<int>(At.cols());
-  n_ = static_cast<int>(At.rows());
-  if (n_ > n_max_ || p_ > p_max_) return false;
-  if (p_ > 0) at_.topLeftCorner(n_, p_) = At;
-  return eliminate(b, rank_tol);
-}
-
 bool EqualityReduction::eliminate(const Eigen::Ref<const Eigen::VectorXd>& b, double rank_tol) {
   for (int s = 0; s < n_; ++s) colperm_[s] = s;
   for (int j = 0; j < p_; ++j) rowperm_[j] = j;

@@ -28,12 +28,6 @@ void Solver::resize(int n, int n_eq, int n_ineq, bool bounds) {
   const int nc = mi_ + nb_;
   eq_.resize(n, n_eq);
   rows_.resize(n_ineq, n);
-  seed_eq_.resize(n, n);
-  seed_normals_.resize(n, n);
-  seed_rhs_.resize(n);
-  seed_y_.resize(n);
-  seed_lambda_.resize(n);
-  x0_.resize(n);
   f_.resize(n);
   y_.resize(n);
   x_.resize(n);
@@ -243,79 +237,6 @@ void Solver::seedWarmStart(const Problem& p, const Settings& s) {
   result_.warm_start_size = f_.active();
 }
 
-bool Solver::solveOnSeed(const Problem& p, const Settings& s) {
-  const int m = eq_.freeDim();
-  // x0 = feasible point of the equalities at y = 0; seed rows become n_r^T y = bound - c^T x0.
-  dy_.setZero();
-  eq_.expand(dy_, x0_);
-  const int nc = mi_ + nb_;
-  const double dep2 = s.dependency_tol * s.dependency_tol;
-  int q = 0;
-  for (int id = 0; id < nc; ++id) {
-    const int side = id < mi_ ? warm_ineq_[id] : warm_bound_[id - mi_];
-    if (side == 0) continue;
-    const int sd = side > 0 ? 1 : -1;
-    double bound = 0.0, at_x0 = 0.0;
-    if (id < mi_) {
-      bound = sd < 0 ? p.l[id] : p.u[id];
-      at_x0 = rows_.dot(id, x0_);
-      if (q < m) rows_.reduce(id, eq_, seed_normals_.col(q));
-    } else {
-      const int j = id - mi_;
-      bound = sd < 0 ? p.x_lo[j] : p.x_hi[j];
-      at_x0 = x0_[j];
-      if (q < m) eq_.reduceUnit(j, seed_normals_.col(q));
-    }
-    if (std::abs(bound) == kInf || q >= m) return false;
-    // A combination of the equalities (its reduced normal is rounding noise against the row's
-    // own norm) is no seed: it is constant where they hold, checked with the other rows below.
-    if (impliedByEqualities(id, seed_normals_.col(q).head(m), dep2)) continue;
-    seed_rhs_[q] = bound - at_x0;
-    act_id_[q] = id;
-    act_side_[q] = sd;
-    ++q;
-  }
-  if (q == 0) return false;
-  if (!seed_eq_.factorTransposed(seed_normals_.topLeftCorner(m, q), seed_rhs_.head(q),
-                                 s.rank_tol) ||
-      seed_eq_.rank() < q)
-    return false;
-  seed_eq_.reduce(eq_.reducedHessian().topLeftCorner(m, m), eq_.reducedGradient().head(m), 0.0);
-  const int m2 = seed_eq_.freeDim();
-  auto w = seed_y_.head(m2);
-  if (m2 > 0) {
-    auto h2 = seed_eq_.reducedHessian().topLeftCorner(m2, m2);
-    const double dmax = h2.diagonal().maxCoeff();
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(h2);
-    if (!(dmax > 0.0) || llt.info() != Eigen::Success) return false;
-    const double dmin = h2.diagonal().minCoeff();
-    if (!(dmin * dmin > kPdTol * dmax)) return false;
-    w = -seed_eq_.reducedGradient().head(m2);
-    llt.solveInPlace(w);
-  }
-  seed_eq_.expand(w, y_.head(m));
-  // Multipliers: Hr y + gr + N^T lambda = 0 with N the seed rows; z_i = lambda_i.
-  auto v = v_.head(m);
-  v = eq_.reducedGradient().head(m);
-  v.noalias() +=
-      eq_.reducedHessian().topLeftCorner(m, m).selfadjointView<Eigen::Lower>() * y_.head(m);
-  seed_eq_.multipliers(v, seed_lambda_.head(q));
-  for (int i = 0; i < q; ++i) {
-    u_[i] = act_side_[i] * seed_lambda_[i];
-    if (u_[i] < 0.0) return false;
-  }
-  for (int i = 0; i < q; ++i) state_[act_id_[i]] = act_side_[i];
-  updatePrimal();
-  int side = 0;
-  if (mostViolated(p, side, s.feasibility_tol) >= 0) {
-    for (int i = 0; i < q; ++i) state_[act_id_[i]] = 0;
-    return false;
-  }
-  fast_active_ = q;
-  result_.warm_start_size = q;
-  return true;
-}
-
 Status Solver::solve(const Problem& p, const Settings& s) {
   const Clock::time_point start = Clock::now();
   const Status check = validate(p);
@@ -327,7 +248,6 @@ Status Solver::solve(const Problem& p, const Settings& s) {
   if (!sizesMatch(p)) resize(p.n(), p.nEq(), p.nIneq(), p.hasBounds());
   state_.setZero();
   aside_.setZero();
-  fast_active_ = -1;
   result_.warm_start_size = 0;
   result_.equality_rank = 0;
   f_.initialise(eq_.reducedHessian(), 0, kPdTol);  // empty active set
@@ -338,7 +258,6 @@ Status Solver::solve(const Problem& p, const Settings& s) {
   eq_.reduce(p.H, p.g, s.regularisation);
   const int m = eq_.freeDim();
   if (mi_ > 0) rows_.load(p.C);
-  if (s.warm_start && solveOnSeed(p, s)) return finish(p, s, Status::Optimal, 0);
   if (!f_.initialise(eq_.reducedHessian(), m, kPdTol))
     return finish(p, s, Status::NotConvex, 0, false);
   f_.unconstrainedMinimiser(eq_.reducedGradient(), y_);
@@ -429,7 +348,7 @@ Status Solver::finish(const Problem& p, const Settings& s, Status status, int it
                       bool primal) {
   result_.status = status;
   result_.iterations = iterations;
-  const int q = fast_active_ >= 0 ? fast_active_ : f_.active();
+  const int q = f_.active();
   if (!primal) {
     result_.x.setZero();
     result_.objective = 0.0;

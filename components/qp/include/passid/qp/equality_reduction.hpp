@@ -18,9 +18,6 @@ class EqualityReduction {
   // Returns false if the equalities are inconsistent (redundant rows with a non-zero residual).
   bool factor(const Eigen::Ref<const Eigen::MatrixXd>& A,
               const Eigen::Ref<const Eigen::VectorXd>& b, double rank_tol);
-  // Same with A given transposed (n x p), e.g. reduced normals stored as columns.
-  bool factorTransposed(const Eigen::Ref<const Eigen::MatrixXd>& At,
-                        const Eigen::Ref<const Eigen::VectorXd>& b, double rank_tol);
 
   int n() const { return n_; }
   int rank() const { return k_; }

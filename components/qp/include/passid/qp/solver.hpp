@@ -44,9 +44,6 @@ class Solver {
   };  // which constraints: all; sparse rows + bounds; dense rows
   int mostViolated(const Problem& p, int& side, double tol, Scan scan = Scan::All) const;
   void seedWarmStart(const Problem& p, const Settings& s);
-  // Fast warm path: treat the seed as equalities (a second variable reduction in the reduced
-  // space), accept if the result is primal and dual feasible. False: nothing is kept.
-  bool solveOnSeed(const Problem& p, const Settings& s);
   void dropActive(int k);
   // True when `reduced`, the reduced normal of constraint `id`, is negligible against the row's
   // own norm (dependency_tol): the row is a combination of the equalities, constant where they
@@ -64,7 +61,7 @@ class Solver {
                 bool primal = true);
 
   int n_ = -1, p_ = -1, mi_ = -1, nb_ = -1;
-  EqualityReduction eq_, seed_eq_;
+  EqualityReduction eq_;
   RowStore rows_;
   ActiveSetFactor f_;
   Result result_;
@@ -74,11 +71,8 @@ class Solver {
   Eigen::VectorXi state_;  // per constraint: side when active, 0 otherwise
   Eigen::VectorXi aside_;  // per constraint: 1 when set aside as implied (withinRounding)
   Eigen::VectorXi act_id_, act_side_;
-  Eigen::MatrixXd seed_normals_;  // reduced normals of the seed, one per column
-  Eigen::VectorXd seed_rhs_, seed_y_, seed_lambda_, x0_;
   Eigen::VectorXi np_idx_;  // nonzero positions of np_ when it is sparse (np_nnz_ >= 0)
   int np_nnz_ = -1;
-  int fast_active_ = -1;  // active-set size when solveOnSeed() succeeded, else -1
 };
 
 }  // namespace passid::qp
