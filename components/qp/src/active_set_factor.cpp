@@ -24,6 +24,7 @@ void ActiveSetFactor::resize(int m) {
   q_ = 0;
   l_.resize(m, m);
   j_.resize(m, m);
+  jt_.resize(m, m);
   q1_.resize(m, m);
   r_mat_.resize(m, m);
   b_.resize(m);
@@ -81,6 +82,8 @@ bool ActiveSetFactor::initialise(const Eigen::MatrixXd& hr, int m, double pd_tol
     }
     jc *= -inv;
   }
+  // Its transpose L^-1 as well: the rows of J0 that a sparse normal selects are then contiguous.
+  jt_.topLeftCorner(m, m) = j.transpose();
   return true;
 }
 
@@ -93,6 +96,15 @@ void ActiveSetFactor::applyJ(const Eigen::VectorXd& x, Eigen::VectorXd& out) con
   }
 }
 
+void ActiveSetFactor::solveR(Eigen::VectorXd& x, int q) const {
+  // Back substitution by columns (axpy form): at q ~ 20 a plain loop beats Eigen's blocked
+  // triangular solve, whose panels do not pay at that size.
+  for (int j = q - 1; j >= 0; --j) {
+    x[j] /= r_mat_(j, j);
+    if (j > 0) x.head(j).noalias() -= x[j] * r_mat_.col(j).head(j);
+  }
+}
+
 double ActiveSetFactor::project(const Eigen::VectorXd& n, double& dnorm2, bool steps,
                                 const int* idx, int nnz) {
   const int m = m_, q = q_;
@@ -100,13 +112,10 @@ double ActiveSetFactor::project(const Eigen::VectorXd& n, double& dnorm2, bool s
   auto b = b_.head(m);
   if (idx != nullptr) {
     b.setZero();
-    const Eigen::Index ld = j_.outerStride();
     for (int e = 0; e < nnz; ++e) {
       const int r = idx[e];
       const double s = n[r];
-      if (s == 0.0) continue;
-      const double* jr = j_.data() + r;
-      for (int c = r; c < m; ++c) b[c] += s * jr[c * ld];
+      if (s != 0.0) b.tail(m - r).noalias() += s * jt_.col(r).segment(r, m - r);
     }
   } else {
     b.noalias() = j_.topLeftCorner(m, m).transpose() * n.head(m);
@@ -131,9 +140,8 @@ double ActiveSetFactor::project(const Eigen::VectorXd& n, double& dnorm2, bool s
   if (!steps) return perp2;
   applyJ(b_, z_);
   if (q > 0) {
-    auto r = r_.head(q);
-    r = d1_.head(q);
-    r_mat_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(r);
+    r_.head(q) = d1_.head(q);
+    solveR(r_, q);
   }
   return perp2;
 }
@@ -200,7 +208,7 @@ void ActiveSetFactor::equalityStep(const Eigen::VectorXd& s, Eigen::VectorXd& dy
   applyJ(w_, dy);  // dy = J(:, 0:q) v = L^-T Q1 v
   auto uv = u.head(q);
   uv = v;
-  r.solveInPlace(uv);  // u = R^-1 v
+  solveR(u, q);  // u = R^-1 v
 }
 
 }  // namespace passid::qp

@@ -43,6 +43,8 @@ void Solver::resize(int n, int n_eq, int n_ineq, bool bounds) {
   act_id_.resize(n);
   act_side_.resize(n);
   np_idx_.resize(n);
+  bounded_.resize(nb_);
+  bounded_count_ = 0;
   warm_ineq_.setZero(n_ineq);
   warm_bound_.setZero(nb_);
   result_.x.setZero(n);
@@ -146,7 +148,8 @@ int Solver::mostViolated(const Problem& p, int& side, double tol, Scan scan) con
     for (int k = 0; k < rows_.denseCount(); ++k) row(list[k]);
     return best;
   }
-  for (int j = 0; j < nb_; ++j) {
+  for (int e = 0; e < bounded_count_; ++e) {
+    const int j = bounded_[e];
     if (state_[mi_ + j] != 0 || aside_[mi_ + j] != 0) continue;
     consider(mi_ + j, x_[j], p.x_lo[j], p.x_hi[j], 1.0);
   }
@@ -253,6 +256,9 @@ Status Solver::solve(const Problem& p, const Settings& s) {
   f_.initialise(eq_.reducedHessian(), 0, kPdTol);  // empty active set
   y_.setZero();
   if (check != Status::Optimal) return finish(p, s, check, 0, false);
+  bounded_count_ = 0;  // the variables with a finite bound: the only ones the scans look at
+  for (int j = 0; j < nb_; ++j)
+    if (p.x_lo[j] != -kInf || p.x_hi[j] != kInf) bounded_[bounded_count_++] = j;
   if (!eq_.factor(p.A, p.b, s.rank_tol)) return finish(p, s, Status::Infeasible, 0, false);
   result_.equality_rank = eq_.rank();
   eq_.reduce(p.H, p.g, s.regularisation);

@@ -71,6 +71,8 @@ class Solver {
   Eigen::VectorXi state_;  // per constraint: side when active, 0 otherwise
   Eigen::VectorXi aside_;  // per constraint: 1 when set aside as implied (withinRounding)
   Eigen::VectorXi act_id_, act_side_;
+  Eigen::VectorXi bounded_;  // variables with a finite bound (bounded_count_ of them)
+  int bounded_count_ = 0;
   Eigen::VectorXi np_idx_;  // nonzero positions of np_ when it is sparse (np_nnz_ >= 0)
   int np_nnz_ = -1;
 };
