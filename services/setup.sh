@@ -24,6 +24,17 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# Socket buffers of 4 MB for the localhost UDP transport (config/dds/passid_profiles.xml): the
+# kernel caps a socket's request at these limits. Raised only when lower; a machine that does not
+# allow it (a container) keeps its limits and is told so.
+for limit in rmem_max wmem_max; do
+  file=/proc/sys/net/core/$limit
+  if [ -r "$file" ] && [ "$(cat "$file")" -lt 4194304 ]; then
+    echo 4194304 | "${sudo_cmd[@]}" tee "$file" >/dev/null 2>&1 ||
+      echo "setup: warning: net.core.$limit stays $(cat "$file") (DDS socket buffers capped there)"
+  fi
+done
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
   exit 0

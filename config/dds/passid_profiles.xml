@@ -11,10 +11,16 @@
         <type>SHM</type>
         <segment_size>4194304</segment_size>
       </transport_descriptor>
-      <!-- UDP bound to the loopback address only: nothing leaves the machine -->
+      <!-- UDP bound to the loopback address only: nothing leaves the machine. User data travels
+           here (README.md), so its sockets get 4 MB buffers: with the kernel's default 208 KB a
+           reader descheduled for a few ms beside busy loops lost one datagram of every topic
+           per overflow (45 per topic in 10 s, StressLockstep). The kernel caps the request at
+           net.core.rmem_max / wmem_max (services/setup.sh raises them to 4 MB). -->
       <transport_descriptor>
         <transport_id>passid_udp_localhost</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
