@@ -36,8 +36,10 @@ passid_add_service(passid-sim sim/main.cpp passid::sim_component)
 passid_add_service(passid-controller controller/main.cpp passid::controller)
 passid_add_service(passid-planner planner/main.cpp passid::planner_bridge)
 passid_add_service(passid-monitor monitor/main.cpp passid::passivity_monitor)
+passid_add_service(passid-container container/main.cpp passid::sim_component passid::controller
+  passid::planner_bridge passid::passivity_monitor)
 
-install(TARGETS passid passid-sim passid-controller passid-planner passid-monitor
+install(TARGETS passid passid-sim passid-controller passid-planner passid-monitor passid-container
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # systemd unit templates and an example instance file, with the paths of the prefix they are

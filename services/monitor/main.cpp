@@ -11,10 +11,7 @@ int main(int argc, char** argv) {
       "controller from robot_state, joint_command and tank_state "
       "(components/passivity_monitor/README.md)"};
   passid::passivity_monitor::MonitorOptions options;
-  passid::dds::addComponentOptions(app, options.common);
-  app.add_option("--set", options.sets,
-                 "override key=value (repeatable); only monitor.* keys apply here");
-  app.add_option("--summary", options.summary_file, "write the end-of-run summary as JSON");
+  passid::passivity_monitor::addMonitorOptions(app, options);
   CLI11_PARSE(app, argc, argv);
   if (!passid::dds::applyComponentScheduling(options.common, "passid-monitor")) return 2;
   passid::passivity_monitor::MonitorComponent monitor(options);

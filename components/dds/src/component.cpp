@@ -23,8 +23,7 @@ const char* to_string(LifecycleState state) {
   return "?";
 }
 
-int Component::run() {
-  ShutdownSignal::install();
+bool Component::start() {
   try {
     // how long each transition took: a slow start (discovery, a late plan) shows in the log
     using Clock = std::chrono::steady_clock;
@@ -39,6 +38,7 @@ int Component::run() {
     };
     std::cout << "passid-" << name_ << ": configured in " << ms(t1 - t0) << " ms, active in "
               << ms(Clock::now() - t1) << " ms" << std::endl;
+    return true;
   } catch (const std::exception& e) {
     std::cerr << "passid-" << name_ << ": " << e.what() << "\n";
     try {
@@ -46,27 +46,40 @@ int Component::run() {
     } catch (...) {
     }
     state_ = LifecycleState::Finalized;
-    return 1;
+    return false;
   }
-  int code = 0;
+}
+
+bool Component::step() {
   try {
-    while (!ShutdownSignal::waitFor(std::chrono::milliseconds(100))) {
-      if (!spinOnce()) break;
-    }
+    return spinOnce();
   } catch (const std::exception& e) {
     std::cerr << "passid-" << name_ << ": " << e.what() << "\n";
-    code = 1;
+    failed_ = true;
+    return false;
   }
+}
+
+bool Component::stop() {
+  bool ok = !failed_;
   try {
     deactivate();
     state_ = LifecycleState::Inactive;
     shutdown();
   } catch (const std::exception& e) {
     std::cerr << "passid-" << name_ << ": while stopping: " << e.what() << "\n";
-    code = 1;
+    ok = false;
   }
   state_ = LifecycleState::Finalized;
-  return code;
+  return ok;
+}
+
+int Component::run() {
+  ShutdownSignal::install();
+  if (!start()) return 1;
+  while (!ShutdownSignal::waitFor(std::chrono::milliseconds(100)))
+    if (!step()) break;
+  return stop() ? 0 : 1;
 }
 
 }  // namespace passid::dds

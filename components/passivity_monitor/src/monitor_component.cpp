@@ -1,6 +1,8 @@
 // MonitorComponent: the DDS adapter around IndependentCheck, SampleMatcher and ConsistencyCheck.
 #include "passid/passivity_monitor/monitor_component.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
 #include <iostream>
 
@@ -255,6 +257,13 @@ void MonitorComponent::shutdown() {
   dds_->events.reset();
   dds_->participant.reset();
   dds_.reset();
+}
+
+void addMonitorOptions(CLI::App& app, MonitorOptions& o) {
+  dds::addComponentOptions(app, o.common);
+  app.add_option("--set", o.sets,
+                 "override key=value (repeatable); only monitor.* keys apply here");
+  app.add_option("--summary", o.summary_file, "write the end-of-run summary as JSON");
 }
 
 }  // namespace passid::passivity_monitor

@@ -113,6 +113,19 @@ Outcome runOnce(const RunOptions& o, const scenario::Scenario& scenario,
     if (o.pin)
       s.extra.insert(s.extra.end(), {"--cpus", s.name == "sim" ? "0" : std::to_string(cpus - 1)});
   }
+  if (o.composed) {
+    // one process, the components in the same order (the sim last, waiting for the others)
+    Service container{"container", "passid-container", {}};
+    for (std::size_t i = 0; i < services.size(); ++i) {
+      if (i > 0) container.extra.push_back(":");
+      container.extra.push_back(services[i].name);
+      std::vector<std::string> a = serviceArgs("", o, scenario.file, sets);
+      container.extra.insert(container.extra.end(), a.begin() + 1, a.end());
+      container.extra.insert(container.extra.end(), services[i].extra.begin(),
+                             services[i].extra.end());
+    }
+    services = {container};
+  }
   for (Service& s : services) {
     const std::string path = findExecutable(s.exe, self);
     if (path.empty()) {
@@ -131,7 +144,8 @@ Outcome runOnce(const RunOptions& o, const scenario::Scenario& scenario,
 
   ChildGroup group;
   for (const Service& s : services) {
-    std::vector<std::string> argv = serviceArgs(s.exe, o, scenario.file, sets);
+    std::vector<std::string> argv =
+        o.composed ? std::vector<std::string>{s.exe} : serviceArgs(s.exe, o, scenario.file, sets);
     argv.insert(argv.end(), s.extra.begin(), s.extra.end());
     group.children.push_back(std::make_unique<ChildProcess>(
         s.name, argv, (fs::path(dir) / "logs" / (s.name + ".log")).string()));
@@ -242,6 +256,11 @@ int runCommand(const RunOptions& o) {
     std::cerr << "passid: error: " << e.what() << "\n";
     return 2;
   }
+  if (o.composed && (o.rt_priority > 0 || o.pin)) {
+    std::cerr << "passid: error: --rt-priority and --pin set the scheduling of the sim's and the "
+                 "controller's own processes; --composed runs them in one (services/README.md)\n";
+    return 2;
+  }
   if (o.check) {
     std::cout << scenario.file << ": valid (scenario, plant, robot, controller, plan)\n";
     return 0;
@@ -292,6 +311,8 @@ void addRunCommand(CLI::App& app) {
       ->check(CLI::Range(0, 99))
       ->capture_default_str();
   run->add_flag("--pin", o->pin, "the sim on the first CPU, the controller on the last");
+  run->add_flag("--composed", o->composed,
+                "the four components in one passid-container process (services/README.md)");
   run->add_option("--stall-timeout", o->stall_timeout,
                   "s of wall time without progress in sim time before the run is abandoned")
       ->capture_default_str();

@@ -308,3 +308,97 @@ TEST(PassidRun, ShortLockstepRunWritesTheRunFolder) {
     EXPECT_TRUE(fs::exists(out / "logs" / (std::string(log) + ".log"))) << log;
   fs::remove_all(out);
 }
+
+// --composed: the four components in one passid-container process. The recorder (passid run's
+// own participant, another process) records every topic as in the multi-process mode, and the
+// lockstep trajectory is the same as the multi-process run's to the last digit of the CSV.
+TEST(PassidRun, ComposedLockstepRunMatchesTheMultiProcessRun) {
+  for (const char* exe :
+       {"passid-sim", "passid-controller", "passid-monitor", "passid-planner", "passid-container"})
+    if (!fs::exists(fs::path(PASSID_SERVICES_DIR) / exe))
+      GTEST_SKIP() << exe << " is not built in " << PASSID_SERVICES_DIR;
+  const fs::path base =
+      fs::temp_directory_path() / ("passid_cli_run_composed_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  const std::string scenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
+  auto run = [&](const std::string& name, bool composed, const std::string& domain) {
+    std::vector<std::string> args{
+        "run",      scenario, "--set",   "duration=1.5",    "--out", (base / name).string(),
+        "--domain", domain,   "--quiet", "--stall-timeout", "30"};
+    if (composed) args.push_back("--composed");
+    const Result r = runCli(args, 180s);
+    EXPECT_EQ(r.code, 0) << r.output;
+    std::ifstream f(base / name / "summary.json");
+    return nlohmann::json::parse(f);
+  };
+  const auto composed = run("composed", true, "126");
+  const auto processes = run("processes", false, "127");
+  for (const auto* summary : {&composed, &processes}) {
+    EXPECT_EQ((*summary)["end_reason"], "scenario_end");
+    EXPECT_EQ((*summary)["dropped_samples"], 0);
+    EXPECT_TRUE((*summary)["commands_per_state"]["ok"].get<bool>());
+    EXPECT_EQ((*summary)["late_commands"], 0);
+  }
+  EXPECT_EQ(composed["commands_per_state"]["states"], processes["commands_per_state"]["states"]);
+  // one process: one log; every topic recorded by the external recorder
+  EXPECT_TRUE(fs::exists(base / "composed" / "logs" / "container.log"));
+  EXPECT_FALSE(fs::exists(base / "composed" / "logs" / "sim.log"));
+  auto lastLine = [](const fs::path& file) {
+    std::ifstream f(file);
+    std::string line, last;
+    while (std::getline(f, line))
+      if (!line.empty()) last = line;
+    return last;
+  };
+  for (const char* topic : {"robot_state", "joint_command", "tank_state", "controller_status",
+                            "passivity_report", "events"})
+    EXPECT_TRUE(fs::exists(base / "composed" / "topics" / (std::string(topic) + ".csv"))) << topic;
+  for (const char* topic : {"robot_state", "joint_command", "tank_state"}) {
+    const std::string a = lastLine(base / "composed" / "topics" / (std::string(topic) + ".csv"));
+    EXPECT_FALSE(a.empty()) << topic;
+    EXPECT_EQ(a, lastLine(base / "processes" / "topics" / (std::string(topic) + ".csv"))) << topic;
+  }
+  fs::remove_all(base);
+}
+
+// What a container refuses: an unknown component (2), a process-wide scheduling option for one
+// component (2), and passid run --composed with --pin or --rt-priority (2).
+TEST(PassidContainer, RefusesWhatItCannotHost) {
+  const fs::path exe = fs::path(PASSID_SERVICES_DIR) / "passid-container";
+  if (!fs::exists(exe)) GTEST_SKIP() << exe << " is not built";
+  auto runExe = [&](const std::vector<std::string>& args) {
+    const fs::path log =
+        fs::temp_directory_path() / ("passid_container_" + std::to_string(::getpid()) + ".log");
+    std::vector<std::string> argv{exe.string()};
+    argv.insert(argv.end(), args.begin(), args.end());
+    Result r;
+    {
+      pc::ChildProcess child("passid-container", argv, log.string());
+      if (!child.waitFor(30s)) {
+        child.stop(2s);
+        ADD_FAILURE() << "passid-container did not finish";
+      }
+      r.code = child.exitCode();
+    }
+    std::ifstream f(log);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    r.output = ss.str();
+    fs::remove(log);
+    return r;
+  };
+  const std::string scenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
+  Result r = runExe({"navigator", "--config", scenario});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("unknown component 'navigator'"), std::string::npos) << r.output;
+  r = runExe({"planner", "--config", scenario, ":", "controller", "--config", scenario,
+              "--rt-priority", "10"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("controller: --rt-priority and --cpus"), std::string::npos) << r.output;
+  r = runExe({"planner", "--config", scenario, ":", ":", "sim"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("an empty component"), std::string::npos) << r.output;
+  r = runCli({"run", scenario, "--composed", "--pin", "--quiet"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--composed runs them in one"), std::string::npos) << r.output;
+}

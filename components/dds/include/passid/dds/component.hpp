@@ -22,6 +22,15 @@ class Component {
 
   int run();
 
+  /// The same lifecycle in steps, for a process that hosts several components
+  /// (passid-container): start() configures and activates (false after an error, reported and
+  /// shut down); step() is one spinOnce() (false to stop, or after an error, reported);
+  /// stop() deactivates and shuts down (false after an error, reported). run() is start(),
+  /// step() every 100 ms until a signal or false, then stop().
+  bool start();
+  bool step();
+  bool stop();
+
  protected:
   virtual void configure() = 0;
   virtual void activate() = 0;
@@ -33,6 +42,7 @@ class Component {
  private:
   std::string name_;
   LifecycleState state_ = LifecycleState::Unconfigured;
+  bool failed_ = false;  // step() caught an error: stop() reports failure
 };
 
 }  // namespace passid::dds

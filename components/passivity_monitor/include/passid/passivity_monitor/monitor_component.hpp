@@ -24,6 +24,9 @@ struct MonitorOptions {
   std::string summary_file;       ///< --summary FILE: JSON written at shutdown ("" = none)
 };
 
+/// The command-line options of passid-monitor (and of the monitor in passid-container).
+void addMonitorOptions(CLI::App& app, MonitorOptions& options);
+
 /// Reads robot_state, joint_command and tank_state; publishes passivity_report and events
 /// (ready, passivity_alarm); parameters tolerance, independent_tolerance, tank_tolerance.
 class MonitorComponent : public dds::Component {

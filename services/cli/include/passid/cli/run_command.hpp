@@ -20,6 +20,7 @@ struct RunOptions {
   double stall_timeout = 60.0;  ///< [s] wall time without progress in sim time before giving up
   int rt_priority = 0;          ///< SCHED_FIFO priority of the sim and the controller (0: default)
   bool pin = false;             ///< the sim on the first CPU, the controller on the last
+  bool composed = false;        ///< the four components in one passid-container process
 };
 
 /// Adds the `run` subcommand; its callback throws ExitStatus on a non-zero status (2: a bad
