@@ -11,13 +11,25 @@
         <type>SHM</type>
         <segment_size>4194304</segment_size>
       </transport_descriptor>
-      <!-- UDP bound to the loopback address only: nothing leaves the machine. User data travels
-           here (README.md), so its sockets get 4 MB buffers: with the kernel's default 208 KB a
-           reader descheduled for a few ms beside busy loops lost one datagram of every topic
-           per overflow (45 per topic in 10 s, StressLockstep). The kernel caps the request at
-           net.core.rmem_max / wmem_max (services/setup.sh raises them to 4 MB). -->
+      <!-- UDP bound to the loopback address only: nothing leaves the machine -->
       <transport_descriptor>
         <transport_id>passid_udp_localhost</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+        <maxInitialPeersRange>32</maxInitialPeersRange>
+      </transport_descriptor>
+      <!-- The same with 4 MB socket buffers, for the participants that must get every sample
+           (the recorder, the monitor: passid_localhost_telemetry). User data travels over UDP
+           (components/dds/README.md); with the kernel's default 208 KB a telemetry reader
+           descheduled for a few ms beside busy loops lost one datagram of every topic per
+           overflow (45 per topic in 10 s, StressLockstep). The kernel caps the request at
+           net.core.rmem_max / wmem_max (services/setup.sh raises them to 4 MB). The loop's own
+           participants keep the default: a controller stopped for 0.2 s then finds the
+           newest ~200 states, not a backlog of every stale one to answer in a burst. -->
+      <transport_descriptor>
+        <transport_id>passid_udp_localhost_deep</transport_id>
         <type>UDPv4</type>
         <sendBufferSize>4194304</sendBufferSize>
         <receiveBufferSize>4194304</receiveBufferSize>
@@ -41,6 +53,40 @@
         <userTransports>
           <transport_id>passid_shm</transport_id>
           <transport_id>passid_udp_localhost</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>10</sec></leaseDuration>
+            <!-- a participant that joins late (a restarted controller) learns of the others
+                 from their next announcement: every 200 ms, a restart takes over within
+                 ~0.3 s (every 1 s, 0.5-0.7 s in 5 of 20 restarts: TALOS fell meanwhile) -->
+            <leaseAnnouncement><nanosec>200000000</nanosec></leaseAnnouncement>
+            <initialAnnouncements>
+              <count>10</count>
+              <period><nanosec>100000000</nanosec></period>
+            </initialAnnouncements>
+          </discovery_config>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+        <defaultUnicastLocatorList>
+          <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+        </defaultUnicastLocatorList>
+      </rtps>
+    </participant>
+
+    <!-- passid_localhost for the recorder and the monitor: its UDP sockets have 4 MB buffers
+         (passid_udp_localhost_deep above); everything else is the same. -->
+    <participant profile_name="passid_localhost_telemetry">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>passid_shm</transport_id>
+          <transport_id>passid_udp_localhost_deep</transport_id>
         </userTransports>
         <builtin>
           <discovery_config>

@@ -38,6 +38,8 @@ struct MonitorComponent::Dds {
 MonitorComponent::MonitorComponent(MonitorOptions options)
     : dds::Component("monitor"), options_(std::move(options)) {
   options_.common.dds.name = "monitor";
+  // every sample matters here: the deep socket buffers (config/dds/passid_profiles.xml)
+  options_.common.dds.participant_profile = "passid_localhost_telemetry";
 }
 
 MonitorComponent::~MonitorComponent() {

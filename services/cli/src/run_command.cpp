@@ -138,6 +138,8 @@ Outcome runOnce(const RunOptions& o, const scenario::Scenario& scenario,
 
   dds::ParticipantOptions dds_options;
   dds_options.name = "recorder";
+  // every sample matters here: the deep socket buffers (config/dds/passid_profiles.xml)
+  dds_options.participant_profile = "passid_localhost_telemetry";
   dds_options.domain = o.domain;
   dds_options.ns = o.ns;
   Recorder recorder(dds_options, (fs::path(dir) / "topics").string());
