@@ -45,6 +45,16 @@ bool schedulingRefused(const passid::dds::ComponentOptions& o, const std::string
   return true;
 }
 
+// One component of type C from its options type O (added to app by addOptions, then parsed).
+template <class C, class O, class Parse>
+std::unique_ptr<passid::dds::Component> make(CLI::App& app, void (*addOptions)(CLI::App&, O&),
+                                             Parse& parse, const std::string& name, int& code) {
+  O o;
+  addOptions(app, o);
+  if (!parse() || schedulingRefused(o.common, name, code)) return nullptr;
+  return std::make_unique<C>(o);
+}
+
 // Parses one component's options (argv[0] is its name) and builds it; nullptr after an error
 // (printed), or with help shown (`help` set).
 std::unique_ptr<passid::dds::Component> build(std::vector<std::string> args, bool& help,
@@ -63,30 +73,17 @@ std::unique_ptr<passid::dds::Component> build(std::vector<std::string> args, boo
       return false;
     }
   };
-  if (name == "sim") {
-    sim_bridge::SimOptions o;
-    sim_bridge::addSimOptions(app, o);
-    if (!parse() || schedulingRefused(o.common, name, code)) return nullptr;
-    return std::make_unique<sim_bridge::SimComponent>(o);
-  }
-  if (name == "controller") {
-    controller::ControllerOptions o;
-    controller::addControllerOptions(app, o);
-    if (!parse() || schedulingRefused(o.common, name, code)) return nullptr;
-    return std::make_unique<controller::ControllerComponent>(o);
-  }
-  if (name == "monitor") {
-    passivity_monitor::MonitorOptions o;
-    passivity_monitor::addMonitorOptions(app, o);
-    if (!parse() || schedulingRefused(o.common, name, code)) return nullptr;
-    return std::make_unique<passivity_monitor::MonitorComponent>(o);
-  }
-  if (name == "planner") {
-    planner_bridge::PlannerOptions o;
-    planner_bridge::addPlannerOptions(app, o);
-    if (!parse() || schedulingRefused(o.common, name, code)) return nullptr;
-    return std::make_unique<planner_bridge::PlannerComponent>(o);
-  }
+  if (name == "sim")
+    return make<sim_bridge::SimComponent>(app, &sim_bridge::addSimOptions, parse, name, code);
+  if (name == "controller")
+    return make<controller::ControllerComponent>(app, &controller::addControllerOptions, parse,
+                                                 name, code);
+  if (name == "monitor")
+    return make<passivity_monitor::MonitorComponent>(app, &passivity_monitor::addMonitorOptions,
+                                                     parse, name, code);
+  if (name == "planner")
+    return make<planner_bridge::PlannerComponent>(app, &planner_bridge::addPlannerOptions, parse,
+                                                  name, code);
   std::cerr << "passid-container: unknown component '" << name
             << "' (sim, controller, monitor, planner)\n"
             << kUsage;

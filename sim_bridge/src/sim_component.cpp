@@ -128,6 +128,12 @@ void SimComponent::deactivate() {
 }
 
 void SimComponent::shutdown() {
+  // readers first, while the writers they use are intact: no callback runs past this point (a
+  // command arriving during the stop once found dds_ already null inside its reset: SIGSEGV)
+  if (dds_) {
+    dds_->commands.reset();
+    dds_->event_reader.reset();
+  }
   dds_.reset();
 }
 

@@ -103,6 +103,11 @@ ControllerComponent::~ControllerComponent() {
   // endpoints that live on the participant go first
   ready_.reset();
   parameters_.reset();
+  if (dds_) {  // readers first, while the writers their callbacks use are intact
+    dds_->state.reset();
+    dds_->references.reset();
+    dds_->description.reset();
+  }
   dds_.reset();
 }
 
@@ -250,6 +255,11 @@ void ControllerComponent::shutdown() {
   std::cout << "passid-controller: " << cycles_.load() << " cycles\n";
   ready_.reset();
   parameters_.reset();
+  if (dds_) {  // readers first, while the writers their callbacks use are intact
+    dds_->state.reset();
+    dds_->references.reset();
+    dds_->description.reset();
+  }
   dds_.reset();
 }
 

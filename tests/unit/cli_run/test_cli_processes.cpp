@@ -30,19 +30,20 @@ struct Result {
   std::string output;  ///< stdout and stderr
 };
 
-/// Runs the passid CLI with `args`, at most `timeout` (then killed: the test fails).
-Result runCli(const std::vector<std::string>& args, std::chrono::seconds timeout = 30s) {
+/// Runs `exe` with `args`, at most `timeout` (then killed: the test fails).
+Result runProgram(const std::string& exe, const std::vector<std::string>& args,
+                  std::chrono::seconds timeout = 30s) {
   static int counter = 0;
   const fs::path log = fs::temp_directory_path() / ("passid_cli_run_" + std::to_string(::getpid()) +
                                                     "_" + std::to_string(++counter) + ".log");
-  std::vector<std::string> argv{PASSID_CLI};
+  std::vector<std::string> argv{exe};
   argv.insert(argv.end(), args.begin(), args.end());
   Result r;
   {
-    pc::ChildProcess child("passid", argv, log.string());
+    pc::ChildProcess child(fs::path(exe).filename().string(), argv, log.string());
     if (!child.waitFor(timeout)) {
       child.stop(2s);
-      ADD_FAILURE() << "passid did not finish within " << timeout.count() << " s";
+      ADD_FAILURE() << exe << " did not finish within " << timeout.count() << " s";
     }
     r.code = child.exitCode();
   }
@@ -52,6 +53,18 @@ Result runCli(const std::vector<std::string>& args, std::chrono::seconds timeout
   r.output = ss.str();
   fs::remove(log);
   return r;
+}
+
+/// The first of `exes` not built in PASSID_SERVICES_DIR ("" when all are).
+std::string missingService(std::initializer_list<const char*> exes) {
+  for (const char* exe : exes)
+    if (!fs::exists(fs::path(PASSID_SERVICES_DIR) / exe)) return exe;
+  return {};
+}
+
+/// Runs the passid CLI with `args`, at most `timeout`.
+Result runCli(const std::vector<std::string>& args, std::chrono::seconds timeout = 30s) {
+  return runProgram(PASSID_CLI, args, timeout);
 }
 
 fs::path tempFile(const std::string& name, const std::string& text) {
@@ -276,9 +289,10 @@ TEST(PassidTopics, ListsTheTopicTable) {
 
 // A short lockstep run over the real services (completed by the lead once they exist).
 TEST(PassidRun, ShortLockstepRunWritesTheRunFolder) {
-  for (const char* exe : {"passid-sim", "passid-controller", "passid-monitor", "passid-planner"})
-    if (!fs::exists(fs::path(PASSID_SERVICES_DIR) / exe))
-      GTEST_SKIP() << exe << " is not built in " << PASSID_SERVICES_DIR;
+  if (const std::string m =
+          missingService({"passid-sim", "passid-controller", "passid-monitor", "passid-planner"});
+      !m.empty())
+    GTEST_SKIP() << m << " is not built in " << PASSID_SERVICES_DIR;
   const fs::path out =
       fs::temp_directory_path() / ("passid_cli_run_smoke_" + std::to_string(::getpid()));
   fs::remove_all(out);
@@ -313,10 +327,10 @@ TEST(PassidRun, ShortLockstepRunWritesTheRunFolder) {
 // own participant, another process) records every topic as in the multi-process mode, and the
 // lockstep trajectory is the same as the multi-process run's to the last digit of the CSV.
 TEST(PassidRun, ComposedLockstepRunMatchesTheMultiProcessRun) {
-  for (const char* exe :
-       {"passid-sim", "passid-controller", "passid-monitor", "passid-planner", "passid-container"})
-    if (!fs::exists(fs::path(PASSID_SERVICES_DIR) / exe))
-      GTEST_SKIP() << exe << " is not built in " << PASSID_SERVICES_DIR;
+  if (const std::string m = missingService({"passid-sim", "passid-controller", "passid-monitor",
+                                            "passid-planner", "passid-container"});
+      !m.empty())
+    GTEST_SKIP() << m << " is not built in " << PASSID_SERVICES_DIR;
   const fs::path base =
       fs::temp_directory_path() / ("passid_cli_run_composed_" + std::to_string(::getpid()));
   fs::remove_all(base);
@@ -367,25 +381,7 @@ TEST(PassidContainer, RefusesWhatItCannotHost) {
   const fs::path exe = fs::path(PASSID_SERVICES_DIR) / "passid-container";
   if (!fs::exists(exe)) GTEST_SKIP() << exe << " is not built";
   auto runExe = [&](const std::vector<std::string>& args) {
-    const fs::path log =
-        fs::temp_directory_path() / ("passid_container_" + std::to_string(::getpid()) + ".log");
-    std::vector<std::string> argv{exe.string()};
-    argv.insert(argv.end(), args.begin(), args.end());
-    Result r;
-    {
-      pc::ChildProcess child("passid-container", argv, log.string());
-      if (!child.waitFor(30s)) {
-        child.stop(2s);
-        ADD_FAILURE() << "passid-container did not finish";
-      }
-      r.code = child.exitCode();
-    }
-    std::ifstream f(log);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    r.output = ss.str();
-    fs::remove(log);
-    return r;
+    return runProgram(exe.string(), args);
   };
   const std::string scenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
   Result r = runExe({"navigator", "--config", scenario});
