@@ -325,7 +325,8 @@ TEST(PassidRun, ShortLockstepRunWritesTheRunFolder) {
 
 // --composed: the four components in one passid-container process. The recorder (passid run's
 // own participant, another process) records every topic as in the multi-process mode, and the
-// lockstep trajectory is the same as the multi-process run's to the last digit of the CSV.
+// lockstep trajectory is the same as the multi-process run's to the last digit of the CSV; a
+// real-time composed run ends on its scenario too.
 TEST(PassidRun, ComposedLockstepRunMatchesTheMultiProcessRun) {
   if (const std::string m = missingService({"passid-sim", "passid-controller", "passid-monitor",
                                             "passid-planner", "passid-container"});
@@ -372,6 +373,18 @@ TEST(PassidRun, ComposedLockstepRunMatchesTheMultiProcessRun) {
     EXPECT_FALSE(a.empty()) << topic;
     EXPECT_EQ(a, lastLine(base / "processes" / "topics" / (std::string(topic) + ".csv"))) << topic;
   }
+  // and on the wall clock: the composed plant runs its 1 kHz loop and reports how late it was
+  const Result rt =
+      runCli({"run", scenario, "--composed", "--mode", "realtime", "--set", "duration=1.5", "--out",
+              (base / "realtime").string(), "--domain", "126", "--quiet"},
+             120s);
+  EXPECT_EQ(rt.code, 0) << rt.output;
+  std::ifstream rf(base / "realtime" / "summary.json");
+  const auto realtime = nlohmann::json::parse(rf);
+  EXPECT_EQ(realtime["end_reason"], "scenario_end");
+  EXPECT_EQ(realtime["fell"], false);
+  EXPECT_EQ(realtime["timed_cycles"], 1500);
+  EXPECT_LT(realtime["late_commands"].get<long>(), 150) << realtime.dump(1);
   fs::remove_all(base);
 }
 
