@@ -1,6 +1,6 @@
-// DDS round trip between two processes: RobotState out, the JointCommand answering it back (to
-// its arrival in the listener), at 1 kHz over the default localhost profile (data sharing for
-// the plain types, best-effort as configured for the 1 kHz topics).
+// DDS round trip between two processes (or two participants of one): RobotState out, the
+// JointCommand answering it back (to its arrival in the listener), at 1 kHz over the default
+// localhost profile (best-effort as configured for the 1 kHz topics).
 #include <benchmark/benchmark.h>
 #include <signal.h>
 #include <spawn.h>
@@ -16,6 +16,9 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <fastrtps/attributes/LibrarySettingsAttributes.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
@@ -41,30 +44,101 @@ pd::ParticipantOptions options(const char* name) {
   return o;
 }
 
-// The other process: answers every state with a command of the same seq, from the listener.
+// The responder: answers every state with a command of the same seq, from the listener.
+class Echo {
+ public:
+  Echo()
+      : p_(options("bench_echo")),
+        command_(p_, pd::topics::kJointCommand, pd::topics::kJointCommand),
+        state_(
+            p_, pd::topics::kRobotState, pd::topics::kRobotState,
+            [this](const pm::RobotState& s, const eprosima::fastdds::dds::SampleInfo&) {
+              c_.seq(s.seq());
+              c_.t(s.t());
+              for (int i = 0; i < 32; ++i)
+                c_.tau()[static_cast<size_t>(i)] = -s.q()[static_cast<size_t>(i)];
+              command_.write(c_);
+            },
+            true) {
+    c_.nj(32);
+  }
+
+ private:
+  pd::Participant p_;
+  pd::Writer<pm::JointCommandPubSubType> command_;
+  pm::JointCommand c_;
+  pd::Reader<pm::RobotStatePubSubType> state_;
+};
+
+// The other process of BM_DdsRoundTrip.
 int runEcho() {
   pd::ShutdownSignal::install();
-  pd::Participant p(options("bench_echo"));
-  pd::Writer<pm::JointCommandPubSubType> command(p, pd::topics::kJointCommand,
-                                                 pd::topics::kJointCommand);
-  pm::JointCommand c;
-  c.nj(32);
-  pd::Reader<pm::RobotStatePubSubType> state(
-      p, pd::topics::kRobotState, pd::topics::kRobotState,
-      [&](const pm::RobotState& s, const eprosima::fastdds::dds::SampleInfo&) {
-        c.seq(s.seq());
-        c.t(s.t());
-        for (int i = 0; i < 32; ++i)
-          c.tau()[static_cast<size_t>(i)] = -s.q()[static_cast<size_t>(i)];
-        command.write(c);
-      },
-      true);
+  Echo echo;
   while (!pd::ShutdownSignal::waitFor(std::chrono::milliseconds(100))) {
   }
   return 0;
 }
 
 std::string g_self;
+
+// 1 kHz round trips against a responder (another process or this one): counters median_us,
+// p99_us, max_us, lost (no answer in 50 ms).
+void measureRoundTrips(benchmark::State& st) {
+  pd::Participant p(options("bench_loop"));
+  std::mutex m;
+  std::condition_variable cv;
+  uint64_t answered = ~0ULL;
+  Clock::time_point arrived{};
+  // The round trip ends where the command arrives, in the listener: that is where the
+  // lockstep sim steps the plant (sim_component.cpp); the wake-up of this waiting thread,
+  // which only paces the loop, is not part of it.
+  pd::Reader<pm::JointCommandPubSubType> command(
+      p, pd::topics::kJointCommand, pd::topics::kJointCommand,
+      [&](const pm::JointCommand& c, const eprosima::fastdds::dds::SampleInfo&) {
+        const auto now = Clock::now();
+        std::lock_guard<std::mutex> l(m);
+        answered = c.seq();
+        arrived = now;
+        cv.notify_one();
+      });
+  pd::Writer<pm::RobotStatePubSubType> state(p, pd::topics::kRobotState, pd::topics::kRobotState);
+  if (!state.waitForReaders(1, std::chrono::seconds(20)) ||
+      !command.waitForWriters(1, std::chrono::seconds(20))) {
+    st.SkipWithError("the responder did not match");
+    return;
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // reader side matched too
+  pm::RobotState s;
+  s.nj(32);
+  std::vector<double> rtt;
+  rtt.reserve(200000);
+  uint64_t seq = 0;
+  long lost = 0;
+  auto next = Clock::now();
+  for (auto _ : st) {
+    next += std::chrono::milliseconds(1);  // 1 kHz, as the control loop
+    std::this_thread::sleep_until(next);
+    ++seq;
+    s.seq(seq);
+    s.q()[0] = static_cast<double>(seq);
+    const auto t0 = Clock::now();
+    state.write(s);
+    std::unique_lock<std::mutex> l(m);
+    if (!cv.wait_for(l, std::chrono::milliseconds(50), [&] { return answered == seq; })) {
+      ++lost;
+      continue;
+    }
+    rtt.push_back(std::chrono::duration<double, std::micro>(arrived - t0).count());
+    st.SetIterationTime(rtt.back() * 1e-6);
+  }
+  std::sort(rtt.begin(), rtt.end());
+  if (!rtt.empty()) {
+    st.counters["median_us"] = rtt[rtt.size() / 2];
+    st.counters["p99_us"] = rtt[std::min(rtt.size() - 1, rtt.size() * 99 / 100)];
+    st.counters["max_us"] = rtt.back();
+  }
+  st.counters["lost"] = static_cast<double>(lost);
+}
 
 void BM_DdsRoundTrip(benchmark::State& st) {
   pid_t child = -1;
@@ -74,68 +148,36 @@ void BM_DdsRoundTrip(benchmark::State& st) {
     st.SkipWithError("cannot spawn the echo process");
     return;
   }
-  {
-    pd::Participant p(options("bench_loop"));
-    std::mutex m;
-    std::condition_variable cv;
-    uint64_t answered = ~0ULL;
-    Clock::time_point arrived{};
-    // The round trip ends where the command arrives, in the listener: that is where the
-    // lockstep sim steps the plant (sim_component.cpp); the wake-up of this waiting thread,
-    // which only paces the loop, is not part of it.
-    pd::Reader<pm::JointCommandPubSubType> command(
-        p, pd::topics::kJointCommand, pd::topics::kJointCommand,
-        [&](const pm::JointCommand& c, const eprosima::fastdds::dds::SampleInfo&) {
-          const auto now = Clock::now();
-          std::lock_guard<std::mutex> l(m);
-          answered = c.seq();
-          arrived = now;
-          cv.notify_one();
-        });
-    pd::Writer<pm::RobotStatePubSubType> state(p, pd::topics::kRobotState, pd::topics::kRobotState);
-    if (!state.waitForReaders(1, std::chrono::seconds(20)) ||
-        !command.waitForWriters(1, std::chrono::seconds(20))) {
-      st.SkipWithError("the echo process did not match");
-    } else {
-      std::this_thread::sleep_for(std::chrono::milliseconds(300));  // reader side matched too
-      pm::RobotState s;
-      s.nj(32);
-      std::vector<double> rtt;
-      rtt.reserve(200000);
-      uint64_t seq = 0;
-      long lost = 0;
-      auto next = Clock::now();
-      for (auto _ : st) {
-        next += std::chrono::milliseconds(1);  // 1 kHz, as the control loop
-        std::this_thread::sleep_until(next);
-        ++seq;
-        s.seq(seq);
-        s.q()[0] = static_cast<double>(seq);
-        const auto t0 = Clock::now();
-        state.write(s);
-        std::unique_lock<std::mutex> l(m);
-        if (!cv.wait_for(l, std::chrono::milliseconds(50), [&] { return answered == seq; })) {
-          ++lost;
-          continue;
-        }
-        rtt.push_back(std::chrono::duration<double, std::micro>(arrived - t0).count());
-        st.SetIterationTime(rtt.back() * 1e-6);
-      }
-      std::sort(rtt.begin(), rtt.end());
-      if (!rtt.empty()) {
-        st.counters["median_us"] = rtt[rtt.size() / 2];
-        st.counters["p99_us"] = rtt[std::min(rtt.size() - 1, rtt.size() * 99 / 100)];
-        st.counters["max_us"] = rtt.back();
-      }
-      st.counters["lost"] = static_cast<double>(lost);
-    }
-  }
+  measureRoundTrips(st);
   kill(child, SIGTERM);
   int status = 0;
   waitpid(child, &status, 0);
 }
 // 5,000 round trips per repetition at 1 kHz: 5 s each.
 BENCHMARK(BM_DdsRoundTrip)->Iterations(5000)->UseManualTime()->Unit(benchmark::kMicrosecond);
+
+// The same with the responder on its own participant in this process, as in passid-container:
+// /0 with Fast DDS's intra-process delivery off (the container's setting: shared memory and
+// loopback UDP between the participants), /1 with it on (synchronous delivery in the writer's
+// call, which the components cannot take yet: services/README.md, "Composed mode").
+void BM_DdsRoundTripComposed(benchmark::State& st) {
+  eprosima::fastrtps::LibrarySettingsAttributes library;
+  library.intraprocess_delivery = st.range(0) == 1 ? eprosima::fastrtps::INTRAPROCESS_FULL
+                                                   : eprosima::fastrtps::INTRAPROCESS_OFF;
+  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(library);
+  {
+    Echo echo;
+    measureRoundTrips(st);
+  }
+  library.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_FULL;  // Fast DDS's default
+  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(library);
+}
+BENCHMARK(BM_DdsRoundTripComposed)
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(5000)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
