@@ -59,6 +59,7 @@ SimComponent::SimComponent(SimOptions options) : Component("sim"), options_(std:
 SimComponent::~SimComponent() {
   stop_ = true;
   if (thread_.joinable()) thread_.join();
+  shutdown();  // the readers first (a component destroyed without its stop)
 }
 
 void SimComponent::configure() {

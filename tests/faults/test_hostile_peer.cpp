@@ -37,13 +37,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-const std::string kScenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
-const std::string kServices = PASSID_SERVICES_DIR;
-
-std::vector<std::string> serviceArgs(const std::string& exe, int domain,
-                                     const std::vector<std::string>& extra = {}) {
-  return it::serviceArgs(exe, kScenario, domain, extra);
-}
+using it::serviceArgs;
 
 /// The planner, the controller and the sim (in `mode`, waiting for this test's ready too) on
 /// `domain` with the overrides `set`; logs under `logs`.

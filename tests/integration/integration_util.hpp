@@ -19,6 +19,10 @@ namespace passid::itest {
 
 using Clock = std::chrono::steady_clock;
 
+/// The scenario most multi-process tests run.
+inline const std::string kForceScenario =
+    std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
+
 /// argv of a service executable of the build on `scenario` and DDS `domain`, then `extra`.
 inline std::vector<std::string> serviceArgs(const std::string& exe, const std::string& scenario,
                                             int domain,
@@ -27,6 +31,11 @@ inline std::vector<std::string> serviceArgs(const std::string& exe, const std::s
                                 "--domain", std::to_string(domain)};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
+}
+/// The same on the force scenario.
+inline std::vector<std::string> serviceArgs(const std::string& exe, int domain,
+                                            const std::vector<std::string>& extra = {}) {
+  return serviceArgs(exe, kForceScenario, domain, extra);
 }
 
 /// A command's exit code (-1 if it did not exit), its stdout and stderr, its wall time.
@@ -137,7 +146,6 @@ class NetnsPair {
   std::string a_, b_, veth_a_, veth_b_, ip_a_, ip_b_, error_;
 };
 
-/// The lines of a text file.
 /// The passivity verdicts of a run's summary.json (its monitor.json): the independent check
 /// (the plant's energy against the declared budget), the balance against the declared storage
 /// and the consistency check all at 0 violations, and the task potential S >= 0.
@@ -154,6 +162,7 @@ void expectPassive(const Json& s) {
   EXPECT_TRUE(s["lambda_kp_min_eig"].is_number());
 }
 
+/// The lines of a text file.
 inline std::vector<std::string> lines(const std::string& path) {
   std::vector<std::string> r;
   std::ifstream in(path);

@@ -8,6 +8,7 @@
 #include <set>
 #include <thread>
 
+#include "integration_util.hpp"
 #include "passid/cli/child_process.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
@@ -22,8 +23,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-const std::string kScenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
-const std::string kServices = PASSID_SERVICES_DIR;
+using passid::itest::serviceArgs;
 
 struct Observed {
   std::mutex m;
@@ -34,10 +34,6 @@ struct Observed {
   double min_base_height = 1e9, last_t = 0.0;
   std::vector<std::string> events;
 };
-
-std::vector<std::string> serviceArgs(const std::string& exe, int domain) {
-  return {kServices + "/" + exe, "--config", kScenario, "--domain", std::to_string(domain)};
-}
 
 }  // namespace
 

@@ -47,8 +47,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-const std::string kScenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
-const std::string kServices = PASSID_SERVICES_DIR;
+using passid::itest::serviceArgs;
 constexpr double kDeadlineMs = 25.0;    // the sim's default --deadline-ms
 constexpr double kMarginMs = 25.0;      // see the header comment
 constexpr const char* kDamping = "50";  // N.m.s/rad (see the header comment)
@@ -74,10 +73,6 @@ struct Observed {
     return nullptr;
   }
 };
-
-std::vector<std::string> serviceArgs(const std::string& exe, int domain) {
-  return {kServices + "/" + exe, "--config", kScenario, "--domain", std::to_string(domain)};
-}
 
 }  // namespace
 

@@ -100,6 +100,10 @@ ControllerComponent::ControllerComponent(ControllerOptions options)
     : Component("controller"), options_(std::move(options)) {}
 
 ControllerComponent::~ControllerComponent() {
+  releaseEndpoints();
+}
+
+void ControllerComponent::releaseEndpoints() {
   // endpoints that live on the participant go first
   ready_.reset();
   parameters_.reset();
@@ -253,14 +257,7 @@ void ControllerComponent::deactivate() {
 
 void ControllerComponent::shutdown() {
   std::cout << "passid-controller: " << cycles_.load() << " cycles\n";
-  ready_.reset();
-  parameters_.reset();
-  if (dds_) {  // readers first, while the writers their callbacks use are intact
-    dds_->state.reset();
-    dds_->references.reset();
-    dds_->description.reset();
-  }
-  dds_.reset();
+  releaseEndpoints();
 }
 
 bool ControllerComponent::spinOnce() {

@@ -19,7 +19,6 @@ constexpr int kPanel = 16;
 }  // namespace
 
 void ActiveSetFactor::resize(int m) {
-  cap_ = m;
   m_ = m;
   q_ = 0;
   l_.resize(m, m);

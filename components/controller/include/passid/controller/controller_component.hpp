@@ -54,6 +54,9 @@ class ControllerComponent : public dds::Component {
   struct Dds;
   class Port;
   friend void declareControllerParameters(ControllerComponent&, dds::ParameterServer&);
+  /// The ready announcer, the parameter service, then the readers (no callback runs past
+  /// them), then the writers and the participant.
+  void releaseEndpoints();
   void onState(const msg::RobotState& state);
   void onReferences(const msg::References& part);
   void publish(const msg::RobotState& state, const wbc::ControllerOutput& out);

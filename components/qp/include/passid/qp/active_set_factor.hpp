@@ -46,7 +46,7 @@ class ActiveSetFactor {
   void solveR(Eigen::VectorXd& x, int q) const;                       // x(0:q) = R^-1 x(0:q)
   void applyJ(const Eigen::VectorXd& x, Eigen::VectorXd& out) const;  // out = J x = L^-T x
 
-  int m_ = 0, q_ = 0, cap_ = 0;
+  int m_ = 0, q_ = 0;
   Eigen::MatrixXd l_, j_, jt_, q1_, r_mat_;  // L, J0 = L^-T, J0^T, Q1, R
   Eigen::VectorXd b_, d1_, c_, z_, r_, w_;
 };

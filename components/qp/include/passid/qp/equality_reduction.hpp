@@ -28,7 +28,7 @@ class EqualityReduction {
   void reduce(const Eigen::Ref<const Eigen::MatrixXd>& H,
               const Eigen::Ref<const Eigen::VectorXd>& g, double delta);
   // Reduced Hessian buffer (lower triangle of its top-left freeDim() square) and gradient.
-  Eigen::MatrixXd& reducedHessian() { return hr_; }
+  const Eigen::MatrixXd& reducedHessian() const { return hr_; }
   const Eigen::VectorXd& reducedGradient() const { return gr_; }
 
   // x (original order) = P_c [d - T y; y].
