@@ -10,6 +10,7 @@
 #include "passid/dds/event_writer.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
+#include "passid/dds/ready_announcer.hpp"
 #include "passid/dds/shutdown_signal.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
@@ -89,10 +90,12 @@ void SimComponent::configure() {
       });
   dds_->event_reader = std::make_unique<dds::Reader<msg::EventPubSubType>>(
       p, topics::kEvents, topics::kEvents,
-      [this](const msg::Event& e, const eprosima::fastdds::dds::SampleInfo&) {
-        if (e.kind().to_string() != "ready") return;
+      [this](const msg::Event& e, const eprosima::fastdds::dds::SampleInfo& info) {
+        const std::string kind = e.kind().to_string();
+        if (kind != "ready" && kind != "recorder_matched") return;
         std::lock_guard<std::mutex> lock(command_mutex_);
-        ready_.insert(e.source().to_string());
+        (kind == "ready" ? ready_ : recorder_matched_).insert(e.source().to_string());
+        if (const auto recorder = dds::recorderOf(e, info)) recorder_ = recorder;
         command_cv_.notify_all();
       });
 
@@ -257,17 +260,26 @@ void SimComponent::afterStep() {
 
 bool SimComponent::waitForReady() {
   const auto end = Clock::now() + std::chrono::duration<double>(options_.start_timeout_s);
+  const bool recorded = std::find(options_.wait_for.begin(), options_.wait_for.end(), "recorder") !=
+                        options_.wait_for.end();
   std::unique_lock<std::mutex> lock(command_mutex_);
   while (!stop_) {
-    bool all = true;
-    for (const auto& c : options_.wait_for) all = all && ready_.count(c) != 0;
-    if (all) return true;
+    // what is still missing: a ready event, or (with a recorder) a writer not yet sending to it
+    std::string not_ready, not_matched;
+    for (const auto& c : options_.wait_for) {
+      if (ready_.count(c) == 0) not_ready += " " + c;
+      if (recorded && c != "recorder" && recorder_matched_.count(c) == 0) not_matched += " " + c;
+    }
+    if (recorded && !(recorder_ && dds_->state->matchedReaderOf(*recorder_))) not_matched += " sim";
+    if (not_ready.empty() && not_matched.empty()) return true;
     if (Clock::now() > end) {
-      std::string missing;
-      for (const auto& c : options_.wait_for)
-        if (ready_.count(c) == 0) missing += " " + c;
       lock.unlock();
-      dds_->events->publish(plant_->time(), "start_timeout", "no ready event from:" + missing);
+      dds_->events->publish(
+          plant_->time(), "start_timeout",
+          (not_ready.empty() ? "" : "no ready event from:" + not_ready) +
+              (not_ready.empty() || not_matched.empty() ? "" : "; ") +
+              (not_matched.empty() ? ""
+                                   : "writers not yet sending to the recorder:" + not_matched));
       return false;
     }
     command_cv_.wait_for(lock, std::chrono::milliseconds(50));

@@ -247,6 +247,9 @@ void ControllerComponent::activate() {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   ready_ = std::make_unique<dds::ReadyAnnouncer>(p, "controller");
+  ready_->track(*dds_->command);
+  ready_->track(*dds_->tank);
+  ready_->track(*dds_->status);
 }
 
 void ControllerComponent::deactivate() {

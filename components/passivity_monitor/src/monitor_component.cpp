@@ -149,6 +149,7 @@ void MonitorComponent::activate() {
   active_.store(true);
   // repeated until the sim starts: one transient-local sample can miss a fresh reader
   dds_->ready = std::make_unique<dds::ReadyAnnouncer>(*dds_->participant, "monitor");
+  dds_->ready->track(*dds_->reports);
 }
 
 bool MonitorComponent::spinOnce() {

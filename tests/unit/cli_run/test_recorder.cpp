@@ -1,6 +1,7 @@
 // The run recorder on real DDS: every sample of a few hundred reaches its CSV file, none dropped.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -299,4 +300,48 @@ TEST(CommandCheck, LostCommandsAreTheWritersGapsTheRestWereNotSent) {
   EXPECT_EQ(check.not_sent, 0u);
   EXPECT_EQ(check.lost_by_recorder, 4u);
   EXPECT_EQ(check.duplicate, 1u);
+}
+
+// What a writer sent before it knew of the recorder is lost to the record, and counted: Fast
+// DDS's own lost count starts at the first sample a reader gets, the writer's sequence numbers
+// start at 1.
+TEST(Recorder, WhatAWriterSentBeforeItMatchedTheRecorderIsCountedLost) {
+  const fs::path dir = freshDir("recorder_late");
+  pc::makeRunFolder(dir.string());
+  pd::ParticipantOptions o = options("tool");
+  o.domain = 128;  // not the other recorder test's domain: ctest may run them side by side
+  pd::Participant tool(o);
+  pd::Writer<pm::JointCommandPubSubType> commands(tool, pd::topics::kJointCommand,
+                                                  pd::topics::kJointCommand);
+  pm::JointCommand c;
+  c.nj(4);
+  for (int k = 0; k < 5; ++k) {  // no reader yet: sent to no one
+    c.seq(k);
+    ASSERT_TRUE(commands.write(c));
+  }
+  o.name = "recorder";
+  pc::Recorder recorder(o, (dir / "topics").string());
+  // both sides of the match: the writer's (it sends to the recorder) and the recorder's (it
+  // takes what the writer sends), with the other 1 kHz writers the recorder waits for
+  pd::Writer<pm::RobotStatePubSubType> states(tool, pd::topics::kRobotState,
+                                              pd::topics::kRobotState);
+  pd::Writer<pm::TankStatePubSubType> tanks(tool, pd::topics::kTankState,
+                                            pd::topics::kTelemetryProfile);
+  pd::Writer<pm::ControllerStatusPubSubType> statuses(tool, pd::topics::kControllerStatus,
+                                                      pd::topics::kTelemetryProfile);
+  ASSERT_TRUE(commands.waitForReaders(1, 10s));
+  ASSERT_TRUE(waitUntil([&] { return recorder.readyOnceMatched(); }, 10s));
+  for (int k = 5; k < 15; ++k) {
+    c.seq(k);
+    ASSERT_TRUE(commands.write(c));
+  }
+  std::this_thread::sleep_for(500ms);  // delivery, not a timing check
+  const pc::RecordedRun run = recorder.finish();
+  const auto t = std::find_if(run.topics.begin(), run.topics.end(),
+                              [](const pc::TopicStats& s) { return s.topic == "joint_command"; });
+  ASSERT_NE(t, run.topics.end());
+  EXPECT_EQ(t->received, 10u);
+  EXPECT_EQ(t->lost, 5u);
+  EXPECT_EQ(t->seq_gaps, 0u);  // the commands' own seq has no gap after the first received
+  fs::remove_all(dir);
 }

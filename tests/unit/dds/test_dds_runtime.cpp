@@ -1,15 +1,18 @@
 // The DDS runtime over the real localhost profile: discovery, typed topics, parameters.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <map>
 #include <mutex>
 #include <thread>
 
+#include "passid/dds/event_writer.hpp"
 #include "passid/dds/parameter_server.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
+#include "passid/dds/ready_announcer.hpp"
 #include "passid/dds/seq_gate.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
@@ -331,4 +334,59 @@ TEST(SeqGate, RefusesAJumpFarAheadAndKeepsFollowingTheStream) {
   EXPECT_TRUE(gate.accept(3));     // older: passed on, the caller calls it stale
   EXPECT_FALSE(gate.accept(2008));
   EXPECT_EQ(gate.implausible(), 2u);
+}
+
+// The recorder's start handshake: a component says "recorder_matched" only once its tracked
+// writers have matched a reader of the recorder's participant. Its writer matching someone else,
+// or the recorder's reader matching the writer, is not enough.
+TEST(DdsRuntime, RecorderMatchedWaitsForTheWritersSideOfTheMatch) {
+  constexpr int kDomain = 185;
+  pd::Participant component(options("controller", kDomain)), other(options("sim", kDomain)),
+      recorder(options("recorder", kDomain));
+  std::mutex m;
+  std::vector<std::string> events;
+  pd::Reader<pm::EventPubSubType> watch(
+      other, pd::topics::kEvents, pd::topics::kEvents,
+      [&](const pm::Event& e, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> l(m);
+        events.push_back(e.source().to_string() + ":" + e.kind().to_string());
+      });
+  auto seen = [&](const std::string& event) {
+    std::lock_guard<std::mutex> l(m);
+    return std::find(events.begin(), events.end(), event) != events.end();
+  };
+  pd::Writer<pm::JointCommandPubSubType> commands(component, pd::topics::kJointCommand,
+                                                  pd::topics::kJointCommand);
+  pd::ReadyAnnouncer announcer(component, "controller", 50ms);
+  announcer.track(commands);
+  pd::Reader<pm::JointCommandPubSubType> sim_reader(
+      other, pd::topics::kJointCommand, pd::topics::kJointCommand,
+      [](const pm::JointCommand&, const eprosima::fastdds::dds::SampleInfo&) {});
+  ASSERT_TRUE(commands.waitForReaders(1, 10s));  // the sim's reader: not the recorder's
+  pd::EventWriter recorder_events(recorder, "recorder", false);
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        recorder_events.publish(0.0, "ready");
+        announcer.tick();
+        return seen("recorder:ready") && seen("controller:ready");
+      },
+      10s));
+  for (int k = 0; k < 10; ++k) {  // the recorder has no joint_command reader yet
+    announcer.tick();
+    std::this_thread::sleep_for(50ms);
+  }
+  EXPECT_FALSE(seen("controller:recorder_matched"));
+  EXPECT_FALSE(commands.matchedReaderOf(recorder.get()->guid().guidPrefix));
+  EXPECT_TRUE(commands.matchedReaderOf(other.get()->guid().guidPrefix));
+
+  pd::Reader<pm::JointCommandPubSubType> recorder_reader(
+      recorder, pd::topics::kJointCommand, pd::topics::kJointCommandRecorderProfile,
+      [](const pm::JointCommand&, const eprosima::fastdds::dds::SampleInfo&) {});
+  EXPECT_TRUE(waitUntil(
+      [&] {
+        announcer.tick();
+        return seen("controller:recorder_matched");
+      },
+      10s));
+  EXPECT_TRUE(commands.matchedReaderOf(recorder.get()->guid().guidPrefix));
 }

@@ -5,8 +5,10 @@
 #include <array>
 #include <atomic>
 #include <condition_variable>
+#include <fastdds/rtps/common/GuidPrefix_t.hpp>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -25,12 +27,14 @@ struct SimOptions {
   dds::ComponentOptions common;
   std::vector<std::string> overrides;  ///< --set key=value (the scenario's)
   std::string mode = "lockstep";       ///< lockstep | realtime
-  std::vector<std::string> wait_for;   ///< components whose "ready" event starts the loop
-  double duration = -1.0;              ///< s of sim time; < 0: the scenario's
-  double deadline_ms = 25.0;           ///< real time: command age that trips the damping mode
-  double damping = 10.0;               ///< N.m.s/rad of the damping fallback torque
-  double start_timeout_s = 60.0;       ///< for the ready events
-  double lockstep_stall_s = 5.0;       ///< lockstep: a command this late raises deadline_missed
+  /// components whose "ready" event starts the loop; with "recorder" among them, also each
+  /// other one's "recorder_matched" and this sim's robot_state writer matching the recorder
+  std::vector<std::string> wait_for;
+  double duration = -1.0;         ///< s of sim time; < 0: the scenario's
+  double deadline_ms = 25.0;      ///< real time: command age that trips the damping mode
+  double damping = 10.0;          ///< N.m.s/rad of the damping fallback torque
+  double start_timeout_s = 60.0;  ///< for the ready events
+  double lockstep_stall_s = 5.0;  ///< lockstep: a command this late raises deadline_missed
 };
 
 /// Adds the sim's options (common ones included) to a CLI11 app.
@@ -79,7 +83,8 @@ class SimComponent : public dds::Component {
   long command_seq_ = -1;
   std::chrono::steady_clock::time_point command_time_{};
   Eigen::VectorXd command_tau_, tau_;
-  std::set<std::string> ready_;
+  std::set<std::string> ready_, recorder_matched_;
+  std::optional<eprosima::fastrtps::rtps::GuidPrefix_t> recorder_;  // its {recorder, ready}
 
   bool damping_ = false, fell_reported_ = false;
 

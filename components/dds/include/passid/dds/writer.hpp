@@ -1,12 +1,16 @@
-// A typed DDS data writer with its QoS from a named profile, and its matched-reader count.
+// A typed DDS data writer with its QoS from a named profile, and the readers it matched.
 #pragma once
 
+#include <fastdds/rtps/common/InstanceHandle.h>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "passid/dds/participant.hpp"
 
@@ -46,6 +50,14 @@ class Writer {
   /// Publishes a copy of the sample; false when DDS refused it.
   bool write(const Sample& sample) { return writer_->write(const_cast<Sample*>(&sample)); }
   int matched() const { return listener_.matched.load(); }
+  /// Whether this writer has matched a reader of that participant: it sends to that reader.
+  /// (A reader's own match can come first: discovery's two sides finish independently.)
+  bool matchedReaderOf(const eprosima::fastrtps::rtps::GuidPrefix_t& participant) const {
+    std::lock_guard<std::mutex> lock(listener_.mutex);
+    return std::any_of(
+        listener_.readers.begin(), listener_.readers.end(),
+        [&](const eprosima::fastrtps::rtps::GUID_t& g) { return g.guidPrefix == participant; });
+  }
   /// Waits until at least n readers matched; false on timeout.
   bool waitForReaders(int n, std::chrono::milliseconds timeout) const {
     const auto end = std::chrono::steady_clock::now() + timeout;
@@ -72,9 +84,19 @@ class Writer {
   }
   struct Listener : eprosima::fastdds::dds::DataWriterListener {
     std::atomic<int> matched{0};
+    mutable std::mutex mutex;  // matches are rare: never on the write path
+    std::vector<eprosima::fastrtps::rtps::GUID_t> readers;
     void on_publication_matched(
         eprosima::fastdds::dds::DataWriter*,
         const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {
+      const auto guid = eprosima::fastrtps::rtps::iHandle2GUID(s.last_subscription_handle);
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (s.current_count_change > 0)
+          readers.push_back(guid);
+        else if (s.current_count_change < 0)
+          readers.erase(std::remove(readers.begin(), readers.end(), guid), readers.end());
+      }
       matched.store(s.current_count);
     }
   };

@@ -152,18 +152,18 @@ class TopicRecorder : public TopicSink {
 
   /// Gaps in the writer's own sequence numbers: samples it wrote that never reached this
   /// reader (lost), told apart from seqs the writer never sent (a gap in the sample's seq
-  /// alone). Per writer (up to kWriters; more are not tracked).
+  /// alone). The recorder exists before any writer of its run, so what a writer wrote before
+  /// the first sample that reached this reader is lost too (a writer that matched the reader
+  /// late: Fast DDS's own lost count starts at the first sample). Per writer (up to kWriters;
+  /// more are not tracked).
   void countWriterSequence(const eprosima::fastdds::dds::SampleInfo& info) {
     const auto& guid = info.sample_identity.writer_guid();
     const std::int64_t sn = info.sample_identity.sequence_number().to64long();
     for (WriterSequence& w : writers_) {
-      if (w.used && w.guid == guid) {
+      if (!w.used) w = {guid, 0, true};  // RTPS sequence numbers start at 1
+      if (w.guid == guid) {
         if (sn > w.last + 1) lost_.fetch_add(static_cast<std::uint64_t>(sn - w.last - 1));
         if (sn > w.last) w.last = sn;
-        return;
-      }
-      if (!w.used) {
-        w = {guid, sn, true};
         return;
       }
     }
