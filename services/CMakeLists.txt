@@ -13,7 +13,8 @@ add_library(passid_cli
   cli/src/child_process.cpp
   cli/src/run_folder.cpp
   cli/src/run_summary.cpp
-  cli/src/plot_runner.cpp)
+  cli/src/plot_runner.cpp
+  cli/src/security_command.cpp)
 add_library(passid::cli ALIAS passid_cli)
 target_include_directories(passid_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
 target_link_libraries(passid_cli PUBLIC passid::dds passid::scenario passid::planning

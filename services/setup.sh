@@ -10,7 +10,7 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   liboctomap-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  iproute2 procps
+  iproute2 procps openssl
   python3 python3-matplotlib
 )
 

@@ -8,6 +8,7 @@
 #include "passid/cli/model_command.hpp"
 #include "passid/cli/param_command.hpp"
 #include "passid/cli/run_command.hpp"
+#include "passid/cli/security_command.hpp"
 #include "passid/cli/topics_command.hpp"
 #include "passid/dynamics/model.hpp"
 
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   passid::cli::addEchoCommand(app);
   passid::cli::addParamCommand(app);
   passid::cli::addRunCommand(app);
+  passid::cli::addSecurityCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -13,4 +13,4 @@ passid_add_benchmark(bench_controller passid::wbc passid::estimation)
 target_include_directories(bench_controller PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/wbc)
 passid_add_benchmark(bench_walk passid::inprocess)
 add_executable(bench_dds bench_dds.cpp)  # its own main: it is also the echo process
-target_link_libraries(bench_dds PRIVATE passid::dds benchmark::benchmark)
+target_link_libraries(bench_dds PRIVATE passid::dds passid::cli benchmark::benchmark)

@@ -1,6 +1,7 @@
 // DDS round trip between two processes (or two participants of one): RobotState out, the
 // JointCommand answering it back (to its arrival in the listener), at 1 kHz over the default
-// localhost profile (best-effort as configured for the 1 kHz topics).
+// localhost profile (best-effort as configured for the 1 kHz topics), unsecured or with
+// DDS-Security (authenticated, access-controlled, encrypted).
 #include <benchmark/benchmark.h>
 #include <signal.h>
 #include <spawn.h>
@@ -12,6 +13,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstring>
+#include <filesystem>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -20,6 +22,7 @@
 #include <fastrtps/attributes/LibrarySettingsAttributes.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
+#include "passid/cli/security_command.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
 #include "passid/dds/shutdown_signal.hpp"
@@ -37,18 +40,22 @@ namespace {
 
 constexpr int kDomain = 140;
 
-pd::ParticipantOptions options(const char* name) {
+// security_dir "": unsecured; else the participant has that identity of the directory
+pd::ParticipantOptions options(const char* name, const std::string& security_dir = "",
+                               const char* identity = "") {
   pd::ParticipantOptions o;
   o.name = name;
   o.domain = kDomain;
+  o.security_dir = security_dir;
+  o.identity = identity;
   return o;
 }
 
 // The responder: answers every state with a command of the same seq, from the listener.
 class Echo {
  public:
-  Echo()
-      : p_(options("bench_echo")),
+  explicit Echo(const std::string& security_dir = "")
+      : p_(options("bench_echo", security_dir, "controller")),
         command_(p_, pd::topics::kJointCommand, pd::topics::kJointCommand),
         state_(
             p_, pd::topics::kRobotState, pd::topics::kRobotState,
@@ -71,9 +78,9 @@ class Echo {
 };
 
 // The other process of BM_DdsRoundTrip.
-int runEcho() {
+int runEcho(const std::string& security_dir) {
   pd::ShutdownSignal::install();
-  Echo echo;
+  Echo echo(security_dir);
   while (!pd::ShutdownSignal::waitFor(std::chrono::milliseconds(100))) {
   }
   return 0;
@@ -83,8 +90,8 @@ std::string g_self;
 
 // 1 kHz round trips against a responder (another process or this one): counters median_us,
 // p99_us, max_us, lost (no answer in 50 ms).
-void measureRoundTrips(benchmark::State& st) {
-  pd::Participant p(options("bench_loop"));
+void measureRoundTrips(benchmark::State& st, const std::string& security_dir = "") {
+  pd::Participant p(options("bench_loop", security_dir, "sim"));
   std::mutex m;
   std::condition_variable cv;
   uint64_t answered = ~0ULL;
@@ -140,21 +147,41 @@ void measureRoundTrips(benchmark::State& st) {
   st.counters["lost"] = static_cast<double>(lost);
 }
 
-void BM_DdsRoundTrip(benchmark::State& st) {
+// The round trips against an echo process (security_dir "": unsecured).
+void roundTripsWithAnEchoProcess(benchmark::State& st, const std::string& security_dir) {
   pid_t child = -1;
-  const char* argv[] = {g_self.c_str(), "--echo", nullptr};
-  if (posix_spawn(&child, g_self.c_str(), nullptr, nullptr, const_cast<char**>(argv), environ) !=
-      0) {
+  std::vector<const char*> argv{g_self.c_str(), "--echo"};
+  if (!security_dir.empty()) argv.push_back(security_dir.c_str());
+  argv.push_back(nullptr);
+  if (posix_spawn(&child, g_self.c_str(), nullptr, nullptr, const_cast<char**>(argv.data()),
+                  environ) != 0) {
     st.SkipWithError("cannot spawn the echo process");
     return;
   }
-  measureRoundTrips(st);
+  measureRoundTrips(st, security_dir);
   kill(child, SIGTERM);
   int status = 0;
   waitpid(child, &status, 0);
 }
+
+void BM_DdsRoundTrip(benchmark::State& st) {
+  roundTripsWithAnEchoProcess(st, "");
+}
 // 5,000 round trips per repetition at 1 kHz: 5 s each.
 BENCHMARK(BM_DdsRoundTrip)->Iterations(5000)->UseManualTime()->Unit(benchmark::kMicrosecond);
+
+// The same with DDS-Security on (a directory of `passid security init`, made once): the loop as
+// the sim identity, the echo as the controller; every sample encrypted (AES-GCM) and signed.
+std::string g_security_dir;  // made by the first BM_DdsRoundTripSecure, removed by main
+
+void BM_DdsRoundTripSecure(benchmark::State& st) {
+  if (g_security_dir.empty()) {
+    g_security_dir = "/tmp/passid_bench_security_" + std::to_string(::getpid());
+    passid::cli::securityInit(g_security_dir, true, 2);
+  }
+  roundTripsWithAnEchoProcess(st, g_security_dir);
+}
+BENCHMARK(BM_DdsRoundTripSecure)->Iterations(5000)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
 // The same with the responder on its own participant in this process, as in passid-container:
 // /0 with Fast DDS's intra-process delivery off (the container's setting: shared memory and
@@ -183,12 +210,13 @@ BENCHMARK(BM_DdsRoundTripComposed)
 
 int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
-    if (std::strcmp(argv[i], "--echo") == 0) return runEcho();
+    if (std::strcmp(argv[i], "--echo") == 0) return runEcho(i + 1 < argc ? argv[i + 1] : "");
   char buf[4096];
   const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
   g_self = std::string(buf, n > 0 ? static_cast<size_t>(n) : 0);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  if (!g_security_dir.empty()) std::filesystem::remove_all(g_security_dir);
   return 0;
 }

@@ -7,12 +7,14 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <thread>
 
 #include "passid/cli/child_process.hpp"
+#include "passid/cli/security_command.hpp"
 
 using namespace std::chrono_literals;
 
@@ -21,16 +23,17 @@ namespace {
 const std::string kScenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
 const std::string kServices = PASSID_SERVICES_DIR;
 constexpr int kDomain = 160;
+constexpr int kSecuredDomain = 161;  // ctest may run the two tests side by side
 constexpr int kSamples = 20;
 
-std::vector<std::string> serviceArgs(const std::string& exe) {
-  return {kServices + "/" + exe, "--config", kScenario, "--domain", std::to_string(kDomain)};
+std::vector<std::string> serviceArgs(const std::string& exe, int domain = kDomain) {
+  return {kServices + "/" + exe, "--config", kScenario, "--domain", std::to_string(domain)};
 }
 
-std::vector<std::string> echoArgs(bool best_effort) {
+std::vector<std::string> echoArgs(bool best_effort, int timeout_s = 60, int domain = kDomain) {
   std::vector<std::string> a = {
-      PASSID_CYCLONE_ECHO, "--domain", std::to_string(kDomain), "--count", std::to_string(kSamples),
-      "--timeout",         "60"};
+      PASSID_CYCLONE_ECHO,      "--domain",  std::to_string(domain),   "--count",
+      std::to_string(kSamples), "--timeout", std::to_string(timeout_s)};
   if (best_effort) a.push_back("--best-effort");
   return a;
 }
@@ -96,4 +99,51 @@ TEST(CycloneInterop, CycloneEchoReceivesRobotStateAndTankState) {
     EXPECT_NE(out.find("-> ok"), std::string::npos) << out;
     std::cout << echo->name() << ":\n" << passid::cli::fileTail(echo->logPath(), 4) << "\n";
   }
+}
+
+// Issue #19: with DDS-Security on, the same Cyclone reader (no security) gets nothing while the
+// secured components run their lockstep loop: discovery, state and torques are encrypted, and a
+// participant without an identity of the CA is not let in.
+TEST(CycloneInterop, AnUnsecuredCycloneReaderGetsNothingFromASecuredSystem) {
+  const std::string logs = ::testing::TempDir() + "/passid_cyclone_secured_";
+  ::setenv("CYCLONEDDS_URI", "file://" PASSID_CYCLONE_CONFIG, 1);
+  for (const char* n : {"echo", "planner", "controller", "sim"})
+    std::remove((logs + n + ".log").c_str());
+  const std::string dir = ::testing::TempDir() + "/passid_cyclone_security";
+  passid::cli::securityInit(dir, true, 2);
+  auto secured = [&](const std::string& exe) {
+    auto a = serviceArgs(exe, kSecuredDomain);
+    a.insert(a.end(), {"--security", dir});
+    return a;
+  };
+  passid::cli::ChildProcess planner("planner", secured("passid-planner"), logs + "planner.log");
+  passid::cli::ChildProcess controller("controller", secured("passid-controller"),
+                                       logs + "controller.log");
+  std::this_thread::sleep_for(1s);
+  passid::cli::ChildProcess echo("echo", echoArgs(true, 12, kSecuredDomain), logs + "echo.log");
+  std::this_thread::sleep_for(2s);
+  auto sim_args = secured("passid-sim");
+  for (const char* a :
+       {"--mode", "lockstep", "--duration", "4", "--wait-for", "controller,planner"})
+    sim_args.push_back(a);
+  passid::cli::ChildProcess sim("sim", sim_args, logs + "sim.log");
+
+  const bool sim_done = sim.waitFor(120s);
+  const bool echo_done = echo.waitFor(60s);
+  EXPECT_TRUE(controller.stop(5s));
+  EXPECT_TRUE(planner.stop(5s));
+  if (!sim_done) sim.stop(2s);
+  if (!echo_done) echo.stop(2s);
+  // the secured loop ran to its end ...
+  EXPECT_TRUE(sim_done) << passid::cli::fileTail(logs + "sim.log", 20);
+  EXPECT_EQ(sim.exitCode(), 0) << passid::cli::fileTail(logs + "sim.log", 20);
+  EXPECT_NE(readFile(logs + "sim.log").find("lockstep 4000 steps"), std::string::npos)
+      << passid::cli::fileTail(logs + "sim.log", 20);
+  // ... and the Cyclone reader timed out with nothing
+  const std::string out = readFile(echo.logPath());
+  EXPECT_TRUE(echo_done) << out;
+  EXPECT_EQ(echo.exitCode(), 2) << echo.describeExit() << "\n" << out;
+  EXPECT_EQ(countLines(out, "robot_state seq "), 0) << out;
+  EXPECT_EQ(countLines(out, "tank_state seq "), 0) << out;
+  std::filesystem::remove_all(dir);
 }

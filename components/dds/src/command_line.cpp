@@ -3,6 +3,8 @@
 
 #include <iostream>
 
+#include "passid/dds/security.hpp"
+
 namespace passid::dds {
 
 void addComponentOptions(CLI::App& app, ComponentOptions& options) {
@@ -13,12 +15,28 @@ void addComponentOptions(CLI::App& app, ComponentOptions& options) {
                  "Fast DDS XML profiles file (default: $PASSID_DDS_PROFILES or config/dds)");
   app.add_option("--discovery-server", options.dds.discovery_server,
                  "ip:port of a Fast DDS discovery server (multi-host); default: localhost only");
+  app.add_option("--security", options.dds.security_dir,
+                 "DDS-Security on, with the files of `passid security init DIR` (default: off)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--rt-priority", options.scheduling.rt_priority,
                  "SCHED_FIFO priority 1..99 of the process (0: the default scheduler)")
       ->check(CLI::Range(0, 99))
       ->capture_default_str();
   app.add_option("--cpus", options.scheduling.cpus, "CPUs the process may run on (e.g. 0,1)")
       ->delimiter(',');
+}
+
+void addToolSecurityOptions(CLI::App& app, ParticipantOptions& options,
+                            const std::string& identity) {
+  options.identity = identity;
+  std::vector<std::string> names;
+  for (const auto& g : securityGrants()) names.push_back(g.identity);
+  app.add_option("--security", options.security_dir,
+                 "DDS-Security on, with the files of `passid security init DIR` (default: off)")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--identity", options.identity, "the identity of DIR to use (with --security)")
+      ->check(CLI::IsMember(names))
+      ->capture_default_str();
 }
 
 bool applyComponentScheduling(const ComponentOptions& options, const std::string& program) {

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "passid/config/paths.hpp"
+#include "passid/dds/security.hpp"
 
 namespace passid::dds {
 
@@ -87,10 +88,19 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
                    options_.profiles_file);
   qos.name("passid_" + options_.name);
   if (!options_.discovery_server.empty()) addDiscoveryServer(qos, options_.discovery_server);
+  if (!options_.security_dir.empty())
+    applySecurity(qos, options_.security_dir,
+                  options_.identity.empty() ? options_.name : options_.identity);
   participant_ = factory->create_participant(options_.domain, qos);
   if (participant_ == nullptr)
     throw DdsError("dds: cannot create participant '" + options_.name + "' (profile '" + profile +
-                   "', domain " + std::to_string(options_.domain) + ")");
+                   "', domain " + std::to_string(options_.domain) +
+                   (options_.security_dir.empty()
+                        ? ""
+                        : ", security " + options_.security_dir +
+                              ": are its certificates and permissions valid and signed by its "
+                              "CAs?") +
+                   ")");
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr)

@@ -10,6 +10,7 @@
 
 #include "passid/cli/exit_status.hpp"
 #include "passid/cli/msg_json.hpp"
+#include "passid/dds/command_line.hpp"
 #include "passid/dds/reader.hpp"
 #include "passid/dds/shutdown_signal.hpp"
 #include "passid/dds/topics.hpp"
@@ -27,6 +28,7 @@ struct EchoOptions {
   double timeout = 0.0;  ///< [s] 0: none
   int domain = 0;
   std::string ns = "/talos";
+  dds::ParticipantOptions security;  ///< --security, --identity (observer)
 };
 
 struct Lines {
@@ -64,6 +66,8 @@ int echo(const EchoOptions& o) {
   po.name = "echo";
   po.domain = o.domain;
   po.ns = o.ns;
+  po.security_dir = o.security.security_dir;
+  po.identity = o.security.identity;
   dds::Participant p(po);
   Lines lines;
   std::shared_ptr<void> reader;
@@ -121,6 +125,7 @@ void addEchoCommand(CLI::App& app) {
   cmd->add_option("--timeout", o->timeout, "stop after this many seconds (0: never)");
   cmd->add_option("--domain", o->domain, "DDS domain id")->capture_default_str();
   cmd->add_option("--namespace", o->ns, "topic namespace")->capture_default_str();
+  dds::addToolSecurityOptions(*cmd, o->security, "observer");
   cmd->callback([o] {
     if (const int code = echo(*o); code != 0) throw ExitStatus{code};
   });

@@ -18,6 +18,7 @@
 
 #include "passid/cli/exit_status.hpp"
 #include "passid/cli/msg_json.hpp"
+#include "passid/dds/command_line.hpp"
 #include "passid/dds/parameter_server.hpp"
 #include "passid/dds/reader.hpp"
 #include "passid/dds/topics.hpp"
@@ -35,7 +36,8 @@ struct ParamOptions {
   std::vector<std::string> values;
   int domain = 0;
   std::string ns = "/talos";
-  double timeout = 5.0;  ///< [s] set: wait for the verdict; list/get: for the values
+  double timeout = 5.0;              ///< [s] set: wait for the verdict; list/get: for the values
+  dds::ParticipantOptions security;  ///< --security, --identity (operator)
 };
 
 /// What the parameter_event topic says about one component.
@@ -46,6 +48,8 @@ class ParameterView {
     po.name = "param";
     po.domain = o.domain;
     po.ns = o.ns;
+    po.security_dir = o.security.security_dir;
+    po.identity = o.security.identity;
     participant_ = std::make_unique<dds::Participant>(po);
     reader_ = std::make_unique<dds::Reader<msg::ParameterEventPubSubType>>(
         *participant_, t::kParameterEvent, t::kParameterEvent,
@@ -281,6 +285,7 @@ void common(CLI::App* cmd, ParamOptions& o) {
   cmd->add_option("--domain", o.domain, "DDS domain id")->capture_default_str();
   cmd->add_option("--namespace", o.ns, "topic namespace")->capture_default_str();
   cmd->add_option("--timeout", o.timeout, "s to wait for the answer")->capture_default_str();
+  dds::addToolSecurityOptions(*cmd, o.security, "operator");
 }
 
 }  // namespace

@@ -71,6 +71,7 @@ std::vector<std::string> serviceArgs(const std::string& exe, const RunOptions& o
                                      const std::vector<std::string>& sets) {
   std::vector<std::string> a{
       exe, "--config", scenario_file, "--domain", std::to_string(o.domain), "--namespace", o.ns};
+  if (!o.security_dir.empty()) a.insert(a.end(), {"--security", o.security_dir});
   for (const auto& s : sets) {
     a.push_back("--set");
     a.push_back(s);
@@ -142,6 +143,8 @@ Outcome runOnce(const RunOptions& o, const scenario::Scenario& scenario,
   dds_options.participant_profile = "passid_localhost_telemetry";
   dds_options.domain = o.domain;
   dds_options.ns = o.ns;
+  dds_options.security_dir = o.security_dir;
+  dds_options.identity = "operator";  // its ready event is the operator's (dds/security.cpp)
   Recorder recorder(dds_options, (fs::path(dir) / "topics").string());
 
   ChildGroup group;
@@ -315,6 +318,9 @@ void addRunCommand(CLI::App& app) {
   run->add_flag("--pin", o->pin, "the sim on the first CPU, the controller on the last");
   run->add_flag("--composed", o->composed,
                 "the four components in one passid-container process (services/README.md)");
+  run->add_option("--security", o->security_dir,
+                  "DDS-Security on, with the files of `passid security init DIR` (default: off)")
+      ->check(CLI::ExistingDirectory);
   run->add_option("--stall-timeout", o->stall_timeout,
                   "s of wall time without progress in sim time before the run is abandoned")
       ->capture_default_str();

@@ -7,3 +7,4 @@ passid_add_test(test_cli_processes SERIAL SOURCES test_cli_processes.cpp LIBS pa
 target_compile_definitions(test_cli_processes PRIVATE PASSID_CLI="$<TARGET_FILE:passid>"
   PASSID_SERVICES_DIR="$<TARGET_FILE_DIR:passid>")
 add_dependencies(test_cli_processes passid)
+passid_add_test(test_cli_security SOURCES test_security.cpp LIBS passid::cli)

@@ -73,11 +73,12 @@ fs::path tempFile(const std::string& name, const std::string& text) {
   return p;
 }
 
-/// A component's parameter server on its own domain, applying requests between "cycles".
+/// A component's parameter server on its own domain, applying requests between "cycles"; with
+/// a security directory, as the controller identity.
 class FakeComponent {
  public:
-  explicit FakeComponent(int domain)
-      : participant_(options(domain)), params_(participant_, "controller") {
+  explicit FakeComponent(int domain, const std::string& security_dir = "")
+      : participant_(options(domain, security_dir)), params_(participant_, "controller") {
     pd::ParameterSpec spec;
     spec.name = "tasks.com.kp";
     spec.size = 3;
@@ -116,10 +117,12 @@ class FakeComponent {
   }
 
  private:
-  static pd::ParticipantOptions options(int domain) {
+  static pd::ParticipantOptions options(int domain, const std::string& security_dir) {
     pd::ParticipantOptions o;
     o.name = "fake_controller";
     o.domain = domain;
+    o.security_dir = security_dir;
+    o.identity = "controller";
     return o;
   }
   pd::Participant participant_;
@@ -385,6 +388,77 @@ TEST(PassidRun, ComposedLockstepRunMatchesTheMultiProcessRun) {
   EXPECT_EQ(realtime["fell"], false);
   EXPECT_EQ(realtime["timed_cycles"], 1500);
   EXPECT_LT(realtime["late_commands"].get<long>(), 150) << realtime.dump(1);
+  fs::remove_all(base);
+}
+
+// DDS-Security on (`passid security init`): a lockstep run whose participants are all
+// authenticated, access-controlled and encrypted ends on its scenario with nothing lost; the
+// operator identity sets a gain, the observer's request is refused before it is sent, and a
+// tool without security reaches no secured component.
+TEST(PassidSecurity, SecuredRunEndsOnItsScenarioAndOnlyTheOperatorSetsGains) {
+  if (const std::string m =
+          missingService({"passid-sim", "passid-controller", "passid-monitor", "passid-planner"});
+      !m.empty())
+    GTEST_SKIP() << m << " is not built in " << PASSID_SERVICES_DIR;
+  const fs::path base =
+      fs::temp_directory_path() / ("passid_cli_security_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  const std::string dir = (base / "security").string();
+  Result r = runCli({"security", "init", dir}, 120s);
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = runCli({"security", "init", dir});
+  EXPECT_EQ(r.code, 2) << r.output;  // holds files: only with --force
+  EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
+  // --days: the certificates expire after 5 days, not after 6 (openssl's own reading)
+  const std::string short_lived = (base / "short").string();
+  r = runCli({"security", "init", short_lived, "--days", "5"}, 120s);
+  EXPECT_EQ(r.code, 0) << r.output;
+  r = runCli({"security", "init", short_lived, "--days", "5", "--force"}, 120s);
+  EXPECT_EQ(r.code, 0) << r.output;
+  const std::string cert = short_lived + "/controller.pem";
+  EXPECT_EQ(runProgram("/usr/bin/openssl", {"x509", "-in", cert, "-noout", "-checkend", "345600"})
+                .code,
+            0);  // valid in 4 days
+  EXPECT_EQ(runProgram("/usr/bin/openssl", {"x509", "-in", cert, "-noout", "-checkend", "518400"})
+                .code,
+            1);  // expired in 6
+
+  const std::string scenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
+  r = runCli({"run", scenario, "--set", "duration=1.0", "--out", (base / "run").string(),
+              "--domain", "125", "--quiet", "--stall-timeout", "60", "--security", dir},
+             180s);
+  EXPECT_EQ(r.code, 0) << r.output;
+  std::ifstream f(base / "run" / "summary.json");
+  const auto summary = nlohmann::json::parse(f);
+  EXPECT_EQ(summary["end_reason"], "scenario_end");
+  EXPECT_EQ(summary["fell"], false);
+  EXPECT_EQ(summary["dropped_samples"], 0);
+  EXPECT_TRUE(summary["commands_per_state"]["ok"].get<bool>());
+  EXPECT_EQ(summary["commands_per_state"]["states"], 1000);
+
+  constexpr int kDomain = 130;
+  const std::string domain = std::to_string(kDomain);
+  FakeComponent component(kDomain, dir);
+  r = runCli({"param", "set", "controller", "tasks.com.kp", "60", "61", "62", "--domain", domain,
+              "--timeout", "20", "--security", dir});
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(component.kp(), (std::vector<double>{60.0, 61.0, 62.0}));
+  r = runCli({"param", "set", "controller", "tasks.com.kp", "70", "71", "72", "--domain", domain,
+              "--timeout", "5", "--security", dir, "--identity", "observer"});
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("May identity 'observer'"), std::string::npos) << r.output;
+  r = runCli({"param", "set", "controller", "tasks.com.kp", "80", "81", "82", "--domain", domain,
+              "--timeout", "3"});
+  EXPECT_EQ(r.code, 4) << r.output;  // no secured component answers an unsecured tool
+  EXPECT_EQ(component.kp(), (std::vector<double>{60.0, 61.0, 62.0}));
+  // passid echo reads as the observer with --security, and gets nothing without
+  r = runCli({"echo", "parameter_event", "--count", "1", "--timeout", "20", "--domain", domain,
+              "--security", dir});
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("tasks.com.kp"), std::string::npos) << r.output;
+  r = runCli({"echo", "parameter_event", "--count", "1", "--timeout", "3", "--domain", domain});
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("tasks.com.kp"), std::string::npos) << r.output;
   fs::remove_all(base);
 }
 

@@ -15,9 +15,14 @@ struct ComponentOptions {
   SchedulingOptions scheduling;  ///< --rt-priority, --cpus
 };
 
-/// Adds --config, --domain, --namespace, --dds-profiles, --discovery-server, --rt-priority and
-/// --cpus to app.
+/// Adds --config, --domain, --namespace, --dds-profiles, --discovery-server, --security,
+/// --rt-priority and --cpus to app.
 void addComponentOptions(CLI::App& app, ComponentOptions& options);
+
+/// A tool's --security DIR and --identity NAME (default `identity`, one of
+/// dds::securityGrants()), into options.security_dir and options.identity.
+void addToolSecurityOptions(CLI::App& app, ParticipantOptions& options,
+                            const std::string& identity);
 
 /// Applies options.scheduling (applyScheduling) and logs what it did on stderr as
 /// "<program>: scheduling: ..."; false (after the message) when the options are wrong.

@@ -27,6 +27,9 @@ struct ParticipantOptions {
   std::string profiles_file{};  ///< empty: defaultProfilesFile()
   std::string participant_profile = "passid_localhost";
   std::string discovery_server{};  ///< "ip:port": client of this Fast DDS discovery server
+  /// a directory made by `passid security init`: DDS-Security on, with the files of `identity`
+  std::string security_dir{};
+  std::string identity{};  ///< the security identity; empty: `name`
 };
 
 /// $PASSID_DDS_PROFILES if set, else the source tree's config/dds/passid_profiles.xml.

@@ -36,9 +36,16 @@ class Writer {
     qos.data_sharing().off();
     writer_ = participant.publisher()->create_datawriter(t, qos, &listener_, matchedMask());
     if (writer_ == nullptr)
-      throw DdsError("dds: cannot create a writer on topic '" + topic + "' with profile '" +
-                     profile + "' (is the profile in " + participant.options().profiles_file +
-                     "?)");
+      throw DdsError(
+          "dds: cannot create a writer on topic '" + topic + "' with profile '" + profile +
+          "' (is the profile in " + participant.options().profiles_file + "?" +
+          (participant.options().security_dir.empty()
+               ? ""
+               : " May identity '" +
+                     (participant.options().identity.empty() ? participant.options().name
+                                                             : participant.options().identity) +
+                     "' of " + participant.options().security_dir + " publish it?") +
+          ")");
   }
   ~Writer() {
     writer_->set_listener(nullptr);

@@ -21,6 +21,7 @@ struct RunOptions {
   int rt_priority = 0;          ///< SCHED_FIFO priority of the sim and the controller (0: default)
   bool pin = false;             ///< the sim on the first CPU, the controller on the last
   bool composed = false;        ///< the four components in one passid-container process
+  std::string security_dir;     ///< DDS-Security (passid security init): "" is off
 };
 
 /// Adds the `run` subcommand; its callback throws ExitStatus on a non-zero status (2: a bad
