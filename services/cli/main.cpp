@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   passid::cli::addTopicsCommand(app);
   passid::cli::addEchoCommand(app);
   passid::cli::addParamCommand(app);
+  passid::cli::addArmCommands(app);
   passid::cli::addRunCommand(app);
   passid::cli::addSecurityCommand(app);
   try {

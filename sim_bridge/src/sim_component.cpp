@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "passid/dds/event_writer.hpp"
+#include "passid/dds/parameter_server.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
 #include "passid/dds/ready_announcer.hpp"
@@ -32,6 +33,7 @@ struct SimComponent::Dds {
   std::unique_ptr<dds::EventWriter> events;
   std::unique_ptr<dds::Reader<msg::JointCommandPubSubType>> commands;
   std::unique_ptr<dds::Reader<msg::EventPubSubType>> event_reader;
+  std::unique_ptr<dds::ParameterServer> params;  // armed, arm_ramp_s
   msg::RobotState state_msg;
   std::vector<int> ft_index;
 };
@@ -53,6 +55,12 @@ void addSimOptions(CLI::App& app, SimOptions& o) {
       ->capture_default_str();
   app.add_option("--start-timeout", o.start_timeout_s, "s to wait for the ready events")
       ->capture_default_str();
+  app.add_flag("--start-armed", o.start_armed,
+               "real time: apply the controller's torque from the start (else hold damping until "
+               "armed: passid arm); lockstep runs are always armed");
+  app.add_option("--arm-ramp", o.arm_ramp_s, "s over which arming blends the torque in")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
 }
 
 SimComponent::SimComponent(SimOptions options) : Component("sim"), options_(std::move(options)) {}
@@ -70,6 +78,9 @@ void SimComponent::configure() {
   const int nj = plant_->model().nj;
   command_tau_ = Eigen::VectorXd::Zero(nj);
   tau_ = Eigen::VectorXd::Zero(nj);
+  hold_tau_ = Eigen::VectorXd::Zero(nj);
+  hold_q_ = plant_->q().segment(7, nj);
+  arm_ = ArmBlend(options_.mode == "lockstep" || options_.start_armed, options_.arm_ramp_s);
   for (const auto& box : plant_->config().boxes)
     bodies_present_.emplace_back(box.name, plant_->hasBody(box.name));
 
@@ -79,6 +90,7 @@ void SimComponent::configure() {
   dds_->participant = std::make_unique<dds::Participant>(o);
   auto& p = *dds_->participant;
   dds_->events = std::make_unique<dds::EventWriter>(p, "sim");
+  declareParameters(p);
   dds_->description = std::make_unique<dds::Writer<msg::RobotDescriptionPubSubType>>(
       p, topics::kRobotDescription, topics::kRobotDescription);
   dds_->state = std::make_unique<dds::Writer<msg::RobotStatePubSubType>>(p, topics::kRobotState,
@@ -120,7 +132,50 @@ void SimComponent::configure() {
   dds_->description->write(d);
 }
 
+void SimComponent::declareParameters(dds::Participant& p) {
+  dds_->params = std::make_unique<dds::ParameterServer>(p, "sim");
+  dds::ParameterSpec armed;
+  armed.name = "armed";
+  armed.min_value = 0.0;
+  armed.max_value = 1.0;
+  armed.doc = "1 arms the torque source (the controller's torque blended in), 0 disarms";
+  dds_->params->declare(
+      armed,
+      [this](const std::vector<double>& v, const std::string&, std::string& detail) {
+        if (options_.mode == "lockstep") return std::string("a lockstep run is armed from start");
+        if (v[0] != 0.0 && v[0] != 1.0) return std::string("armed takes 0 or 1");
+        const bool arm = v[0] == 1.0;
+        std::ostringstream text;
+        text << "by " << dds_->params->requester() << ", over " << arm_.ramp() << " s"
+             << (arm ? " from the posture hold" : " back to a posture hold");
+        detail = text.str();
+        if (arm != arm_.target()) {
+          // a disarm holds the posture it starts from (once fully disarmed, nothing moves it)
+          if (!arm && arm_.weight() == 1.0) hold_q_ = plant_->q().segment(7, plant_->model().nj);
+          arm_.request(arm);
+          dds_->events->publish(plant_->time(), arm ? "armed" : "disarmed", detail, arm_.ramp());
+        }
+        return std::string();
+      },
+      [this] { return std::vector<double>{arm_.target() ? 1.0 : 0.0}; });
+  dds::ParameterSpec ramp;
+  ramp.name = "arm_ramp_s";
+  ramp.min_value = 0.0;
+  ramp.max_value = 10.0;
+  ramp.unit = "s";
+  ramp.doc = "time over which arming (disarming) blends the controller's torque in (out)";
+  dds_->params->declare(
+      ramp,
+      [this](const std::vector<double>& v, const std::string&, std::string&) {
+        arm_.setRamp(v[0]);
+        return std::string();
+      },
+      [this] { return std::vector<double>{arm_.ramp()}; });
+  dds_->params->start();
+}
+
 void SimComponent::activate() {
+  dds_->params->setActive(true);
   stop_ = false;
   thread_ = std::thread([this] { loop(); });
 }
@@ -137,6 +192,7 @@ void SimComponent::shutdown() {
   if (dds_) {
     dds_->commands.reset();
     dds_->event_reader.reset();
+    dds_->params.reset();
   }
   dds_.reset();
 }
@@ -191,6 +247,7 @@ void SimComponent::onCommand(long seq, const double* tau, int nj) {
 void SimComponent::lockstepStep() {
   std::lock_guard<std::mutex> step_lock(step_mutex_);
   if (!lockstep_running_ || lockstep_done_ || stop_) return;
+  dds_->params->applyPending(plant_->time());  // between two steps (armed is refused here)
   {
     std::lock_guard<std::mutex> lock(command_mutex_);
     if (command_seq_ != lockstep_seq_) return;  // an old or duplicate command
@@ -400,10 +457,14 @@ void SimComponent::runRealtime() {
   publish(seq);
   auto next = Clock::now() + period;
   const int nj = plant_->model().nj;
+  if (!arm_.target())
+    dds_->events->publish(plant_->time(), "disarmed",
+                          "holding the posture until armed (passid arm)", arm_.ramp());
   while (!stop_) {
     std::this_thread::sleep_until(next);
     next += period;
     if (Clock::now() > next + 5 * period) next = Clock::now() + period;  // overrun: no burst
+    dds_->params->applyPending(plant_->time());  // arm, disarm: between two steps
     bool fresh;
     {
       std::lock_guard<std::mutex> lock(command_mutex_);
@@ -426,6 +487,16 @@ void SimComponent::runRealtime() {
       damping_ = false;
       dds_->events->publish(plant_->time(), "damping_off", "commands are back");
     }
+    // the torque source: the hold (damping) blended with the above by the arm weight
+    const double was = arm_.weight();
+    const double w = arm_.advance(dt);
+    if (w < 1.0) {
+      PostureHold::torque(hold_q_, plant_->q().segment(7, nj), plant_->v().segment(6, nj),
+                          plant_->model().effort_limit, hold_tau_);
+      ArmBlend::blend(w, tau_, hold_tau_, tau_);
+    }
+    if (w != was && !arm_.ramping())
+      dds_->events->publish(plant_->time(), w == 1.0 ? "arm_ramp_done" : "disarm_ramp_done", "", w);
     plant_->step(tau_);
     afterStep();
     ++seq;

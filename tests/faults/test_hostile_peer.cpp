@@ -48,7 +48,7 @@ struct Loop {
                    logs + "controller.log"),
         sim("sim", serviceArgs("passid-sim", domain, simArgs(set, mode)), logs + "sim.log") {}
   static std::vector<std::string> simArgs(std::vector<std::string> set, const char* mode) {
-    for (const char* a : {"--mode", mode, "--wait-for", "controller,planner,test"})
+    for (const char* a : {"--mode", mode, "--wait-for", "controller,planner,test", "--start-armed"})
       set.push_back(a);
     return set;
   }
@@ -168,11 +168,11 @@ TEST(HostilePeer, BadJointCommandsAreRejectedAndTheSimDamps) {
       });
   pd::Writer<pm::EventPubSubType> ready(p, pd::topics::kEvents, pd::topics::kEvents);
 
-  passid::cli::ChildProcess sim(
-      "sim",
-      serviceArgs("passid-sim", domain,
-                  {"--mode", "realtime", "--duration", "3.5", "--wait-for", "test"}),
-      logs + "sim.log");
+  passid::cli::ChildProcess sim("sim",
+                                serviceArgs("passid-sim", domain,
+                                            {"--mode", "realtime", "--duration", "3.5",
+                                             "--wait-for", "test", "--start-armed"}),
+                                logs + "sim.log");
   ASSERT_TRUE(states.waitForWriters(1, 30s)) << passid::cli::fileTail(logs + "sim.log", 20);
   ASSERT_TRUE(commands.waitForReaders(1, 30s));
   std::this_thread::sleep_for(300ms);

@@ -129,7 +129,7 @@ TEST(RealtimeDeadline, KilledControllerTripsDampingAndARestartResumes) {
       "controller", serviceArgs("passid-controller", domain), logs + "controller.log");
   auto sim_args = serviceArgs("passid-sim", domain);
   for (const char* a : {"--mode", "realtime", "--duration", "12", "--damping", kDamping,
-                        "--wait-for", "controller,planner,test"})
+                        "--wait-for", "controller,planner,test", "--start-armed"})
     sim_args.push_back(a);
   passid::cli::ChildProcess sim("sim", sim_args, logs + "sim.log");
 

@@ -68,8 +68,8 @@ TEST(TwoHosts, LoopOverAVethLinkAndACutLinkTripsDamping) {
   ASSERT_TRUE(discovery.running()) << passid::cli::fileTail(logs + "server.log", 20);
 
   auto sim_args = service("passid-sim");
-  for (const char* a :
-       {"--mode", "realtime", "--duration", "60", "--wait-for", "controller,planner"})
+  for (const char* a : {"--mode", "realtime", "--duration", "60", "--wait-for",
+                        "controller,planner", "--start-armed"})
     sim_args.push_back(a);
   passid::cli::ChildProcess sim("sim", it::NetnsPair::in(net.a(), sim_args), sim_log);
   passid::cli::ChildProcess planner(

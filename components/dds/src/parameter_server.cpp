@@ -147,6 +147,7 @@ int ParameterServer::applyPending(double t) {
     if (!e->spec.text && e->spec.size > 1 && values.size() == 1)
       values.assign(static_cast<size_t>(e->spec.size), values[0]);
     std::string detail;
+    applying_requester_ = p.requester;
     const std::string refused = e->apply(values, p.text, detail);
     if (refused.empty())
       answer(p, e, msg::PARAM_ACCEPTED, t, detail);

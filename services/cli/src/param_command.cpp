@@ -3,10 +3,12 @@
 // its request_id.
 #include "passid/cli/param_command.hpp"
 
+#include <pwd.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -243,7 +245,14 @@ int set(const ParamOptions& o) {
   }
   msg::ParameterRequest request;
   request.request_id(freshRequestId());
-  request.requester("passid-cli-" + std::to_string(::getpid()));
+  // who: the identity (with DDS-Security the only one that may send), the user, the process
+  const passwd* account = ::getpwuid(::getuid());
+  const char* user = account != nullptr ? account->pw_name : std::getenv("USER");
+  request.requester(
+      ("passid " +
+       (o.security.security_dir.empty() ? std::string("unsecured") : o.security.identity) + " " +
+       (user != nullptr ? user : "?") + " pid " + std::to_string(::getpid()))
+          .substr(0, 63));
   request.component_name(o.component);
   request.name(o.name);
   const bool text_parameter =
@@ -289,6 +298,32 @@ void common(CLI::App* cmd, ParamOptions& o) {
 }
 
 }  // namespace
+
+void addArmCommands(CLI::App& app) {
+  for (const bool arm : {true, false}) {
+    auto o = std::make_shared<ParamOptions>();
+    auto ramp = std::make_shared<double>(-1.0);
+    o->component = "sim";
+    CLI::App* cmd = app.add_subcommand(
+        arm ? "arm" : "disarm",
+        arm ? "Arm the plant: blend the controller's torque in from the damping hold (real time)"
+            : "Disarm the plant: blend the controller's torque out to the damping hold");
+    cmd->add_option("--ramp", *ramp, "s of the blend (default: the sim's arm_ramp_s, 0.5)")
+        ->check(CLI::Range(0.0, 10.0));
+    common(cmd, *o);
+    cmd->callback([o, ramp, arm] {
+      if (*ramp >= 0.0) {
+        ParamOptions r = *o;
+        r.name = "arm_ramp_s";
+        r.values = {std::to_string(*ramp)};
+        if (const int code = set(r); code != 0) throw ExitStatus{code};
+      }
+      o->name = "armed";
+      o->values = {arm ? "1" : "0"};
+      if (const int code = set(*o); code != 0) throw ExitStatus{code};
+    });
+  }
+}
 
 void addParamCommand(CLI::App& app) {
   auto o = std::make_shared<ParamOptions>();

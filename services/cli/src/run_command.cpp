@@ -105,6 +105,8 @@ Outcome runOnce(const RunOptions& o, const scenario::Scenario& scenario,
       {"sim",
        "passid-sim",
        {"--mode", o.mode, "--wait-for", "monitor,planner,controller,recorder"}}};
+  // a run arms its plant at the start unless asked not to (then: passid arm)
+  if (!o.disarmed) services.back().extra.push_back("--start-armed");
   // the control loop's two processes: real-time priority and CPUs (services/README.md)
   const long cpus = std::max(1L, sysconf(_SC_NPROCESSORS_ONLN));
   for (Service& s : services) {
@@ -318,6 +320,8 @@ void addRunCommand(CLI::App& app) {
   run->add_flag("--pin", o->pin, "the sim on the first CPU, the controller on the last");
   run->add_flag("--composed", o->composed,
                 "the four components in one passid-container process (services/README.md)");
+  run->add_flag("--disarmed", o->disarmed,
+                "real time: the plant holds damping until `passid arm` (default: armed at start)");
   run->add_option("--security", o->security_dir,
                   "DDS-Security on, with the files of `passid security init DIR` (default: off)")
       ->check(CLI::ExistingDirectory);

@@ -2,12 +2,14 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -16,6 +18,7 @@
 #include "passid/dds/parameter_server.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
+#include "passid/dynamics/urdf_loader.hpp"
 #include "passid_msgs/EventsPubSubTypes.h"
 
 namespace pc = passid::cli;
@@ -416,12 +419,12 @@ TEST(PassidSecurity, SecuredRunEndsOnItsScenarioAndOnlyTheOperatorSetsGains) {
   r = runCli({"security", "init", short_lived, "--days", "5", "--force"}, 120s);
   EXPECT_EQ(r.code, 0) << r.output;
   const std::string cert = short_lived + "/controller.pem";
-  EXPECT_EQ(runProgram("/usr/bin/openssl", {"x509", "-in", cert, "-noout", "-checkend", "345600"})
-                .code,
-            0);  // valid in 4 days
-  EXPECT_EQ(runProgram("/usr/bin/openssl", {"x509", "-in", cert, "-noout", "-checkend", "518400"})
-                .code,
-            1);  // expired in 6
+  EXPECT_EQ(
+      runProgram("/usr/bin/openssl", {"x509", "-in", cert, "-noout", "-checkend", "345600"}).code,
+      0);  // valid in 4 days
+  EXPECT_EQ(
+      runProgram("/usr/bin/openssl", {"x509", "-in", cert, "-noout", "-checkend", "518400"}).code,
+      1);  // expired in 6
 
   const std::string scenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
   r = runCli({"run", scenario, "--set", "duration=1.0", "--out", (base / "run").string(),
@@ -451,6 +454,11 @@ TEST(PassidSecurity, SecuredRunEndsOnItsScenarioAndOnlyTheOperatorSetsGains) {
               "--timeout", "3"});
   EXPECT_EQ(r.code, 4) << r.output;  // no secured component answers an unsecured tool
   EXPECT_EQ(component.kp(), (std::vector<double>{60.0, 61.0, 62.0}));
+  // the observer may not arm the plant: refused before anything is sent
+  r = runCli(
+      {"arm", "--domain", domain, "--timeout", "5", "--security", dir, "--identity", "observer"});
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("May identity 'observer'"), std::string::npos) << r.output;
   // passid echo reads as the observer with --security, and gets nothing without
   r = runCli({"echo", "parameter_event", "--count", "1", "--timeout", "20", "--domain", domain,
               "--security", dir});
@@ -459,6 +467,155 @@ TEST(PassidSecurity, SecuredRunEndsOnItsScenarioAndOnlyTheOperatorSetsGains) {
   r = runCli({"echo", "parameter_event", "--count", "1", "--timeout", "3", "--domain", domain});
   EXPECT_NE(r.code, 0) << r.output;
   EXPECT_EQ(r.output.find("tasks.com.kp"), std::string::npos) << r.output;
+  fs::remove_all(base);
+}
+
+// #19 arm/disarm in real time: a disarmed run holds its posture (PostureHold, nothing of the
+// controller applied), `passid arm` blends the controller's torque in over 0.5 s, `passid disarm
+// --ramp 0.3` out over 0.3 s; every change is an event naming who. Checked on the plant's own
+// record of the torque it applied (robot_state.tau) against the hold law computed here from the
+// recorded joint states and the commands on joint_command.
+TEST(PassidArm, TheTorqueRampsInAndOutAndNothingIsAppliedBeforeArming) {
+  if (const std::string m =
+          missingService({"passid-sim", "passid-controller", "passid-monitor", "passid-planner"});
+      !m.empty())
+    GTEST_SKIP() << m << " is not built in " << PASSID_SERVICES_DIR;
+  const fs::path base =
+      fs::temp_directory_path() / ("passid_cli_arm_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  fs::create_directories(base);
+  const std::string domain = "132";
+  const std::string scenario = std::string(PASSID_CONFIG_DIR) + "/scenarios/force_contact.yaml";
+  pc::ChildProcess run(
+      "run",
+      {PASSID_CLI, "run", scenario, "--mode", "realtime", "--disarmed", "--set", "duration=5",
+       "--out", (base / "run").string(), "--domain", domain, "--quiet"},
+      (base / "run.log").string());
+  std::this_thread::sleep_for(1500ms);
+  Result r = runCli({"arm", "--domain", domain, "--timeout", "10"});
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("accepted: sim armed = [1]"), std::string::npos) << r.output;
+  std::this_thread::sleep_for(1200ms);
+  r = runCli({"disarm", "--ramp", "0.3", "--domain", domain, "--timeout", "10"});
+  EXPECT_EQ(r.code, 0) << r.output;
+  ASSERT_TRUE(run.waitFor(60s)) << pc::fileTail((base / "run.log").string(), 20);
+  EXPECT_EQ(run.exitCode(), 0) << pc::fileTail((base / "run.log").string(), 20);
+
+  // the events: who armed and disarmed, when, and the ramps' ends
+  std::map<std::string, double> at;
+  std::string armed_text;
+  {
+    std::ifstream f(base / "run" / "topics" / "events.csv");
+    for (std::string line; std::getline(f, line);)
+      for (const char* kind :
+           {"\"armed\"", "\"disarmed\"", "arm_ramp_done", "disarm_ramp_done", "\"fell\""})
+        if (line.find(std::string(",\"sim\",") + kind) != std::string::npos ||
+            line.find(std::string(",\"sim\",\"") + kind + "\"") != std::string::npos) {
+          at[kind] = std::stod(line.substr(0, line.find(',')));  // the last one of each kind
+          if (std::string(kind) == "\"armed\"") armed_text = line;
+        }
+  }
+  ASSERT_TRUE(at.count("\"armed\"") && at.count("\"disarmed\"") && at.count("arm_ramp_done") &&
+              at.count("disarm_ramp_done"))
+      << pc::fileTail((base / "run" / "topics" / "events.csv").string(), 20);
+  EXPECT_EQ(at.count("\"fell\""), 0u);  // the hold keeps TALOS standing
+  EXPECT_NE(armed_text.find("by passid unsecured"), std::string::npos) << armed_text;
+  const double t_arm = at["\"armed\""], t_disarm = at["\"disarmed\""];
+  EXPECT_NEAR(at["arm_ramp_done"] - t_arm, 0.5, 0.0015);
+  EXPECT_NEAR(at["disarm_ramp_done"] - t_disarm, 0.3, 0.0015);
+
+  // the plant's record: state k+1's tau is what was applied on the step from state k
+  auto table = [](const fs::path& file) {
+    std::ifstream f(file);
+    std::string header;
+    std::getline(f, header);
+    std::map<std::string, std::size_t> col;
+    {
+      std::stringstream h(header);
+      std::size_t i = 0;
+      for (std::string c; std::getline(h, c, ',');) col[c] = i++;
+    }
+    std::vector<std::vector<double>> rows;
+    for (std::string line; std::getline(f, line);) {
+      std::vector<double> row;
+      std::stringstream l(line);
+      for (std::string c; std::getline(l, c, ',');) row.push_back(std::stod(c));
+      rows.push_back(row);
+    }
+    return std::make_pair(col, rows);
+  };
+  const auto [sc, states] = table(base / "run" / "topics" / "robot_state.csv");
+  const auto [cc, commands] = table(base / "run" / "topics" / "joint_command.csv");
+  std::map<long, const std::vector<double>*> command_of;
+  for (const auto& c : commands) command_of[static_cast<long>(c[cc.at("seq")])] = &c;
+  const auto model = passid::dynamics::buildModelFromUrdfFile(std::string(PASSID_CONFIG_DIR) +
+                                                              "/robots/talos/talos.urdf");
+  const int nj = model.nj;
+  auto joint = [&](const std::vector<double>& s, const char* what, int i) {
+    return s[sc.at(what + std::to_string(i))];
+  };
+  // the hold law (sim_bridge README, "Arm and disarm"), from the posture at its start
+  auto hold = [&](const std::vector<double>& s, const std::vector<double>& posture, int i) {
+    const double e = model.effort_limit[i];
+    const double spring = std::clamp(e / 0.1 * (joint(posture, "q", i) - joint(s, "q", i)), -e, e);
+    return spring - e * 0.05 * joint(s, "v", i);
+  };
+  const std::vector<double>& start = states.front();
+  const std::vector<double>* disarm_posture = nullptr;
+  int before = 0, ramp_checked = 0, ramp_near = 0, armed_checked = 0, armed_exact = 0;
+  double worst_before = 0.0;
+  for (std::size_t k = 0; k + 1 < states.size(); ++k) {
+    const auto& s = states[k];
+    const auto& applied = states[k + 1];
+    const double t = s[sc.at("t")];
+    if (disarm_posture == nullptr && t >= t_disarm - 1e-9) disarm_posture = &s;
+    if (t < t_arm - 1e-9) {  // disarmed: the hold, and nothing of any command
+      for (int i = 0; i < nj; ++i)
+        worst_before =
+            std::max(worst_before, std::abs(joint(applied, "tau", i) - hold(s, start, i)));
+      ++before;
+      continue;
+    }
+    const auto c = command_of.find(static_cast<long>(s[sc.at("seq")]));
+    if (c == command_of.end()) continue;
+    // the weight the plant gave the controller: the applied torque projected on the segment
+    // from the hold to the command
+    double num = 0.0, den = 0.0;
+    for (int i = 0; i < nj; ++i) {
+      const double h = hold(s, start, i);
+      const double d = (*c->second)[cc.at("tau" + std::to_string(i))] - h;
+      num += (joint(applied, "tau", i) - h) * d;
+      den += d * d;
+    }
+    const double w = den > 0.0 ? num / den : 1.0;
+    if (t < t_arm + 0.5 - 0.002) {  // ramping in: the weight rises linearly
+      ++ramp_checked;
+      if (std::abs(w - (t - t_arm + 0.001) / 0.5) < 0.02) ++ramp_near;
+    } else if (t > t_arm + 0.5 + 0.002 && t < t_disarm - 0.002) {  // armed: the command itself
+      ++armed_checked;
+      if (std::abs(w - 1.0) < 1e-9) ++armed_exact;
+    }
+  }
+  EXPECT_GT(before, 500);
+  EXPECT_LT(worst_before, 1e-9) << "a torque other than the hold's before arming";
+  // late commands (the newest command is the previous state's) miss the projection: a few %
+  EXPECT_GT(ramp_checked, 450);
+  EXPECT_GT(ramp_near, ramp_checked * 9 / 10) << ramp_near << " of " << ramp_checked;
+  EXPECT_GT(armed_checked, 500);
+  EXPECT_GT(armed_exact, armed_checked * 9 / 10) << armed_exact << " of " << armed_checked;
+  // fully disarmed: the hold of the posture where the disarm began
+  ASSERT_NE(disarm_posture, nullptr);
+  int after = 0;
+  double worst_after = 0.0;
+  for (std::size_t k = 0; k + 1 < states.size(); ++k) {
+    if (states[k][sc.at("t")] < at["disarm_ramp_done"] + 1e-9) continue;
+    for (int i = 0; i < nj; ++i)
+      worst_after = std::max(worst_after, std::abs(joint(states[k + 1], "tau", i) -
+                                                   hold(states[k], *disarm_posture, i)));
+    ++after;
+  }
+  EXPECT_GT(after, 500);
+  EXPECT_LT(worst_after, 1e-9);
   fs::remove_all(base);
 }
 

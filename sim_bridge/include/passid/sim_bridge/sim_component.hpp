@@ -17,6 +17,7 @@
 #include "passid/dds/command_line.hpp"
 #include "passid/dds/component.hpp"
 #include "passid/dds/rejection_report.hpp"
+#include "passid/sim_bridge/arm_blend.hpp"
 #include "passid/sim_bridge/plant.hpp"
 
 namespace passid::sim_bridge {
@@ -30,9 +31,13 @@ struct SimOptions {
   /// components whose "ready" event starts the loop; with "recorder" among them, also each
   /// other one's "recorder_matched" and this sim's robot_state writer matching the recorder
   std::vector<std::string> wait_for;
-  double duration = -1.0;         ///< s of sim time; < 0: the scenario's
-  double deadline_ms = 25.0;      ///< real time: command age that trips the damping mode
-  double damping = 10.0;          ///< N.m.s/rad of the damping fallback torque
+  double duration = -1.0;     ///< s of sim time; < 0: the scenario's
+  double deadline_ms = 25.0;  ///< real time: command age that trips the damping mode
+  double damping = 10.0;      ///< N.m.s/rad of the damping fallback torque
+  /// real time: the controller's torque applies from the start; else the plant holds its
+  /// posture until armed (parameter `armed`, `passid arm`). Lockstep runs are always armed.
+  bool start_armed = false;
+  double arm_ramp_s = 0.5;        ///< s over which arming (disarming) blends the torque in (out)
   double start_timeout_s = 60.0;  ///< for the ready events
   double lockstep_stall_s = 5.0;  ///< lockstep: a command this late raises deadline_missed
 };
@@ -56,6 +61,7 @@ class SimComponent : public dds::Component {
 
  private:
   struct Dds;
+  void declareParameters(dds::Participant& p);  // armed, arm_ramp_s
   void loop();
   bool waitForReady();
   void runLockstep();
@@ -83,6 +89,9 @@ class SimComponent : public dds::Component {
   long command_seq_ = -1;
   std::chrono::steady_clock::time_point command_time_{};
   Eigen::VectorXd command_tau_, tau_;
+  // the hold while disarmed (PostureHold) and the posture it holds
+  Eigen::VectorXd hold_tau_, hold_q_;
+  ArmBlend arm_{true, 0.5};  // the loop thread's (real time) or the stepping thread's (lockstep)
   std::set<std::string> ready_, recorder_matched_;
   std::optional<eprosima::fastrtps::rtps::GuidPrefix_t> recorder_;  // its {recorder, ready}
 

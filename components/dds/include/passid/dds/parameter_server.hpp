@@ -66,6 +66,9 @@ class ParameterServer {
   std::string validate(const std::string& name, const std::vector<double>& values,
                        const std::string& text) const;
   std::vector<std::string> names() const;
+  /// Inside an apply (applyPending's thread): who sent the request being applied (the tool's
+  /// ParameterRequest.requester; with DDS-Security only the operator identity can send one).
+  const std::string& requester() const { return applying_requester_; }
 
  private:
   struct Entry;
@@ -89,6 +92,7 @@ class ParameterServer {
     std::vector<double> values;
   };
   std::deque<Pending> pending_;
+  std::string applying_requester_;  // applyPending's thread
   std::mutex mutex_;
   std::atomic<bool> active_{false};  // read on the DDS thread, set on the loop thread
   std::atomic<double> last_t_{0.0};

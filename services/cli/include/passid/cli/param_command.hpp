@@ -8,4 +8,8 @@ namespace passid::cli {
 /// Exit status: 0 done/accepted, 3 rejected, 4 no answer (or no such parameter for get).
 void addParamCommand(CLI::App& app);
 
+/// `passid arm [--ramp S]` and `passid disarm [--ramp S]`: the sim's parameters arm_ramp_s then
+/// armed (1 or 0), with the exit status of `param set`.
+void addArmCommands(CLI::App& app);
+
 }  // namespace passid::cli

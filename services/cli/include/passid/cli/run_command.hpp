@@ -22,6 +22,7 @@ struct RunOptions {
   bool pin = false;             ///< the sim on the first CPU, the controller on the last
   bool composed = false;        ///< the four components in one passid-container process
   std::string security_dir;     ///< DDS-Security (passid security init): "" is off
+  bool disarmed = false;        ///< real time: the plant holds damping until `passid arm`
 };
 
 /// Adds the `run` subcommand; its callback throws ExitStatus on a non-zero status (2: a bad
