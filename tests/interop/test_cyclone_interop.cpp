@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -53,40 +54,60 @@ int countLines(const std::string& text, const std::string& prefix) {
   return n;
 }
 
+// Planner and controller first (their Fast DDS participants take the low participant
+// indices), then the echo (Cyclone takes the next free indices), then a 4 s lockstep sim once
+// the echo had time to announce itself (SPDPInterval 1 s in cyclonedds_loopback.xml). `extra`
+// goes to every service.
+struct LoopWithEcho {
+  LoopWithEcho(const std::string& logs, int domain, const std::vector<std::string>& extra,
+               int echo_timeout_s) {
+    ::setenv("CYCLONEDDS_URI", "file://" PASSID_CYCLONE_CONFIG, 1);
+    for (const char* n : {"echo", "planner", "controller", "sim"})
+      std::remove((logs + n + ".log").c_str());  // the children append
+    auto args = [&](const std::string& exe) {
+      auto a = serviceArgs(exe, domain);
+      a.insert(a.end(), extra.begin(), extra.end());
+      return a;
+    };
+    planner =
+        std::make_unique<ChildProcess>("planner", args("passid-planner"), logs + "planner.log");
+    controller = std::make_unique<ChildProcess>("controller", args("passid-controller"),
+                                                logs + "controller.log");
+    std::this_thread::sleep_for(1s);
+    echo = std::make_unique<ChildProcess>("echo", echoArgs(true, echo_timeout_s, domain),
+                                          logs + "echo.log");
+    std::this_thread::sleep_for(2s);
+    auto sim_args = args("passid-sim");
+    for (const char* a :
+         {"--mode", "lockstep", "--duration", "4", "--wait-for", "controller,planner"})
+      sim_args.push_back(a);
+    sim = std::make_unique<ChildProcess>("sim", sim_args, logs + "sim.log");
+  }
+  /// Waits for the sim and the echo (2 min each), then stops the controller and the planner.
+  void finish() {
+    sim_done = sim->waitFor(120s);
+    echo_done = echo->waitFor(120s);
+    EXPECT_TRUE(controller->stop(5s)) << "the controller did not stop on SIGINT";
+    EXPECT_TRUE(planner->stop(5s));
+    if (!sim_done) sim->stop(2s);
+    if (!echo_done) echo->stop(2s);
+  }
+  using ChildProcess = passid::cli::ChildProcess;
+  std::unique_ptr<ChildProcess> planner, controller, echo, sim;
+  bool sim_done = false, echo_done = false;
+};
+
 }  // namespace
 
 TEST(CycloneInterop, CycloneEchoReceivesRobotStateAndTankState) {
   const std::string logs = ::testing::TempDir() + "/passid_cyclone_";
   // the loopback configuration documented in idl/README.md ("An external tool")
-  ::setenv("CYCLONEDDS_URI", "file://" PASSID_CYCLONE_CONFIG, 1);
-  for (const char* n : {"echo_best_effort", "planner", "controller", "sim"})
-    std::remove((logs + n + ".log").c_str());  // the children append
-
-  // planner and controller first (their Fast DDS participants take the low participant
-  // indices), then the echoes (Cyclone takes the next free indices), then the sim once the
-  // echoes had time to announce themselves (SPDPInterval 1 s in cyclonedds_loopback.xml)
-  passid::cli::ChildProcess planner("planner", serviceArgs("passid-planner"), logs + "planner.log");
-  passid::cli::ChildProcess controller("controller", serviceArgs("passid-controller"),
-                                       logs + "controller.log");
-  std::this_thread::sleep_for(1s);
-  passid::cli::ChildProcess echo("echo_best_effort", echoArgs(true), logs + "echo_best_effort.log");
-  std::this_thread::sleep_for(2s);
-  auto sim_args = serviceArgs("passid-sim");
-  for (const char* a :
-       {"--mode", "lockstep", "--duration", "4", "--wait-for", "controller,planner"})
-    sim_args.push_back(a);
-  passid::cli::ChildProcess sim("sim", sim_args, logs + "sim.log");
-
-  const bool echo_done = echo.waitFor(120s);
-  const bool sim_done = sim.waitFor(120s);
-  EXPECT_TRUE(controller.stop(5s)) << "the controller did not stop on SIGINT";
-  EXPECT_TRUE(planner.stop(5s));
-  if (!sim_done) sim.stop(2s);
-  if (!echo_done) echo.stop(2s);
-
-  EXPECT_TRUE(sim_done) << passid::cli::fileTail(logs + "sim.log", 20);
+  LoopWithEcho loop(logs, kDomain, {}, 60);
+  loop.finish();
+  auto& sim = *loop.sim;
+  EXPECT_TRUE(loop.sim_done) << passid::cli::fileTail(logs + "sim.log", 20);
   EXPECT_EQ(sim.exitCode(), 0) << passid::cli::fileTail(logs + "sim.log", 20);
-  for (auto* echo : {&echo}) {
+  for (auto* echo : {loop.echo.get()}) {
     const std::string out = readFile(echo->logPath());
     ASSERT_FALSE(echo->running()) << echo->name() << " did not exit\n" << out;
     EXPECT_EQ(echo->exitCode(), 0)
@@ -106,34 +127,13 @@ TEST(CycloneInterop, CycloneEchoReceivesRobotStateAndTankState) {
 // participant without an identity of the CA is not let in.
 TEST(CycloneInterop, AnUnsecuredCycloneReaderGetsNothingFromASecuredSystem) {
   const std::string logs = ::testing::TempDir() + "/passid_cyclone_secured_";
-  ::setenv("CYCLONEDDS_URI", "file://" PASSID_CYCLONE_CONFIG, 1);
-  for (const char* n : {"echo", "planner", "controller", "sim"})
-    std::remove((logs + n + ".log").c_str());
   const std::string dir = ::testing::TempDir() + "/passid_cyclone_security";
   passid::cli::securityInit(dir, true, 2);
-  auto secured = [&](const std::string& exe) {
-    auto a = serviceArgs(exe, kSecuredDomain);
-    a.insert(a.end(), {"--security", dir});
-    return a;
-  };
-  passid::cli::ChildProcess planner("planner", secured("passid-planner"), logs + "planner.log");
-  passid::cli::ChildProcess controller("controller", secured("passid-controller"),
-                                       logs + "controller.log");
-  std::this_thread::sleep_for(1s);
-  passid::cli::ChildProcess echo("echo", echoArgs(true, 12, kSecuredDomain), logs + "echo.log");
-  std::this_thread::sleep_for(2s);
-  auto sim_args = secured("passid-sim");
-  for (const char* a :
-       {"--mode", "lockstep", "--duration", "4", "--wait-for", "controller,planner"})
-    sim_args.push_back(a);
-  passid::cli::ChildProcess sim("sim", sim_args, logs + "sim.log");
-
-  const bool sim_done = sim.waitFor(120s);
-  const bool echo_done = echo.waitFor(60s);
-  EXPECT_TRUE(controller.stop(5s));
-  EXPECT_TRUE(planner.stop(5s));
-  if (!sim_done) sim.stop(2s);
-  if (!echo_done) echo.stop(2s);
+  LoopWithEcho loop(logs, kSecuredDomain, {"--security", dir}, 12);
+  loop.finish();
+  auto& sim = *loop.sim;
+  auto& echo = *loop.echo;
+  const bool sim_done = loop.sim_done, echo_done = loop.echo_done;
   // the secured loop ran to its end ...
   EXPECT_TRUE(sim_done) << passid::cli::fileTail(logs + "sim.log", 20);
   EXPECT_EQ(sim.exitCode(), 0) << passid::cli::fileTail(logs + "sim.log", 20);

@@ -438,6 +438,17 @@ TEST(PassidSecurity, SecuredRunEndsOnItsScenarioAndOnlyTheOperatorSetsGains) {
   EXPECT_EQ(summary["dropped_samples"], 0);
   EXPECT_TRUE(summary["commands_per_state"]["ok"].get<bool>());
   EXPECT_EQ(summary["commands_per_state"]["states"], 1000);
+  // and on the wall clock (armed at the start by passid run, the operator)
+  r = runCli({"run", scenario, "--mode", "realtime", "--set", "duration=1.5", "--out",
+              (base / "realtime").string(), "--domain", "125", "--quiet", "--security", dir},
+             180s);
+  EXPECT_EQ(r.code, 0) << r.output;
+  std::ifstream rf(base / "realtime" / "summary.json");
+  const auto realtime = nlohmann::json::parse(rf);
+  EXPECT_EQ(realtime["end_reason"], "scenario_end");
+  EXPECT_EQ(realtime["fell"], false);
+  EXPECT_EQ(realtime["timed_cycles"], 1500);
+  EXPECT_LT(realtime["late_commands"].get<long>(), 300) << realtime.dump(1);
 
   constexpr int kDomain = 130;
   const std::string domain = std::to_string(kDomain);
