@@ -56,11 +56,8 @@ void addSimOptions(CLI::App& app, SimOptions& o) {
   app.add_option("--start-timeout", o.start_timeout_s, "s to wait for the ready events")
       ->capture_default_str();
   app.add_flag("--start-armed", o.start_armed,
-               "real time: apply the controller's torque from the start (else hold damping until "
-               "armed: passid arm); lockstep runs are always armed");
-  app.add_option("--arm-ramp", o.arm_ramp_s, "s over which arming blends the torque in")
-      ->check(CLI::Range(0.0, 10.0))
-      ->capture_default_str();
+               "real time: apply the controller's torque from the start (else hold the posture "
+               "until armed: passid arm); lockstep runs are always armed");
 }
 
 SimComponent::SimComponent(SimOptions options) : Component("sim"), options_(std::move(options)) {}

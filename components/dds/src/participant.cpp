@@ -17,6 +17,11 @@ namespace passid::dds {
 using namespace eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
+std::recursive_mutex& entityCreationMutex() {
+  static std::recursive_mutex m;
+  return m;
+}
+
 std::string defaultProfilesFile() {
   if (const char* env = std::getenv("PASSID_DDS_PROFILES"); env != nullptr && *env != '\0')
     return env;
@@ -91,6 +96,7 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
   if (!options_.security_dir.empty())
     applySecurity(qos, options_.security_dir,
                   options_.identity.empty() ? options_.name : options_.identity);
+  std::lock_guard<std::recursive_mutex> creating(entityCreationMutex());
   participant_ = factory->create_participant(options_.domain, qos);
   if (participant_ == nullptr)
     throw DdsError("dds: cannot create participant '" + options_.name + "' (profile '" + profile +
@@ -114,7 +120,7 @@ Participant::~Participant() {
 }
 
 Topic* Participant::topic(const std::string& name, TypeSupport type) {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::recursive_mutex> creating(entityCreationMutex());
   if (auto it = topics_.find(name); it != topics_.end()) return it->second;
   const std::string type_name = type.get_type_name();
   if (participant_->find_type(type_name).empty() &&

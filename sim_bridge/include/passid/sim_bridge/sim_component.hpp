@@ -37,7 +37,7 @@ struct SimOptions {
   /// real time: the controller's torque applies from the start; else the plant holds its
   /// posture until armed (parameter `armed`, `passid arm`). Lockstep runs are always armed.
   bool start_armed = false;
-  double arm_ramp_s = 0.5;        ///< s over which arming (disarming) blends the torque in (out)
+  double arm_ramp_s = 0.5;        ///< s of the arming blend at the start (parameter arm_ramp_s)
   double start_timeout_s = 60.0;  ///< for the ready events
   double lockstep_stall_s = 5.0;  ///< lockstep: a command this late raises deadline_missed
 };

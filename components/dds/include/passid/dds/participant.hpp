@@ -32,6 +32,14 @@ struct ParticipantOptions {
   std::string identity{};  ///< the security identity; empty: `name`
 };
 
+/// Held while a participant, topic, reader or writer is created: one creation at a time per
+/// process. Fast DDS 2.9 has data races between entities created in parallel threads (its
+/// issues #3008, #4029), which passid-container's components, started together on their own
+/// threads, would hit: a container died of SIGSEGV once before any component was configured.
+/// Deletions are not serialised (a reader's deletion waits for its callback); recursive, for a
+/// callback that runs inside a creation (intra-process delivery) and creates in turn.
+std::recursive_mutex& entityCreationMutex();
+
 /// $PASSID_DDS_PROFILES if set, else the source tree's config/dds/passid_profiles.xml.
 std::string defaultProfilesFile();
 /// The DDS topic name of `topic` under namespace ns ("/talos", "robot_state" ->
@@ -64,8 +72,7 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
-  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
-  std::mutex mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;  // under entityCreationMutex
 };
 
 }  // namespace passid::dds

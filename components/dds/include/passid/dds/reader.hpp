@@ -38,10 +38,13 @@ class Reader {
     // types): a peer killed while it held a notification mutex made the others abort
     // (components/dds/README.md); processes of one host use the shared-memory transport
     qos.data_sharing().off();
-    reader_ = participant.subscriber()->create_datareader(t, qos, &listener_,
-                                                          StatusMask::data_available()
-                                                              << StatusMask::subscription_matched()
-                                                              << StatusMask::liveliness_changed());
+    {
+      std::lock_guard<std::recursive_mutex> creating(entityCreationMutex());
+      reader_ = participant.subscriber()->create_datareader(
+          t, qos, &listener_,
+          StatusMask::data_available()
+              << StatusMask::subscription_matched() << StatusMask::liveliness_changed());
+    }
     if (reader_ == nullptr)
       throw DdsError("dds: cannot create a reader on topic '" + topic + "' with profile '" +
                      profile + "' (is the profile in " + participant.options().profiles_file +

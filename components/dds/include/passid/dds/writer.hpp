@@ -34,7 +34,10 @@ class Writer {
     // types): a peer killed while it held a notification mutex made the others abort
     // (components/dds/README.md); processes of one host use the shared-memory transport
     qos.data_sharing().off();
-    writer_ = participant.publisher()->create_datawriter(t, qos, &listener_, matchedMask());
+    {
+      std::lock_guard<std::recursive_mutex> creating(entityCreationMutex());
+      writer_ = participant.publisher()->create_datawriter(t, qos, &listener_, matchedMask());
+    }
     if (writer_ == nullptr)
       throw DdsError(
           "dds: cannot create a writer on topic '" + topic + "' with profile '" + profile +
