@@ -119,12 +119,12 @@ int main(int argc, char** argv) {
     if (!c) return help ? 0 : (code != 0 ? code : 2);
     components.push_back(std::move(c));
   }
-  // Fast DDS delivers between the endpoints of one process synchronously, in the writer's call:
-  // the sim's step would then run inside its own state write (state -> controller -> command ->
-  // sim), re-entering its lock. The components expect the asynchronous delivery of separate
-  // processes, so the container keeps it: shared memory and loopback UDP, as between processes.
+  // Fast DDS delivers between the endpoints of one process synchronously, in the writer's call
+  // (intra-process delivery, its default): a lockstep cycle is then one thread's call chain,
+  // state -> controller -> command -> sim, with no wake-up; the sim takes a command delivered
+  // inside its own state write once the write returns (SimComponent::lockstepStep).
   eprosima::fastrtps::LibrarySettingsAttributes library;
-  library.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+  library.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_FULL;
   eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(library);
   passid::dds::ShutdownSignal::install();
   // Started together, each on its own thread, as separate processes would be: a component may

@@ -242,12 +242,26 @@ void SimComponent::onCommand(long seq, const double* tau, int nj) {
 }
 
 void SimComponent::lockstepStep() {
+  // a command delivered inside this thread's own state write (intra-process delivery, as in
+  // passid-container): the step that wrote the state takes it once the write returns
+  if (publishing_thread_.load() == std::this_thread::get_id()) return;
   std::lock_guard<std::mutex> step_lock(step_mutex_);
-  if (!lockstep_running_ || lockstep_done_ || stop_) return;
+  stepWhileCommanded();
+}
+
+void SimComponent::stepWhileCommanded() {
+  publishing_thread_ = std::this_thread::get_id();
+  while (stepOnce()) {
+  }
+  publishing_thread_ = std::thread::id();
+}
+
+bool SimComponent::stepOnce() {
+  if (!lockstep_running_ || lockstep_done_ || stop_) return false;
   dds_->params->applyPending(plant_->time());  // between two steps (armed is refused here)
   {
     std::lock_guard<std::mutex> lock(command_mutex_);
-    if (command_seq_ != lockstep_seq_) return;  // an old or duplicate command
+    if (command_seq_ != lockstep_seq_) return false;  // not yet come, old or duplicate
     tau_ = command_tau_;
   }
   if (wait_us_.size() < wait_us_.capacity())
@@ -265,7 +279,9 @@ void SimComponent::lockstepStep() {
     lockstep_done_ = true;
     std::lock_guard<std::mutex> lock(command_mutex_);
     command_cv_.notify_all();
+    return false;
   }
+  return true;  // its command may have come inside the write (intra-process): step again
 }
 
 void SimComponent::publishState(long seq) {
@@ -383,8 +399,10 @@ void SimComponent::runLockstep() {
     std::lock_guard<std::mutex> step_lock(step_mutex_);
     lockstep_seq_ = 0;
     published_at_ = Clock::now();
-    publishState(0);
     lockstep_running_ = true;
+    publishing_thread_ = std::this_thread::get_id();
+    publishState(0);
+    stepWhileCommanded();  // intra-process: the whole run, here
   }
   // The steps run on the command's DDS thread (lockstepStep); this thread watches: it
   // re-publishes a state whose command does not come within 200 ms (a sample lost right after
@@ -406,7 +424,9 @@ void SimComponent::runLockstep() {
       // re-send only after 200 ms without progress, never on a wake-up by a command in flight
       if (seq == last_seq && now - since > std::chrono::milliseconds(200) &&
           now - last_resend > std::chrono::milliseconds(200)) {
+        publishing_thread_ = std::this_thread::get_id();
         publishState(seq);
+        stepWhileCommanded();  // its command came inside the write (intra-process)
         last_resend = now;
       }
     }

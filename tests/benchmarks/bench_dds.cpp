@@ -184,9 +184,9 @@ void BM_DdsRoundTripSecure(benchmark::State& st) {
 BENCHMARK(BM_DdsRoundTripSecure)->Iterations(5000)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
 // The same with the responder on its own participant in this process, as in passid-container:
-// /0 with Fast DDS's intra-process delivery off (the container's setting: shared memory and
-// loopback UDP between the participants), /1 with it on (synchronous delivery in the writer's
-// call, which the components cannot take yet: services/README.md, "Composed mode").
+// /0 with Fast DDS's intra-process delivery off (shared memory and loopback UDP between the
+// participants), /1 with it on (synchronous delivery in the writer's call, the container's
+// setting: services/README.md, "Composed mode").
 void BM_DdsRoundTripComposed(benchmark::State& st) {
   eprosima::fastrtps::LibrarySettingsAttributes library;
   library.intraprocess_delivery = st.range(0) == 1 ? eprosima::fastrtps::INTRAPROCESS_FULL
