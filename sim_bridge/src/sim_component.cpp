@@ -249,8 +249,9 @@ void SimComponent::lockstepStep() {
   stepWhileCommanded();
 }
 
-void SimComponent::stepWhileCommanded() {
+void SimComponent::stepWhileCommanded(long publish_first) {
   publishing_thread_ = std::this_thread::get_id();
+  if (publish_first >= 0) publishState(publish_first);
   while (stepOnce()) {
   }
   publishing_thread_ = std::thread::id();
@@ -400,9 +401,7 @@ void SimComponent::runLockstep() {
     lockstep_seq_ = 0;
     published_at_ = Clock::now();
     lockstep_running_ = true;
-    publishing_thread_ = std::this_thread::get_id();
-    publishState(0);
-    stepWhileCommanded();  // intra-process: the whole run, here
+    stepWhileCommanded(0);  // intra-process: the whole run, here
   }
   // The steps run on the command's DDS thread (lockstepStep); this thread watches: it
   // re-publishes a state whose command does not come within 200 ms (a sample lost right after
@@ -424,9 +423,7 @@ void SimComponent::runLockstep() {
       // re-send only after 200 ms without progress, never on a wake-up by a command in flight
       if (seq == last_seq && now - since > std::chrono::milliseconds(200) &&
           now - last_resend > std::chrono::milliseconds(200)) {
-        publishing_thread_ = std::this_thread::get_id();
-        publishState(seq);
-        stepWhileCommanded();  // its command came inside the write (intra-process)
+        stepWhileCommanded(seq);  // its command may come inside the write (intra-process)
         last_resend = now;
       }
     }
@@ -504,7 +501,7 @@ void SimComponent::runRealtime() {
       damping_ = false;
       dds_->events->publish(plant_->time(), "damping_off", "commands are back");
     }
-    // the torque source: the hold (damping) blended with the above by the arm weight
+    // the torque source: the posture hold blended with the above by the arm weight
     const double was = arm_.weight();
     const double w = arm_.advance(dt);
     if (w < 1.0) {

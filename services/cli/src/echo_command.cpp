@@ -62,12 +62,10 @@ std::shared_ptr<void> makeReader(dds::Participant& p, const EchoOptions& o, cons
 int echo(const EchoOptions& o) {
   namespace t = dds::topics;
   dds::ShutdownSignal::install();
-  dds::ParticipantOptions po;
+  dds::ParticipantOptions po = o.security;
   po.name = "echo";
   po.domain = o.domain;
   po.ns = o.ns;
-  po.security_dir = o.security.security_dir;
-  po.identity = o.security.identity;
   dds::Participant p(po);
   Lines lines;
   std::shared_ptr<void> reader;

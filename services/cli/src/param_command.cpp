@@ -46,12 +46,10 @@ struct ParamOptions {
 class ParameterView {
  public:
   ParameterView(const ParamOptions& o) : options_(o) {
-    dds::ParticipantOptions po;
+    dds::ParticipantOptions po = o.security;
     po.name = "param";
     po.domain = o.domain;
     po.ns = o.ns;
-    po.security_dir = o.security.security_dir;
-    po.identity = o.security.identity;
     participant_ = std::make_unique<dds::Participant>(po);
     reader_ = std::make_unique<dds::Reader<msg::ParameterEventPubSubType>>(
         *participant_, t::kParameterEvent, t::kParameterEvent,
@@ -306,8 +304,8 @@ void addArmCommands(CLI::App& app) {
     o->component = "sim";
     CLI::App* cmd = app.add_subcommand(
         arm ? "arm" : "disarm",
-        arm ? "Arm the plant: blend the controller's torque in from the damping hold (real time)"
-            : "Disarm the plant: blend the controller's torque out to the damping hold");
+        arm ? "Arm the plant: blend the controller's torque in from the posture hold (real time)"
+            : "Disarm the plant: blend the controller's torque out to a posture hold");
     cmd->add_option("--ramp", *ramp, "s of the blend (default: the sim's arm_ramp_s, 0.5)")
         ->check(CLI::Range(0.0, 10.0));
     common(cmd, *o);

@@ -40,11 +40,9 @@ class ArmBlend {
 
   /// The controller's weight for a step of dt (the weight after advancing by dt).
   double advance(double dt) {
-    const double goal = target_ ? 1.0 : 0.0;
-    if (ramp_ <= 0.0) return weight_ = goal;
+    if (ramp_ <= 0.0) return weight_ = target_ ? 1.0 : 0.0;
     const double step = dt / ramp_;
-    weight_ = target_ ? (weight_ + step < 1.0 ? weight_ + step : 1.0)
-                      : (weight_ - step > 0.0 ? weight_ - step : 0.0);
+    weight_ = target_ ? std::min(1.0, weight_ + step) : std::max(0.0, weight_ - step);
     return weight_;
   }
 

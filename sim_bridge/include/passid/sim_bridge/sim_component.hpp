@@ -103,8 +103,10 @@ class SimComponent : public dds::Component {
   // the thread inside a step's or re-publication's state write (under step_mutex_): a command
   // it delivers to itself (intra-process) is taken by the loop of stepWhileCommanded
   std::atomic<std::thread::id> publishing_thread_{};
-  void stepWhileCommanded();  // under step_mutex_: steps while each state's command has come
-  bool stepOnce();            // one step if the command of lockstep_seq_ has come
+  /// Under step_mutex_: publishes state `publish_first` (>= 0) and steps while each state's
+  /// command has come.
+  void stepWhileCommanded(long publish_first = -1);
+  bool stepOnce();  // one step if the command of lockstep_seq_ has come
   std::atomic<bool> lockstep_running_{false}, lockstep_done_{false};
   long lockstep_seq_ = 0;  // the state waiting for its command
   Clock::time_point published_at_{};
