@@ -48,6 +48,7 @@ find_package(CLI11 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # Beast and Asio (header-only): passid view's server
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 # Debian's libbullet-dev ships a float and a double build side by side. Only the config file
 # BulletConfig-float64.cmake describes the double one; plain find_package(Bullet) silently

@@ -1,4 +1,5 @@
-# services: passid::cli (the `passid` tool's commands, a library the tests link), the `passid`
+# services: passid::cli (the `passid` tool's commands, a library the tests link), passid::view
+# (`passid view`), the `passid`
 # executable and one executable per DDS component; their install rules and the systemd units.
 add_library(passid_cli
   cli/src/json_io.cpp
@@ -14,7 +15,8 @@ add_library(passid_cli
   cli/src/run_folder.cpp
   cli/src/run_summary.cpp
   cli/src/plot_runner.cpp
-  cli/src/security_command.cpp)
+  cli/src/security_command.cpp
+  cli/src/robot_description_file.cpp)
 add_library(passid::cli ALIAS passid_cli)
 target_include_directories(passid_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
 target_link_libraries(passid_cli PUBLIC passid::dds passid::scenario passid::planning
@@ -22,8 +24,11 @@ target_link_libraries(passid_cli PUBLIC passid::dds passid::scenario passid::pla
   PRIVATE passid::sim_bridge_core passid::wbc_messages passid::inprocess)
 target_compile_definitions(passid_cli PRIVATE PASSID_VERSION="${PROJECT_VERSION}")
 
+add_subdirectory(view)  # passid::view and its page
+
 add_executable(passid cli/main.cpp)
-target_link_libraries(passid PRIVATE passid::cli)
+target_link_libraries(passid PRIVATE passid::cli passid::view)
+add_dependencies(passid passid_view_page)
 target_compile_definitions(passid PRIVATE PASSID_VERSION="${PROJECT_VERSION}")
 set_target_properties(passid PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 

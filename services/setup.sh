@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   iproute2 procps openssl
   python3 python3-matplotlib
+  libboost-dev chromium
 )
 
 sudo_cmd=()
@@ -34,6 +35,13 @@ for limit in rmem_max wmem_max; do
       echo "setup: warning: net.core.$limit stays $(cat "$file") (DDS socket buffers capped there)"
   fi
 done
+
+# Node.js and npm build `passid view`'s page (services/view/web). Debian's packages when no node
+# and npm are there; a machine with another Node.js (e.g. one that bundles npm and conflicts with
+# Debian's npm package) keeps its own.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  missing+=(nodejs npm)
+fi
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"

@@ -11,6 +11,7 @@
 #include "passid/cli/security_command.hpp"
 #include "passid/cli/topics_command.hpp"
 #include "passid/dynamics/model.hpp"
+#include "passid/view/view_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"passid: passive whole-body control of the TALOS humanoid"};
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   passid::cli::addArmCommands(app);
   passid::cli::addRunCommand(app);
   passid::cli::addSecurityCommand(app);
+  passid::view::addViewCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace passid::sim_bridge {
@@ -22,8 +24,17 @@ dynamics::SE3 toSE3(const urdf::Pose& pose) {
 std::vector<LinkGeometry> readRobotGeometry(const std::string& urdf_path) {
   if (!std::filesystem::is_regular_file(urdf_path))
     throw std::runtime_error("sim_bridge: URDF file '" + urdf_path + "' does not exist");
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf_path);
-  if (!model) throw std::runtime_error("sim_bridge: cannot parse URDF file '" + urdf_path + "'");
+  std::ifstream in(urdf_path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return readRobotGeometryFromString(text.str(), urdf_path);
+}
+
+std::vector<LinkGeometry> readRobotGeometryFromString(const std::string& urdf_xml,
+                                                      const std::string& source) {
+  const std::string& urdf_path = source;
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
+  if (!model) throw std::runtime_error("sim_bridge: cannot parse URDF '" + urdf_path + "'");
   std::vector<urdf::LinkSharedPtr> links;
   model->getLinks(links);
   std::vector<LinkGeometry> out;

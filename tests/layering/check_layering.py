@@ -15,7 +15,7 @@ OWNER = {
     "run_analysis": "run_analysis", "dds": "dds", "wbc_messages": "wbc_messages",
     "passivity_monitor": "passivity_monitor", "sim_bridge": "sim_bridge",
     "controller": "controller", "planner_bridge": "planner_bridge", "inprocess": "inprocess",
-    "cli": "services", "estimation": "estimation",
+    "cli": "services", "view": "services", "estimation": "estimation",
 }
 # third-party headers that only some folders may include
 EXTERNAL = [
@@ -24,6 +24,7 @@ EXTERNAL = [
     (re.compile(r"^(Bullet\w*/|LinearMath/|btBullet)"), "bullet"),
     (re.compile(r"^(fastdds|fastrtps|fastcdr)/"), "fastdds"),
     (re.compile(r"^passid_msgs/"), "msgs"),
+    (re.compile(r"^boost/(beast|asio)"), "beast"),
 ]
 
 # folder -> what it may include (besides itself). Arrows point down only.
@@ -50,7 +51,7 @@ ALLOWED = {
     "inprocess": {"sim_bridge", "control", "planning", "run_analysis", "scenario", "wbc",
                   "passivity_monitor", "estimation",
                   "dynamics", "config"},
-    "services": set(OWNER.values()) | {"msgs", "fastdds"},
+    "services": set(OWNER.values()) | {"msgs", "fastdds", "beast"},
 }
 # The rules of the house, said once more as what must never appear (ALLOWED already excludes
 # them; a change of ALLOWED that broke one of them fails here).

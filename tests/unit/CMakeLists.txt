@@ -16,6 +16,6 @@ endfunction()
 
 foreach(dir config dynamics qp wbc robot_model dynamics_oracle sim_bridge wbc_messages
     force_scenario walk terrain control estimation passivity_monitor passivity_evidence dds cli
-    cli_run)
+    cli_run view)
   add_subdirectory(${dir})
 endforeach()

@@ -170,13 +170,6 @@ int get(const ParamOptions& o) {
   return 0;
 }
 
-unsigned freshRequestId() {
-  std::random_device rd;
-  std::mt19937 gen(rd() ^ static_cast<unsigned>(::getpid()));
-  std::uniform_int_distribution<unsigned> d(1, 0xffffffffu);
-  return d(gen);
-}
-
 /// Why `values` do not fit the parameter `e` describes ("" when they do): text for a number,
 /// a number for a text parameter, or several words.
 std::string mismatch(const std::string& name, const msg::ParameterEvent& e,
@@ -243,14 +236,7 @@ int set(const ParamOptions& o) {
   }
   msg::ParameterRequest request;
   request.request_id(freshRequestId());
-  // who: the identity (with DDS-Security the only one that may send), the user, the process
-  const passwd* account = ::getpwuid(::getuid());
-  const char* user = account != nullptr ? account->pw_name : std::getenv("USER");
-  request.requester(
-      ("passid " +
-       (o.security.security_dir.empty() ? std::string("unsecured") : o.security.identity) + " " +
-       (user != nullptr ? user : "?") + " pid " + std::to_string(::getpid()))
-          .substr(0, 63));
+  request.requester(requesterName(o.security));
   request.component_name(o.component);
   request.name(o.name);
   const bool text_parameter =
@@ -296,6 +282,23 @@ void common(CLI::App* cmd, ParamOptions& o) {
 }
 
 }  // namespace
+
+unsigned freshRequestId() {
+  std::random_device rd;
+  std::mt19937 gen(rd() ^ static_cast<unsigned>(::getpid()));
+  std::uniform_int_distribution<unsigned> d(1, 0xffffffffu);
+  return d(gen);
+}
+
+std::string requesterName(const dds::ParticipantOptions& security) {
+  // who: the identity (with DDS-Security the only one that may send), the user, the process
+  const passwd* account = ::getpwuid(::getuid());
+  const char* user = account != nullptr ? account->pw_name : std::getenv("USER");
+  return ("passid " +
+          (security.security_dir.empty() ? std::string("unsecured") : security.identity) + " " +
+          (user != nullptr ? user : "?") + " pid " + std::to_string(::getpid()))
+      .substr(0, 63);
+}
 
 void addArmCommands(CLI::App& app) {
   for (const bool arm : {true, false}) {

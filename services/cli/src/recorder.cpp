@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <utility>
 
+#include "passid/cli/robot_description_file.hpp"
 #include "passid/cli/topic_recorder.hpp"
+#include "passid/dds/reader.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
 #include "passid/wbc_messages/state_messages.hpp"
@@ -153,6 +155,16 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
             {e.t(), e.source().to_string(), e.kind().to_string(), e.text().to_string(), e.value()});
       }));
   events_ = std::make_unique<EventWriter>(p);
+  // the robot as the plant describes it, once (transient local): what a replay draws
+  description_ = std::make_unique<dds::Reader<msg::RobotDescriptionPubSubType>>(
+      p, topics::kRobotDescription, topics::kRobotDescription,
+      [this, dir](const msg::RobotDescription& d, const eprosima::fastdds::dds::SampleInfo&) {
+        if (description_written_.exchange(true)) return;
+        if (const std::string why = writeRobotDescription(dir, d); !why.empty()) {
+          std::lock_guard<std::mutex> l(description_error_mutex_);
+          description_error_ = why;
+        }
+      });
   writer_ = std::thread([this] { writerLoop(); });
 }
 
@@ -190,7 +202,8 @@ void Recorder::onEvent(const msg::Event& e) {
 std::string Recorder::writeError() const {
   for (const auto& sink : sinks_)
     if (std::string e = sink->writeError(); !e.empty()) return e;
-  return {};
+  std::lock_guard<std::mutex> l(description_error_mutex_);
+  return description_error_;
 }
 
 RecorderProgress Recorder::progress() const {
@@ -214,6 +227,7 @@ void Recorder::writerLoop() {
 RecordedRun Recorder::finish() {
   if (finished_.exchange(true)) return run_;
   for (auto& sink : sinks_) sink->stopReading();
+  description_.reset();
   stop_.store(true);
   if (writer_.joinable()) writer_.join();
   for (auto& sink : sinks_) {

@@ -28,6 +28,9 @@ struct LinkGeometry {
 /// All links of a URDF (any order). Raises std::runtime_error naming the file when it cannot be
 /// read, and naming the link when a collision is a mesh (the plant takes primitives only).
 std::vector<LinkGeometry> readRobotGeometry(const std::string& urdf_path);
+/// The same from URDF text (a robot_description's); `source` names it in the errors.
+std::vector<LinkGeometry> readRobotGeometryFromString(const std::string& urdf_xml,
+                                                      const std::string& source);
 
 /// True when `link` is `root` or lies below it in the tree.
 bool isInSubtree(const std::vector<LinkGeometry>& links, const std::string& link,

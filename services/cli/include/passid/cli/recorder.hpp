@@ -3,12 +3,15 @@
 
 #include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "passid/cli/run_data.hpp"
 #include "passid/dds/participant.hpp"
+#include "passid/dds/reader.hpp"
+#include "passid_msgs/RobotPubSubTypes.h"
 
 namespace passid::msg {
 class Event;
@@ -27,8 +30,9 @@ struct RecorderProgress {
 };
 
 /// Records robot_state, joint_command, tank_state, controller_status, passivity_report and
-/// events into <topics_dir>/<topic>.csv. The DDS listeners only copy samples into preallocated
-/// rings (`capacity` samples per topic); one background thread writes the files.
+/// events into <topics_dir>/<topic>.csv, and the robot_description into
+/// robot_description.json/.urdf (robot_description_file.hpp). The DDS listeners only copy samples
+/// into preallocated rings (`capacity` samples per topic); one background thread writes the files.
 class Recorder {
  public:
   Recorder(const dds::ParticipantOptions& options, const std::string& topics_dir,
@@ -69,6 +73,10 @@ class Recorder {
   std::atomic<double> fell_at_{-1.0}, first_t_{0.0}, last_t_{0.0}, tank_energy_{0.0};
   std::atomic<long long> first_wall_ns_{0}, last_wall_ns_{0};
   std::atomic<std::uint64_t> states_{0};
+  std::unique_ptr<dds::Reader<msg::RobotDescriptionPubSubType>> description_;
+  std::atomic<bool> description_written_{false};
+  mutable std::mutex description_error_mutex_;
+  std::string description_error_;
 };
 
 }  // namespace passid::cli

@@ -1,0 +1,55 @@
+// The viewer's HTTP + WebSocket server (Boost.Beast): static files of the page and one JSON stream
+// per page, on one thread of its own.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace passid::view {
+
+struct WebServerOptions {
+  std::string address = "127.0.0.1";  ///< the address to listen on (loopback unless asked)
+  unsigned short port = 8765;         ///< 0: any free port (port() tells which)
+  std::string static_dir{};           ///< the page's files (index.html, view.js, view.css)
+  /// Messages waiting for one page beyond which droppable ones (poses) are dropped and counted;
+  /// at 16x this a page is disconnected (its stream would no longer be complete).
+  std::size_t max_queue = 512;
+};
+
+/// Called on the server's thread: a page connected (`client` is its id), or sent a text frame.
+struct WebServerHandlers {
+  std::function<void(int client)> on_open;
+  std::function<void(int client, const std::string& text)> on_message;
+};
+
+/// GET / and GET /<file> serve static_dir's files (names of [A-Za-z0-9._-] only, else 404);
+/// GET /ws upgrades to a WebSocket. send() and broadcast() may be called from any thread; called
+/// on the server's thread they queue at once, else they are posted to it.
+class WebServer {
+ public:
+  /// Binds and starts serving; raises std::runtime_error naming the address and port when it
+  /// cannot listen, or the directory when static_dir has no index.html.
+  WebServer(WebServerOptions options, WebServerHandlers handlers);
+  ~WebServer();
+  WebServer(const WebServer&) = delete;
+  WebServer& operator=(const WebServer&) = delete;
+
+  unsigned short port() const;
+  /// One text frame to one page. droppable: may be dropped (and counted, the page is told) when
+  /// the page is slow; otherwise it is always queued.
+  void send(int client, std::string text, bool droppable = false);
+  void broadcast(std::string text, bool droppable = false);
+  int clients() const;
+  /// Calls `tick` on the server's thread every `period` from now on (the handlers' thread too: what
+  /// a tick and on_open send reaches each page in the order they ran).
+  void every(std::chrono::milliseconds period, std::function<void()> tick);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace passid::view
