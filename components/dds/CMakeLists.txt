@@ -2,6 +2,7 @@
 # and writers, lifecycle and signals, runtime parameters).
 add_library(passid_dds
   src/participant.cpp
+  src/decimation_filter.cpp
   src/security.cpp
   src/shutdown_signal.cpp
   src/component.cpp

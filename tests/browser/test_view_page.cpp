@@ -17,6 +17,12 @@
 
 #include "passid/cli/child_process.hpp"
 
+#include <boost/asio/connect.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 using passid::cli::ChildProcess;
@@ -35,7 +41,7 @@ std::string readFile(const fs::path& p) {
 
 /// The page's address from `passid view`'s first line, waiting for it up to 20 s.
 std::string waitForUrl(const ChildProcess& view) {
-  const std::regex url(R"(http://127\.0\.0\.1:[0-9]+/)");
+  const std::regex url(R"(http://127\.0\.0\.[0-9]+:[0-9]+/)");
   for (int i = 0; i < 200; ++i) {
     std::smatch m;
     const std::string log = readFile(view.logPath());
@@ -94,6 +100,73 @@ std::vector<std::string> driverArgs(const std::string& url, const fs::path& dir,
   return a;
 }
 
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+using tcp = asio::ip::tcp;
+
+/// The host and port of a page's address.
+std::pair<std::string, std::string> hostPort(const std::string& url) {
+  std::smatch m;
+  std::regex_search(url, m, std::regex(R"(http://([0-9.]+):([0-9]+)/)"));
+  return {m[1], m[2]};
+}
+
+/// GET / of a page; the HTTP status, or -1 when nothing listens there.
+int httpStatus(const std::string& host, const std::string& port) {
+  try {
+    asio::io_context io;
+    beast::tcp_stream stream(io);
+    stream.expires_after(std::chrono::seconds(5));
+    stream.connect(tcp::endpoint(asio::ip::make_address(host), std::stoi(port)));
+    beast::http::request<beast::http::empty_body> req(beast::http::verb::get, "/", 11);
+    req.set(beast::http::field::host, host);
+    beast::http::write(stream, req);
+    beast::flat_buffer b;
+    beast::http::response<beast::http::string_body> res;
+    beast::http::read(stream, b, res);
+    return static_cast<int>(res.result_int());
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+/// A WebSocket client of a page's stream (what the page's connection.js does), bounded in time.
+class StreamClient {
+ public:
+  explicit StreamClient(const std::string& url) : ws_(io_) {
+    const auto [host, port] = hostPort(url);
+    beast::get_lowest_layer(ws_).expires_after(std::chrono::seconds(10));
+    beast::get_lowest_layer(ws_).connect(
+        tcp::endpoint(asio::ip::make_address(host), std::stoi(port)));
+    ws_.handshake(host, "/ws");
+  }
+  /// Reads messages until one satisfies `pred` (returned) or `seconds` pass (null).
+  template <class Pred>
+  json waitFor(Pred pred, double seconds) {
+    const auto end = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(seconds));
+    while (std::chrono::steady_clock::now() < end) {
+      beast::get_lowest_layer(ws_).expires_at(end);
+      beast::flat_buffer b;
+      beast::error_code ec;
+      ws_.read(b, ec);
+      if (ec) return nullptr;
+      const auto m = json::parse(beast::buffers_to_string(b.data()), nullptr, false);
+      if (!m.is_discarded() && pred(m)) return m;
+    }
+    return nullptr;
+  }
+  void send(const json& m) {
+    beast::get_lowest_layer(ws_).expires_after(std::chrono::seconds(5));
+    ws_.write(asio::buffer(m.dump()));
+  }
+
+ private:
+  asio::io_context io_;
+  beast::websocket::stream<beast::tcp_stream> ws_;
+};
+
 std::string missingTool() {
   for (const std::string& exe : {std::string(PASSID_CHROMIUM), std::string(PASSID_NODE), kPassid})
     if (!fs::exists(exe)) return exe;
@@ -108,15 +181,19 @@ TEST(ViewPage, LivePageDrawsTheRobotChartsTheTankShowsTheContactLossAndSetsAGain
       fs::path(::testing::TempDir()) / ("passid_view_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string domain = "212";
-  ChildProcess view("view", {kPassid, "view", "--domain", domain, "--port", "0"},
+  const std::string domain = "212", ns = "/viewtest";
+  ChildProcess view("view",
+                    {kPassid, "view", "--domain", domain, "--namespace", ns, "--port", "0",
+                     "--pose-hz", "20", "--hand-task", "hand_motion"},
                     (dir / "view.log").string());
   const std::string url = waitForUrl(view);
   ASSERT_FALSE(url.empty()) << readFile(dir / "view.log");
   // an independent record of the parameter events: passid echo, bounded in time
   ChildProcess echo("echo",
-                    {kPassid, "echo", "parameter_event", "--domain", domain, "--timeout", "150"},
+                    {kPassid, "echo", "parameter_event", "--domain", domain, "--namespace", ns,
+                     "--timeout", "150"},
                     (dir / "echo.log").string());
+  const auto driver_start = std::chrono::steady_clock::now();
   ChildProcess driver("driver",
                       driverArgs(url, dir,
                                  {"--check", "live", "--timeout", "150", "--screenshot",
@@ -126,15 +203,39 @@ TEST(ViewPage, LivePageDrawsTheRobotChartsTheTankShowsTheContactLossAndSetsAGain
                       (dir / "driver.log").string());
   std::this_thread::sleep_for(std::chrono::seconds(2));  // the page connects before the run
   const fs::path out = dir / "run";
-  ChildProcess run(
-      "run", {kPassid, "run", kScenario, "--domain", domain, "--quiet", "--out", out.string()},
-      (dir / "run.log").string());
+  ChildProcess run("run",
+                   {kPassid, "run", kScenario, "--domain", domain, "--namespace", ns, "--quiet",
+                    "--out", out.string()},
+                   (dir / "run.log").string());
   ASSERT_TRUE(run.waitFor(std::chrono::seconds(150))) << "the run did not end within 150 s";
   ASSERT_EQ(run.exitCode(), 0) << readFile(dir / "run.log");
   ASSERT_TRUE(driver.waitFor(std::chrono::seconds(60))) << readFile(dir / "driver.log");
+  const double driver_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - driver_start).count();
   const json r = driverResult(driver);
   ASSERT_TRUE(r.value("ok", false)) << readFile(dir / "driver.log");
   EXPECT_TRUE(r["errors"].empty()) << r["errors"].dump();
+  EXPECT_EQ(r["hello"]["source"], "domain " + domain + " " + ns);
+  EXPECT_EQ(r["hello"]["pose_hz"], 20.0);
+  // --pose-hz 20: at most 20 poses a second of the page's life (the default would be 30)
+  EXPECT_LE(r["pose_count"].get<double>(), 20.0 * driver_s + 5.0) << driver_s << " s";
+
+  // the hand's target (--hand-task hand_motion, from the planner's references): its last move
+  // put the tool 5 mm into the centre of the block's top face (config/scenarios/force_contact.yaml)
+  ASSERT_TRUE(r["hand_target"].is_array()) << r["hand_target"];
+  {
+    const double c[3] = {0.2821, 0.5602, 0.3416}, qx = 0.11121, qy = -0.19437, qz = 0.10694,
+                 qw = 0.96872;
+    // the block's z axis in the world: the third column of R(q)
+    const double n[3] = {2 * (qx * qz + qw * qy), 2 * (qy * qz - qw * qx),
+                         1 - 2 * (qx * qx + qy * qy)};
+    double d2 = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double top = c[i] + 0.2 * n[i];
+      d2 += std::pow(r["hand_target"][i].get<double>() - top, 2);
+    }
+    EXPECT_LT(std::sqrt(d2), 0.01) << r["hand_target"];
+  }
 
   // the robot: every shaped link of the URDF drawn, and a screenshot with robot pixels in the
   // robot's screen box
@@ -160,7 +261,8 @@ TEST(ViewPage, LivePageDrawsTheRobotChartsTheTankShowsTheContactLossAndSetsAGain
   const json summary = json::parse(readFile(out / "summary.json"));
   const double rtf = summary.value("real_time_factor", 1.0);
   const double last_t = tank.rows.back()[tank.col("t")];
-  EXPECT_LE(last_t - row["t"].get<double>(), rtf * 1.0 / 50.0 + 1e-9)
+  // (the viewer's readers get one sample in 20 of seq, 1000 Hz / 50: at most 19 ms of sim time)
+  EXPECT_LE(last_t - row["t"].get<double>(), std::max(rtf, 1.0) / 50.0 + 1e-9)
       << "the page's newest tank row is older than one plot period (rtf " << rtf << ")";
 
   // the block's removal: contact_lost in the page's event list, as in the run's events.csv
@@ -206,7 +308,7 @@ TEST(ViewPage, ReplayOfARunFolderShowsTheRecordedValuesAtTheSeekedTime) {
   ASSERT_TRUE(fs::exists(out / "topics" / "robot_description.json"))
       << "the recorder keeps the robot's description for the replay";
 
-  ChildProcess view("view", {kPassid, "view", out.string(), "--port", "0"},
+  ChildProcess view("view", {kPassid, "view", out.string(), "--port", "0", "--plot-hz", "25"},
                     (dir / "view.log").string());
   const std::string url = waitForUrl(view);
   ASSERT_FALSE(url.empty()) << readFile(dir / "view.log");
@@ -223,7 +325,9 @@ TEST(ViewPage, ReplayOfARunFolderShowsTheRecordedValuesAtTheSeekedTime) {
   const json& row = r["row_at_seek"];
   const double t = row["t"].get<double>();
   EXPECT_LE(t, seek);
-  EXPECT_GT(t, seek - 1.0 / 50.0 - 1e-9) << "a row every 1/plot_hz of sim time";
+  EXPECT_GT(t, seek - 1.0 / 25.0 - 1e-9) << "a row every 1/plot_hz of sim time";
+  // --plot-hz 25: the rows up to 10 s are one every 0.04 s (the default would give ~500)
+  EXPECT_NEAR(r["rows"].get<double>(), seek * 25.0, 3.0);
 
   // the chart's values at that time are the recorded ones
   const Csv tank = readCsv(out / "topics" / "tank_state.csv");
@@ -244,7 +348,7 @@ TEST(ViewPage, ReplayOfARunFolderShowsTheRecordedValuesAtTheSeekedTime) {
   view.stop();
 }
 
-TEST(ViewPage, ErrorsNameWhatIsWrong) {
+TEST(ViewPage, ErrorsNameWhatIsWrongAndTheAddressIsTheOneAsked) {
   if (!fs::exists(kPassid)) GTEST_SKIP() << kPassid << " is not built";
   const fs::path dir =
       fs::path(::testing::TempDir()) / ("passid_view_errors_" + std::to_string(::getpid()));
@@ -283,4 +387,78 @@ TEST(ViewPage, ErrorsNameWhatIsWrong) {
             std::string::npos)
       << readFile(dir / "second.log");
   first.stop();
+
+  // --address: the page is served there and nowhere else (127.0.0.2 is loopback too)
+  ChildProcess other("view",
+                     {kPassid, "view", "--address", "127.0.0.2", "--port", "0", "--domain", "214"},
+                     (dir / "other.log").string());
+  const std::string other_url = waitForUrl(other);
+  ASSERT_NE(other_url.find("http://127.0.0.2:"), std::string::npos) << readFile(dir / "other.log");
+  const auto [host, other_port] = hostPort(other_url);
+  EXPECT_EQ(httpStatus("127.0.0.2", other_port), 200);
+  EXPECT_EQ(httpStatus("127.0.0.1", other_port), -1) << "served on an address not asked for";
+  other.stop();
+}
+
+TEST(ViewPage, WithSecurityTheObserverReadsOnlyAndTheOperatorSetsGains) {
+  if (!fs::exists(kPassid)) GTEST_SKIP() << kPassid << " is not built";
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("passid_view_secure_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path sec = dir / "security";
+  {
+    ChildProcess init("init", {kPassid, "security", "init", sec.string()},
+                      (dir / "init.log").string());
+    ASSERT_TRUE(init.waitFor(std::chrono::seconds(60)));
+    ASSERT_EQ(init.exitCode(), 0) << readFile(dir / "init.log");
+  }
+  const std::string domain = "217";
+  ChildProcess observer("observer",
+                        {kPassid, "view", "--domain", domain, "--port", "0", "--security",
+                         sec.string(), "--identity", "observer"},
+                        (dir / "observer.log").string());
+  ChildProcess operator_view(
+      "operator", {kPassid, "view", "--domain", domain, "--port", "0", "--security", sec.string()},
+      (dir / "operator.log").string());
+  const std::string observer_url = waitForUrl(observer), operator_url = waitForUrl(operator_view);
+  ASSERT_FALSE(observer_url.empty()) << readFile(dir / "observer.log");
+  ASSERT_FALSE(operator_url.empty()) << readFile(dir / "operator.log");
+  StreamClient as_observer(observer_url), as_operator(operator_url);
+  ChildProcess run("run",
+                   {kPassid, "run", kScenario, "--domain", domain, "--quiet", "--security",
+                    sec.string(), "--set", "duration=30", "--out", (dir / "run").string()},
+                   (dir / "run.log").string());
+  const auto isType = [](const char* type) {
+    return [type](const json& m) { return m.value("type", "") == type; };
+  };
+  // the observer reads the secured topics: rows come
+  EXPECT_FALSE(as_observer.waitFor(isType("series"), 60.0).is_null())
+      << "no series row reached the observer's page";
+  // the operator's page: the controller's parameter, then a set accepted
+  const json kd = as_operator.waitFor(
+      [](const json& m) {
+        return m.value("type", "") == "param" && m.value("component", "") == "controller" &&
+               m.value("name", "") == "tasks.com.kd";
+      },
+      60.0);
+  ASSERT_FALSE(kd.is_null()) << "no tasks.com.kd parameter reached the operator's page";
+  as_operator.send({{"type", "set_param"},
+                    {"component", "controller"},
+                    {"name", "tasks.com.kd"},
+                    {"values", {5.5, 5.5, 5.5}}});
+  const json accepted = as_operator.waitFor(isType("verdict"), 20.0);
+  EXPECT_EQ(accepted.value("kind", ""), "accepted") << accepted;
+  // the observer may not ask: refused by the viewer, which could not create the request writer
+  as_observer.send({{"type", "set_param"},
+                    {"component", "controller"},
+                    {"name", "tasks.com.kd"},
+                    {"values", {6.0, 6.0, 6.0}}});
+  const json refused = as_observer.waitFor(isType("verdict"), 20.0);
+  EXPECT_EQ(refused.value("kind", ""), "invalid") << refused;
+  EXPECT_NE(refused.value("reason", "").find("read-only"), std::string::npos) << refused;
+  EXPECT_TRUE(run.waitFor(std::chrono::seconds(120)));
+  EXPECT_EQ(run.exitCode(), 0) << readFile(dir / "run.log");
+  observer.stop();
+  operator_view.stop();
 }

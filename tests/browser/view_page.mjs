@@ -99,6 +99,7 @@ async function pageSummary(page) {
     if (!v) return null;
     return {
       connected: v.connected, poses: v.poses, rows: v.rows.length, latest_row: v.latestRow(),
+      hello: v.hello, hand_target: v.lastPose ? v.lastPose.hand_target : null,
       events: v.events.map((e) => e.kind), resets: v.resets, replay: v.replay, verdicts: v.verdicts.length,
     };
   });
@@ -215,6 +216,8 @@ async function checkLive(page) {
   out.latest_row = s.latest_row;
   out.rows = s.rows;
   out.events = s.events;
+  out.hello = s.hello;
+  out.hand_target = s.hand_target;
   if (!(out.robot_pixels > 0)) throw new Error('no robot pixels in the robot box');
 }
 

@@ -1,6 +1,8 @@
 // Participant: profiles loaded once per process, participant from a named profile.
 #include "passid/dds/participant.hpp"
 
+#include "passid/dds/decimation_filter.hpp"
+
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <cstdlib>
@@ -108,6 +110,11 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
                               "CAs?") +
                    ")");
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
+  // every participant can apply a decimated reader's filter at its writers
+  if (participant_->register_content_filter_factory(kDecimationFilterClass,
+                                                    &decimationFilterFactory()) !=
+      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+    throw DdsError("dds: cannot register the decimation filter in '" + options_.name + "'");
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr)
     throw DdsError("dds: cannot create the publisher/subscriber of '" + options_.name + "'");
@@ -132,6 +139,24 @@ Topic* Participant::topic(const std::string& name, TypeSupport type) {
     throw DdsError("dds: cannot create topic '" + full + "' of type " + type_name);
   topics_[name] = topic;
   return topic;
+}
+
+}  // namespace passid::dds
+
+namespace passid::dds {
+
+eprosima::fastdds::dds::ContentFilteredTopic* Participant::decimatedTopic(
+    eprosima::fastdds::dds::Topic* t, const std::string& name, int every_nth) {
+  std::lock_guard<std::recursive_mutex> creating(entityCreationMutex());
+  const std::string filtered = t->get_name() + "_every_" + std::to_string(every_nth);
+  if (auto it = filtered_.find(filtered); it != filtered_.end()) return it->second;
+  auto* cft = participant_->create_contentfilteredtopic(
+      filtered, t, "every", {std::to_string(every_nth)}, kDecimationFilterClass);
+  if (cft == nullptr)
+    throw DdsError("dds: cannot create the decimated topic '" + name + "' (one in " +
+                   std::to_string(every_nth) + ")");
+  filtered_[filtered] = cft;
+  return cft;
 }
 
 }  // namespace passid::dds

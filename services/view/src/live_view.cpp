@@ -4,6 +4,7 @@
 #include "passid/view/live_view.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -31,6 +32,7 @@ namespace {
 namespace topics = dds::topics;
 using Clock = std::chrono::steady_clock;
 using eprosima::fastdds::dds::SampleInfo;
+constexpr double kLoopHz = 1000.0;  ///< the rate of the loop's topics (the plant's 1 ms step)
 
 Clock::duration period(double hz) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / hz));
@@ -55,7 +57,7 @@ struct LiveView::Impl {
   bool state_new = false;
   std::optional<msg::TankState> tank;
   bool tank_new = false;
-  std::optional<double> force_desired, force_measured, com_z, margin, plan_time;
+  std::optional<double> force_desired, force_measured, com_z, margin, plan_time;  // newest
   std::optional<Eigen::Vector3d> com;
   std::deque<nlohmann::json> pending;      // events, params, verdicts: in arrival order
   std::map<unsigned, int> request_client;  // request id -> the page that asked
@@ -69,7 +71,6 @@ struct LiveView::Impl {
   std::vector<SeriesRow> rows;
   std::vector<nlohmann::json> events;
   std::map<std::pair<std::string, std::string>, nlohmann::json> params;
-  nlohmann::json last_pose = nullptr;
   Clock::time_point next_row{}, next_pose{};
   struct OpenRequest {
     int client;
@@ -101,6 +102,11 @@ struct LiveView::Impl {
 
 void LiveView::Impl::connect() {
   auto& p = *participant;
+  // the 1 kHz topics decimated at their writers to the faster of the two rates (in sim time):
+  // the loop sends this reader one sample in `every`
+  const int every = std::max(
+      1, static_cast<int>(
+             std::floor(kLoopHz / std::max(options.rates.plot_hz, options.rates.pose_hz))));
   description_reader = std::make_unique<dds::Reader<msg::RobotDescriptionPubSubType>>(
       p, topics::kRobotDescription, topics::kRobotDescription,
       [this](const msg::RobotDescription& d, const SampleInfo&) {
@@ -114,7 +120,7 @@ void LiveView::Impl::connect() {
         state = s;
         state_new = true;
       },
-      true);
+      true, every);
   tank_reader = std::make_unique<dds::Reader<msg::TankStatePubSubType>>(
       p, topics::kTankState, topics::kTelemetryProfile,
       [this](const msg::TankState& s, const SampleInfo&) {
@@ -122,7 +128,7 @@ void LiveView::Impl::connect() {
         tank = s;
         tank_new = true;
       },
-      true);
+      true, every);
   status_reader = std::make_unique<dds::Reader<msg::ControllerStatusPubSubType>>(
       p, topics::kControllerStatus, topics::kTelemetryProfile,
       [this](const msg::ControllerStatus& s, const SampleInfo&) {
@@ -133,7 +139,7 @@ void LiveView::Impl::connect() {
         com_z = s.com().z();
         plan_time = s.plan_time();
       },
-      true);
+      true, every);
   report_reader = std::make_unique<dds::Reader<msg::PassivityReportPubSubType>>(
       p, topics::kPassivityReport, topics::kPassivityReport,
       [this](const msg::PassivityReport& r, const SampleInfo&) {
@@ -262,17 +268,24 @@ void LiveView::Impl::tick() {
       ++it;
     }
   }
+  if (row && !rows.empty() && row->t < rows.back().t) {
+    // a new run on the domain (its clock started again): the charts start over with it; the
+    // event list keeps both runs' events
+    rows.clear();
+    server->broadcast(nlohmann::json{{"type", "reset"}}.dump());
+    if (!model.is_null()) server->broadcast(model.dump());
+    for (const auto& e : events) server->broadcast(e.dump());
+  }
   if (row) {
     rows.push_back(*row);
     if (rows.size() > options.history_rows)
       rows.erase(rows.begin(), rows.begin() + static_cast<long>(rows.size() / 10));
     server->broadcast(seriesMessage(rows, rows.size() - 1).dump());
   }
-  if (pose_state && scene) {
+  if (pose_state && scene && server->clients() > 0) {  // a newcomer's first pose: onOpen
     nlohmann::json pose;
     std::string why;
     if (scene->poseMessage(*pose_state, target, com_now, pose, why)) {
-      last_pose = pose;
       server->broadcast(pose.dump(), true);
     } else if (why != last_problem) {
       server->broadcast(statusMessage("a robot_state the viewer cannot draw: " + why).dump());
@@ -290,7 +303,19 @@ void LiveView::Impl::onOpen(int client) {
   for (const auto& [key, m] : params) server->send(client, m.dump());
   for (const auto& e : events) server->send(client, e.dump());
   if (!rows.empty()) server->send(client, seriesMessage(rows).dump());
-  if (!last_pose.is_null()) server->send(client, last_pose.dump());
+  if (scene) {  // the pose of the newest state, now
+    std::optional<msg::RobotState> s;
+    std::optional<Eigen::Vector3d> c, target;
+    {
+      std::lock_guard<std::mutex> l(mutex);
+      s = state;
+      c = com;
+      if (s) target = handTarget(plan_time.value_or(s->t()));
+    }
+    nlohmann::json pose;
+    std::string why;
+    if (s && scene->poseMessage(*s, target, c, pose, why)) server->send(client, pose.dump());
+  }
   if (!request_writer_problem.empty())
     server->send(client, statusMessage("read-only: " + request_writer_problem).dump());
 }

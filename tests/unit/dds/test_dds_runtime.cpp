@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "passid/dds/decimation_filter.hpp"
 #include "passid/dds/event_writer.hpp"
 #include "passid/dds/parameter_server.hpp"
 #include "passid/dds/participant.hpp"
@@ -389,4 +390,72 @@ TEST(DdsRuntime, RecorderMatchedWaitsForTheWritersSideOfTheMatch) {
       },
       10s));
   EXPECT_TRUE(commands.matchedReaderOf(recorder.get()->guid().guidPrefix));
+}
+
+TEST(DdsRuntime, ADecimatedReaderGetsTheSamplesWhoseSeqIsAMultipleOfN) {
+  pd::Participant a(options("a", 186)), b(options("b", 186));
+  std::mutex m;
+  std::vector<uint64_t> decimated, all, tanks;
+  pd::Reader<pm::RobotStatePubSubType> every5(
+      b, pd::topics::kRobotState, pd::topics::kRobotStateRecorderProfile,
+      [&](const pm::RobotState& s, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> l(m);
+        decimated.push_back(s.seq());
+      },
+      false, 5);
+  pd::Reader<pm::RobotStatePubSubType> plain(
+      b, pd::topics::kRobotState, pd::topics::kRobotStateRecorderProfile,
+      [&](const pm::RobotState& s, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> l(m);
+        all.push_back(s.seq());
+      });
+  pd::Reader<pm::TankStatePubSubType> tank_every7(
+      b, pd::topics::kTankState, pd::topics::kTelemetryRecorderProfile,
+      [&](const pm::TankState& s, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> l(m);
+        tanks.push_back(s.seq());
+      },
+      false, 7);
+  pd::Writer<pm::RobotStatePubSubType> writer(a, pd::topics::kRobotState, pd::topics::kRobotState);
+  pd::Writer<pm::TankStatePubSubType> tank_writer(a, pd::topics::kTankState,
+                                                  pd::topics::kTelemetryProfile);
+  ASSERT_TRUE(writer.waitForReaders(2, 10s));
+  ASSERT_TRUE(tank_writer.waitForReaders(1, 10s));
+  pm::RobotState s;
+  pm::TankState tank;
+  for (uint64_t k = 1; k <= 100; ++k) {
+    s.seq(k);
+    tank.seq(k);
+    tank.energy(0.01 * static_cast<double>(k));
+    ASSERT_TRUE(writer.write(s));
+    ASSERT_TRUE(tank_writer.write(tank));
+    std::this_thread::sleep_for(1ms);
+  }
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        std::lock_guard<std::mutex> l(m);
+        return all.size() == 100 && decimated.size() == 20 && tanks.size() == 14;
+      },
+      5s));
+  std::this_thread::sleep_for(100ms);  // nothing more comes
+  std::lock_guard<std::mutex> l(m);
+  ASSERT_EQ(decimated.size(), 20u);
+  for (std::size_t i = 0; i < decimated.size(); ++i) EXPECT_EQ(decimated[i], 5 * (i + 1));
+  ASSERT_EQ(tanks.size(), 14u);
+  for (std::size_t i = 0; i < tanks.size(); ++i) EXPECT_EQ(tanks[i], 7 * (i + 1));
+  EXPECT_EQ(all.size(), 100u);
+}
+
+TEST(DecimationFilter, ReadsTheLeadingSeqInEitherByteOrder) {
+  std::uint64_t seq = 0;
+  const unsigned char le[12] = {0, 1, 0, 0, 0x39, 0x30, 0, 0, 0, 0, 0, 0};  // 12345, CDR_LE
+  ASSERT_TRUE(pd::leadingSeq(le, sizeof le, seq));
+  EXPECT_EQ(seq, 12345u);
+  const unsigned char be[12] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0x30, 0x39};  // CDR_BE
+  ASSERT_TRUE(pd::leadingSeq(be, sizeof be, seq));
+  EXPECT_EQ(seq, 12345u);
+  const unsigned char pl[12] = {0, 3, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0};  // PL_CDR_LE: not read
+  EXPECT_FALSE(pd::leadingSeq(pl, sizeof pl, seq));
+  EXPECT_FALSE(pd::leadingSeq(le, 8, seq));
+  EXPECT_FALSE(pd::leadingSeq(nullptr, 12, seq));
 }

@@ -59,7 +59,8 @@ export function createScene(container) {
 
   let renderer = null;
   try {
-    renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    // no MSAA and Lambert shading: software WebGL (SwiftShader) spent most of its time there
+    renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
   } catch (err) {
     console.error('passid view: WebGL is not available:', err);
     const div = document.createElement('div');
@@ -94,8 +95,8 @@ export function createScene(container) {
   grid.rotation.x = Math.PI / 2; // three's grid lies in xz; the world is z-up
   scene.add(grid);
 
-  const robotMat = new THREE.MeshStandardMaterial({ color: ROBOT_COLOR, roughness: 0.75, metalness: 0.05 });
-  const bodyMat = new THREE.MeshStandardMaterial({ color: BODY_COLOR, roughness: 0.9 });
+  const robotMat = new THREE.MeshLambertMaterial({ color: ROBOT_COLOR });
+  const bodyMat = new THREE.MeshLambertMaterial({ color: BODY_COLOR });
 
   const robot = new THREE.Group();
   robot.visible = false;

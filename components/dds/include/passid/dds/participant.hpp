@@ -5,6 +5,7 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
@@ -63,16 +64,26 @@ class Participant {
   eprosima::fastdds::dds::Topic* topic(const std::string& name) {
     return topic(name, eprosima::fastdds::dds::TypeSupport(new PST()));
   }
+  /// The topic `name` seen through the decimation filter: one sample in `every_nth` by seq.
+  template <class PST>
+  eprosima::fastdds::dds::ContentFilteredTopic* decimatedTopic(const std::string& name,
+                                                               int every_nth) {
+    return decimatedTopic(topic<PST>(name), name, every_nth);
+  }
 
  private:
   eprosima::fastdds::dds::Topic* topic(const std::string& name,
                                        eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::ContentFilteredTopic* decimatedTopic(eprosima::fastdds::dds::Topic* t,
+                                                               const std::string& name,
+                                                               int every_nth);
 
   ParticipantOptions options_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;  // under entityCreationMutex
+  std::map<std::string, eprosima::fastdds::dds::ContentFilteredTopic*> filtered_;  // the same
 };
 
 }  // namespace passid::dds

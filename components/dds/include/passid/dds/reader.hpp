@@ -23,11 +23,16 @@ class Reader {
   /// topic is relative to the participant's namespace; profile names a data_reader profile. The
   /// callback runs on the DDS thread, one sample at a time, in order; keep it short. With
   /// newest_only, of the samples waiting at a wake-up only the newest reaches the callback (a
-  /// control loop that fell behind skips stale states).
+  /// control loop that fell behind skips stale states). every_nth > 1: only the samples whose
+  /// leading seq is a multiple of it are sent to this reader, filtered at the writer
+  /// (decimation_filter.hpp; topics whose type starts with its seq).
   Reader(Participant& participant, const std::string& topic, const std::string& profile,
-         Callback callback, bool newest_only = false)
+         Callback callback, bool newest_only = false, int every_nth = 1)
       : participant_(participant), listener_(std::move(callback), newest_only) {
-    auto* t = participant.topic<PST>(topic);
+    eprosima::fastdds::dds::TopicDescription* t =
+        every_nth > 1
+            ? participant.decimatedTopic<PST>(topic, every_nth)
+            : static_cast<eprosima::fastdds::dds::TopicDescription*>(participant.topic<PST>(topic));
     using eprosima::fastdds::dds::StatusMask;
     eprosima::fastdds::dds::DataReaderQos qos;
     if (participant.subscriber()->get_datareader_qos_from_profile(profile, qos) !=
