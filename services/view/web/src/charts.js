@@ -1,8 +1,8 @@
 // uPlot strip charts of the series rows (x = sim time): last WINDOW_S seconds, redrawn <= 20 Hz.
+import { throttledFrame } from './frame.js';
 import uPlot from 'uplot';
 
 export const WINDOW_S = 60;
-const MIN_REDRAW_MS = 50;
 
 const CHARTS = [
   { title: 'Tank energy [J]', series: [
@@ -149,22 +149,7 @@ export function createCharts(container, getRows, getEvents) {
     }
   }
 
-  let pending = false;
-  let last = -Infinity;
-  function tick(now) {
-    if (now - last < MIN_REDRAW_MS) {
-      requestAnimationFrame(tick);
-      return;
-    }
-    pending = false;
-    last = now;
-    redraw();
-  }
-  function markDirty() {
-    if (pending) return;
-    pending = true;
-    requestAnimationFrame(tick);
-  }
+  const markDirty = throttledFrame(redraw);
 
   return { markDirty };
 }

@@ -1,4 +1,5 @@
 // Events timeline: the list of "event" messages, newest at the top.
+import { throttledFrame } from './frame.js';
 
 const MAX_ITEMS = 1000;
 
@@ -34,10 +35,8 @@ function item(ev) {
 
 export function createEvents(list) {
   let queue = [];
-  let pending = false;
 
   function flush() {
-    pending = false;
     if (!queue.length) return;
     const frag = document.createDocumentFragment();
     for (let i = queue.length - 1; i >= 0; i--) frag.appendChild(item(queue[i]));
@@ -46,14 +45,13 @@ export function createEvents(list) {
     while (list.childElementCount > MAX_ITEMS) list.lastElementChild.remove();
   }
 
+  const scheduleFlush = throttledFrame(flush);
+
   return {
     add(ev) {
       queue.push(ev);
       if (queue.length > MAX_ITEMS) queue.splice(0, queue.length - MAX_ITEMS);
-      if (!pending) {
-        pending = true;
-        requestAnimationFrame(flush);
-      }
+      scheduleFlush();
     },
     clear() {
       queue = [];

@@ -8,6 +8,7 @@ import { createGains } from './gains.js';
 import { createReplay } from './replay.js';
 import { createStatus } from './status.js';
 import { installHook } from './hook.js';
+import { throttledFrame } from './frame.js';
 
 function start() {
   const status = createStatus();
@@ -17,6 +18,10 @@ function start() {
   const badgeFallen = document.getElementById('badge-fallen');
   const badgeDamping = document.getElementById('badge-damping');
   const sceneInfo = document.getElementById('scene-info');
+  let poseTime = null;
+  const showPoseTime = throttledFrame(() => {
+    sceneInfo.textContent = typeof poseTime === 'number' ? `pose t = ${poseTime.toFixed(2)} s` : '';
+  });
   let conn = null;
   const send = (obj) => (conn ? conn.send(obj) : false);
   const gains = createGains(send);
@@ -53,7 +58,8 @@ function start() {
       badgeFallen.hidden = msg.fallen !== true;
       badgeDamping.hidden = msg.damping !== true;
       if (typeof msg.t === 'number') {
-        sceneInfo.textContent = `pose t = ${msg.t.toFixed(2)} s`;
+        poseTime = msg.t;
+        showPoseTime();
         if (!store.rows.length) {
           noteTime(msg.t);
           status.setTime(store.simTime);

@@ -1,4 +1,5 @@
 // three.js view of the robot: model shapes posed per "pose", bodies, wrench arrows, hand target.
+import { requestFrame } from './frame.js';
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
@@ -55,7 +56,6 @@ export function createScene(container) {
   camera.position.set(2.4, -1.6, 1.5); // front-left of a robot facing +x, ~3 m from the target
   const target = new THREE.Vector3(0, 0, 0.8);
   let lastPose = null;
-  let renderPending = false;
 
   let renderer = null;
   try {
@@ -118,13 +118,11 @@ export function createScene(container) {
   com.visible = false;
   scene.add(com);
 
+  function render() {
+    renderer.render(scene, camera);
+  }
   function requestRender() {
-    if (!renderer || renderPending) return;
-    renderPending = true;
-    requestAnimationFrame(() => {
-      renderPending = false;
-      renderer.render(scene, camera);
-    });
+    if (renderer) requestFrame(render);
   }
 
   function resize() {

@@ -1,5 +1,7 @@
 // Status line: connection, mode, source, dropped frames, server text, sim time.
 
+import { throttledFrame } from './frame.js';
+
 export function createStatus() {
   const el = (id) => document.getElementById(id);
   const conn = el('status-conn');
@@ -9,7 +11,9 @@ export function createStatus() {
   const dropped = el('status-dropped');
   const text = el('status-text');
   let pendingTime = null;
-  let scheduled = false;
+  const showTime = throttledFrame(() => {
+    time.textContent = typeof pendingTime === 'number' ? `t = ${pendingTime.toFixed(2)} s` : 't = -';
+  });
 
   return {
     setConnected(on) {
@@ -26,18 +30,15 @@ export function createStatus() {
         text.textContent = msg.text;
         text.title = msg.text;
       }
-      const n = Number(msg.dropped) || 0;
-      dropped.textContent = `dropped ${n}`;
-      dropped.classList.toggle('has-drops', n > 0);
+      if ('dropped' in msg) {  // a status without it leaves the count as it was
+        const n = Number(msg.dropped) || 0;
+        dropped.textContent = `dropped ${n}`;
+        dropped.classList.toggle('has-drops', n > 0);
+      }
     },
     setTime(t) {
       pendingTime = t;
-      if (scheduled) return;
-      scheduled = true;
-      requestAnimationFrame(() => {
-        scheduled = false;
-        time.textContent = typeof pendingTime === 'number' ? `t = ${pendingTime.toFixed(2)} s` : 't = -';
-      });
+      showTime();
     },
   };
 }
