@@ -16,7 +16,8 @@ check_tree() {  # <root of a prefix>
   for f in share/passid/config/scenarios/force_contact.yaml share/passid/config/dds/passid_profiles.xml \
            share/passid/config/robots/talos/talos.urdf share/passid/plot/plot_run.py \
            share/passid/systemd/example.env lib/systemd/system/passid@.target \
-           lib/systemd/system/passid-controller@.service; do
+           lib/systemd/system/passid-controller@.service share/passid/view/index.html \
+           share/passid/view/view.js share/passid/view/view.css; do
     [ -f "$p/$f" ] || fail "$p/$f is missing"
   done
   grep -q "ExecStart=$2/bin/passid-controller " "$p/lib/systemd/system/passid-controller@.service" ||
@@ -28,6 +29,10 @@ check_tree() {  # <root of a prefix>
   grep -q "configuration nq = 39" <<<"$inspect" || fail "passid model inspect: $inspect"
   grep -q "$p/share/passid/config/robots/talos/talos.urdf" <<<"$inspect" ||
     fail "passid model inspect did not read the installed model: $(head -1 <<<"$inspect")"
+  local view_help
+  view_help=$("$p/bin/passid" view --help) || fail "passid view --help failed"
+  grep -q "default: $p/share/passid/view" <<<"$view_help" ||
+    fail "an installed passid view does not serve the installed page: $(grep web-dir <<<"$view_help")"
   echo "package test: $p: $version; $(head -1 <<<"$inspect")"
 }
 

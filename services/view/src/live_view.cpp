@@ -372,13 +372,7 @@ LiveView::LiveView(LiveViewOptions options, WebServerOptions server)
   if (impl_->options.dds.name.empty()) impl_->options.dds.name = "view";
   impl_->participant = std::make_unique<dds::Participant>(impl_->options.dds);
   impl_->connect();
-  Impl* impl = impl_.get();
-  impl_->server = std::make_unique<WebServer>(
-      std::move(server), WebServerHandlers{[impl](int client) { impl->onOpen(client); },
-                                           [impl](int client, const std::string& text) {
-                                             impl->onMessage(client, text);
-                                           }});
-  impl_->server->every(std::chrono::milliseconds(10), [impl] { impl->tick(); });
+  impl_->server = serveSource(std::move(server), impl_.get());
 }
 
 LiveView::~LiveView() = default;

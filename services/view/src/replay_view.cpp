@@ -292,13 +292,7 @@ ReplayView::ReplayView(const std::string& run_dir, ViewRates rates, WebServerOpt
   impl_->rates = rates;
   impl_->source = fs::absolute(run_dir).lexically_normal().string();
   impl_->load(run_dir);
-  Impl* impl = impl_.get();
-  impl_->server = std::make_unique<WebServer>(
-      std::move(server), WebServerHandlers{[impl](int client) { impl->onOpen(client); },
-                                           [impl](int client, const std::string& text) {
-                                             impl->onMessage(client, text);
-                                           }});
-  impl_->server->every(std::chrono::milliseconds(10), [impl] { impl->tick(); });
+  impl_->server = serveSource(std::move(server), impl_.get());
 }
 
 ReplayView::~ReplayView() = default;

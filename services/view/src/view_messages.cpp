@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "passid/cli/msg_json.hpp"
+
 namespace passid::view {
 namespace {
 
@@ -21,18 +23,6 @@ nlohmann::json values(const Seq& s) {
   nlohmann::json out = nlohmann::json::array();
   for (const double x : s) out.push_back(finite(x));
   return out;
-}
-
-const char* kindName(int kind) {
-  switch (kind) {
-    case msg::PARAM_DECLARED:
-      return "declared";
-    case msg::PARAM_ACCEPTED:
-      return "accepted";
-    case msg::PARAM_REJECTED:
-      return "rejected";
-  }
-  return "unknown";
 }
 
 }  // namespace
@@ -69,7 +59,7 @@ nlohmann::json paramMessage(const msg::ParameterEvent& e) {
   return {{"type", "param"},
           {"component", e.component_name().to_string()},
           {"name", e.name().to_string()},
-          {"kind", kindName(e.kind())},
+          {"kind", cli::parameterKindName(e.kind())},
           {"values", values(e.values())},
           {"text", e.text().to_string()},
           {"reason", e.reason().to_string()},
@@ -88,7 +78,7 @@ nlohmann::json verdictMessage(const msg::ParameterVerdict& v) {
           {"request_id", v.request_id()},
           {"component", v.component_name().to_string()},
           {"name", v.name().to_string()},
-          {"kind", kindName(v.kind())},
+          {"kind", cli::parameterKindName(v.kind())},
           {"values", values(v.values())},
           {"text", v.text().to_string()},
           {"reason", v.reason().to_string()}};

@@ -419,8 +419,12 @@ TEST(DdsRuntime, ADecimatedReaderGetsTheSamplesWhoseSeqIsAMultipleOfN) {
   pd::Writer<pm::RobotStatePubSubType> writer(a, pd::topics::kRobotState, pd::topics::kRobotState);
   pd::Writer<pm::TankStatePubSubType> tank_writer(a, pd::topics::kTankState,
                                                   pd::topics::kTelemetryProfile);
+  // both sides of each match (a reader drops what comes before it matched its writer)
   ASSERT_TRUE(writer.waitForReaders(2, 10s));
   ASSERT_TRUE(tank_writer.waitForReaders(1, 10s));
+  ASSERT_TRUE(every5.waitForWriters(1, 10s));
+  ASSERT_TRUE(plain.waitForWriters(1, 10s));
+  ASSERT_TRUE(tank_every7.waitForWriters(1, 10s));
   pm::RobotState s;
   pm::TankState tank;
   for (uint64_t k = 1; k <= 100; ++k) {
@@ -436,7 +440,9 @@ TEST(DdsRuntime, ADecimatedReaderGetsTheSamplesWhoseSeqIsAMultipleOfN) {
         std::lock_guard<std::mutex> l(m);
         return all.size() == 100 && decimated.size() == 20 && tanks.size() == 14;
       },
-      5s));
+      5s))
+      << all.size() << " plain, " << decimated.size() << " decimated, " << tanks.size()
+      << " tank samples";
   std::this_thread::sleep_for(100ms);  // nothing more comes
   std::lock_guard<std::mutex> l(m);
   ASSERT_EQ(decimated.size(), 20u);

@@ -122,3 +122,52 @@ TEST(WebServer, AnUpgradeElsewhereThanWsIsRefused) {
                 tcp::resolver(io).resolve("127.0.0.1", std::to_string(server.port())));
   EXPECT_ANY_THROW(ws.handshake("127.0.0.1", "/other"));
 }
+
+TEST(WebServer, ASlowPageLosesPosesCountedAndIsToldThenIsClosedRatherThanGivenHoles) {
+  const auto dir = pageDir();
+  passid::view::WebServerOptions options{"127.0.0.1", 0, dir.string()};
+  options.max_queue = 4;
+  passid::view::WebServer server(options, {});
+  asio::io_context io;
+  websocket::stream<tcp::socket> ws(io);
+  asio::connect(ws.next_layer(),
+                tcp::resolver(io).resolve("127.0.0.1", std::to_string(server.port())));
+  ws.handshake("127.0.0.1", "/ws");
+  for (int i = 0; i < 100 && server.clients() == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  // 400 droppable frames of 256 KB while the page reads nothing: far beyond the socket buffers,
+  // so the queue fills and poses are dropped
+  const std::string big(256 * 1024, 'x');
+  for (int i = 0; i < 400; ++i) server.broadcast(big, true);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  server.broadcast("after");  // the count so far is told right behind it (more than 1 s later)
+  int frames = 0;
+  long dropped = 0;
+  bool after = false;
+  for (int i = 0; i < 1000; ++i) {
+    beast::flat_buffer b;
+    ws.read(b);
+    const std::string text = beast::buffers_to_string(b.data());
+    if (text.rfind(R"({"type":"status")", 0) == 0) {
+      dropped = std::max(dropped, std::stol(text.substr(text.find("\"dropped\":") + 10)));
+      if (after) break;
+    } else if (text == "after") {
+      after = true;
+    } else {
+      ++frames;
+    }
+  }
+  ASSERT_TRUE(after);
+  EXPECT_GT(dropped, 0) << "no drop was told to the page";
+  EXPECT_EQ(frames + dropped, 400) << "every pose either arrived or was counted dropped";
+  // what may not be dropped is queued up to 16 x max_queue, then the page is closed with a reason
+  for (int i = 0; i < 200; ++i) server.broadcast(big, false);
+  beast::error_code ec;
+  for (int i = 0; i < 1000 && !ec; ++i) {
+    beast::flat_buffer b;
+    ws.read(b, ec);
+  }
+  EXPECT_EQ(ec, websocket::error::closed) << ec.message();
+  EXPECT_EQ(ws.reason().code, websocket::close_code::try_again_later);
+  EXPECT_NE(std::string(ws.reason().reason.c_str()).find("fell behind"), std::string::npos);
+}

@@ -52,4 +52,17 @@ class WebServer {
   std::unique_ptr<Impl> impl_;
 };
 
+/// A server whose handlers and 10 ms tick are `source`'s onOpen, onMessage and tick (the live and
+/// the replay view): all three run on the server's thread.
+template <class Source>
+std::unique_ptr<WebServer> serveSource(WebServerOptions options, Source* source) {
+  auto server = std::make_unique<WebServer>(
+      std::move(options), WebServerHandlers{[source](int client) { source->onOpen(client); },
+                                            [source](int client, const std::string& text) {
+                                              source->onMessage(client, text);
+                                            }});
+  server->every(std::chrono::milliseconds(10), [source] { source->tick(); });
+  return server;
+}
+
 }  // namespace passid::view
