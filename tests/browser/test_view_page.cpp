@@ -378,6 +378,18 @@ TEST(ViewPage, ErrorsNameWhatIsWrongAndTheAddressIsTheOneAsked) {
                      (dir / "first.log").string());
   const std::string url = waitForUrl(first);
   ASSERT_FALSE(url.empty());
+  {
+    // a page's malformed message is answered, and the live view goes on serving
+    StreamClient page(url);
+    page.send({{"type", "set_param"}, {"component", 5}, {"name", "x"}});
+    const json told =
+        page.waitFor([](const json& m) { return m.value("type", "") == "status"; }, 10.0);
+    EXPECT_NE(told.value("text", "").find("a page's message"), std::string::npos) << told;
+    page.send({{"type", "set_param"}, {"component", ""}, {"name", "x"}});
+    const json refused =
+        page.waitFor([](const json& m) { return m.value("type", "") == "verdict"; }, 10.0);
+    EXPECT_EQ(refused.value("kind", ""), "invalid") << refused;
+  }
   const std::string port = std::regex_replace(url, std::regex(R"(.*:([0-9]+)/)"), "$1");
   ChildProcess second("view", {kPassid, "view", "--port", port, "--domain", "214"},
                       (dir / "second.log").string());

@@ -162,7 +162,7 @@ void LiveView::Impl::connect() {
       p, topics::kParameterVerdict, topics::kParameterVerdict,
       [this](const msg::ParameterVerdict& v, const SampleInfo&) {
         std::lock_guard<std::mutex> l(mutex);
-        if (request_client.count(v.request_id()) == 0) return;  // another tool's request
+        if (request_client.erase(v.request_id()) == 0) return;  // another tool's request
         pending.push_back(verdictMessage(v));
       });
   references_reader = std::make_unique<dds::Reader<msg::ReferencesPubSubType>>(

@@ -190,6 +190,10 @@ void ReplayView::Impl::load(const fs::path& dir) {
     load_note += std::string("no robot drawn: ") + e.what() + ". ";
   }
   if (!states) load_note += "no robot_state.csv: no robot drawn. ";
+  // the columns playback reads, checked now: a bad folder is said at start, not every tick
+  if (events)
+    for (const char* c : {"t", "source", "kind", "text", "value"}) (void)events->column(c);
+  if (states && states->rows() > 0) (void)stateFromRow(*states, 0);
 }
 
 void ReplayView::Impl::sendSpan(int client, double from, double to) {

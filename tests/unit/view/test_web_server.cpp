@@ -171,3 +171,35 @@ TEST(WebServer, ASlowPageLosesPosesCountedAndIsToldThenIsClosedRatherThanGivenHo
   EXPECT_EQ(ws.reason().code, websocket::close_code::try_again_later);
   EXPECT_NE(std::string(ws.reason().reason.c_str()).find("fell behind"), std::string::npos);
 }
+
+namespace {
+/// A source whose every message throws, as a handler would on a malformed page message.
+struct Thrower {
+  std::atomic<int> ticks{0};
+  void onOpen(int) {}
+  void onMessage(int, const std::string& text) { throw std::runtime_error("cannot read " + text); }
+  void tick() { ++ticks; }
+};
+}  // namespace
+
+TEST(WebServer, AHandlerThatThrowsIsToldToThePageAndTheServerGoesOn) {
+  const auto dir = pageDir();
+  Thrower source;
+  auto server = passid::view::serveSource({"127.0.0.1", 0, dir.string()}, &source);
+  asio::io_context io;
+  websocket::stream<tcp::socket> ws(io);
+  asio::connect(ws.next_layer(),
+                tcp::resolver(io).resolve("127.0.0.1", std::to_string(server->port())));
+  ws.handshake("127.0.0.1", "/ws");
+  for (const std::string m : {"one", "two"}) {
+    ws.write(asio::buffer(m));
+    beast::flat_buffer b;
+    ws.read(b);
+    const std::string text = beast::buffers_to_string(b.data());
+    EXPECT_NE(text.find("passid view: a page's message: cannot read " + m), std::string::npos)
+        << text;
+  }
+  const int before = source.ticks;
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_GT(source.ticks.load(), before) << "the server's thread stopped";
+}

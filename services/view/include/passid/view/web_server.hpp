@@ -2,10 +2,13 @@
 // per page, on one thread of its own.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <functional>
+#include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace passid::view {
@@ -53,16 +56,42 @@ class WebServer {
 };
 
 /// A server whose handlers and 10 ms tick are `source`'s onOpen, onMessage and tick (the live and
-/// the replay view): all three run on the server's thread.
+/// the replay view): all three run on the server's thread. An exception in one of them (a page's
+/// malformed message, a run folder's bad value) is told to the pages as a status and on stderr
+/// (once while it repeats), and the server goes on.
 template <class Source>
 std::unique_ptr<WebServer> serveSource(WebServerOptions options, Source* source) {
-  auto server = std::make_unique<WebServer>(
-      std::move(options), WebServerHandlers{[source](int client) { source->onOpen(client); },
-                                            [source](int client, const std::string& text) {
-                                              source->onMessage(client, text);
+  auto server = std::make_shared<std::atomic<WebServer*>>(nullptr);  // set below
+  auto last = std::make_shared<std::string>();
+  const auto guarded = [server, last](const char* what, int client, auto&& f) {
+    try {
+      f();
+    } catch (const std::exception& e) {
+      const std::string text = std::string("passid view: ") + what + ": " + e.what();
+      WebServer* const to = server->load();
+      if (text == *last || to == nullptr) return;
+      *last = text;
+      std::cerr << text << std::endl;
+      const std::string status = nlohmann::json{{"type", "status"}, {"text", text}}.dump();
+      if (client < 0)
+        to->broadcast(status);
+      else
+        to->send(client, status);
+    }
+  };
+  auto out = std::make_unique<WebServer>(
+      std::move(options), WebServerHandlers{[source, guarded](int client) {
+                                              guarded("a page's start", client,
+                                                      [&] { source->onOpen(client); });
+                                            },
+                                            [source, guarded](int client, const std::string& text) {
+                                              guarded("a page's message", client,
+                                                      [&] { source->onMessage(client, text); });
                                             }});
-  server->every(std::chrono::milliseconds(10), [source] { source->tick(); });
-  return server;
+  server->store(out.get());
+  out->every(std::chrono::milliseconds(10),
+             [source, guarded] { guarded("the stream", -1, [&] { source->tick(); }); });
+  return out;
 }
 
 }  // namespace passid::view
