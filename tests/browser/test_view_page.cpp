@@ -345,6 +345,39 @@ TEST(ViewPage, ReplayOfARunFolderShowsTheRecordedValuesAtTheSeekedTime) {
   EXPECT_EQ(row["com_z"].get<double>(), (*st)[status.col("com_z")]);
   EXPECT_FALSE(r["replay"].value("playing", true));
   EXPECT_NEAR(r["replay"]["t"].get<double>(), seek, 1e-9);
+
+  // play at 5x from 2 s: the shared clock runs 5 s of the run per second, then pause holds it
+  StreamClient page(url);
+  const auto replayAt = [&](double seconds) {
+    json last;
+    const auto end = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(seconds));
+    while (std::chrono::steady_clock::now() < end) {
+      const json m =
+          page.waitFor([](const json& x) { return x.value("type", "") == "replay"; }, seconds);
+      if (m.is_null()) break;
+      last = m;
+    }
+    return last;
+  };
+  page.send({{"type", "seek"}, {"t", 2.0}});
+  page.send({{"type", "speed"}, {"value", 5.0}});
+  page.send({{"type", "play"}});
+  const auto played_from = std::chrono::steady_clock::now();
+  const json playing = replayAt(1.0);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - played_from).count();
+  ASSERT_FALSE(playing.is_null());
+  EXPECT_TRUE(playing.value("playing", false));
+  EXPECT_EQ(playing.value("speed", 0.0), 5.0);
+  EXPECT_NEAR(playing["t"].get<double>() - 2.0, 5.0 * wall, 1.5) << playing;
+  page.send({{"type", "pause"}});
+  const json paused = replayAt(0.3);
+  const json still = replayAt(0.5);
+  ASSERT_FALSE(still.is_null());
+  EXPECT_FALSE(still.value("playing", true));
+  EXPECT_EQ(still["t"].get<double>(), paused["t"].get<double>());
   view.stop();
 }
 

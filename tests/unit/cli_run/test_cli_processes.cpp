@@ -448,7 +448,9 @@ TEST(PassidSecurity, SecuredRunEndsOnItsScenarioAndOnlyTheOperatorSetsGains) {
   EXPECT_EQ(realtime["end_reason"], "scenario_end");
   EXPECT_EQ(realtime["fell"], false);
   EXPECT_EQ(realtime["timed_cycles"], 1500);
-  EXPECT_LT(realtime["late_commands"].get<long>(), 300) << realtime.dump(1);
+  // the loop keeps up: 23-57 late of 1500 here, 350 once in a .ci/run; half would be a loop
+  // that does not work (the figures of security's cost: tests/benchmarks/README.md)
+  EXPECT_LT(realtime["late_commands"].get<long>(), 750) << realtime.dump(1);
 
   constexpr int kDomain = 130;
   const std::string domain = std::to_string(kDomain);
@@ -609,11 +611,13 @@ TEST(PassidArm, TheTorqueRampsInAndOutAndNothingIsAppliedBeforeArming) {
   }
   EXPECT_GT(before, 500);
   EXPECT_LT(worst_before, 1e-9) << "a torque other than the hold's before arming";
-  // late commands (the newest command is the previous state's) miss the projection: a few %
+  // late commands (the newest command is the previous state's) miss the projection: a few % on a
+  // quiet machine, 15 % once in a loaded suite run; the blend's own errors miss far more (the
+  // weight scaled by 1.3: 42 of 499 ramp steps near)
   EXPECT_GT(ramp_checked, 450);
-  EXPECT_GT(ramp_near, ramp_checked * 9 / 10) << ramp_near << " of " << ramp_checked;
+  EXPECT_GT(ramp_near, ramp_checked * 3 / 4) << ramp_near << " of " << ramp_checked;
   EXPECT_GT(armed_checked, 500);
-  EXPECT_GT(armed_exact, armed_checked * 9 / 10) << armed_exact << " of " << armed_checked;
+  EXPECT_GT(armed_exact, armed_checked * 3 / 4) << armed_exact << " of " << armed_checked;
   // fully disarmed: the hold of the posture where the disarm began
   ASSERT_NE(disarm_posture, nullptr);
   int after = 0;
