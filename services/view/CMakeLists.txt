@@ -4,6 +4,7 @@ add_library(passid_view
   src/web_server.cpp
   src/view_messages.cpp
   src/robot_scene.cpp
+  src/world_bodies.cpp
   src/csv_table.cpp
   src/live_view.cpp
   src/replay_view.cpp
@@ -12,7 +13,7 @@ add_library(passid::view ALIAS passid_view)
 target_include_directories(passid_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(passid_view PUBLIC passid::cli passid::dds passid::dynamics passid::msgs
   CLI11::CLI11 nlohmann_json::nlohmann_json
-  PRIVATE passid::sim_bridge_core passid::wbc_messages passid::wbc passid::config Boost::headers)
+  PUBLIC passid::sim_bridge_core PRIVATE passid::wbc_messages passid::wbc passid::config Boost::headers)
 set(passid_web_build ${CMAKE_CURRENT_BINARY_DIR}/web)
 target_compile_definitions(passid_view PRIVATE PASSID_VIEW_BUILD_WEB_DIR="${passid_web_build}/dist")
 

@@ -184,7 +184,7 @@ TEST(ViewPage, LivePageDrawsTheRobotChartsTheTankShowsTheContactLossAndSetsAGain
   const std::string domain = "212", ns = "/viewtest";
   ChildProcess view("view",
                     {kPassid, "view", "--domain", domain, "--namespace", ns, "--port", "0",
-                     "--pose-hz", "20", "--hand-task", "hand_motion"},
+                     "--pose-hz", "20", "--hand-task", "hand_motion", "--scenario", kScenario},
                     (dir / "view.log").string());
   const std::string url = waitForUrl(view);
   ASSERT_FALSE(url.empty()) << readFile(dir / "view.log");
@@ -265,6 +265,8 @@ TEST(ViewPage, LivePageDrawsTheRobotChartsTheTankShowsTheContactLossAndSetsAGain
   EXPECT_LE(last_t - row["t"].get<double>(), std::max(rtf, 1.0) / 50.0 + 1e-9)
       << "the page's newest tank row is older than one plot period (rtf " << rtf << ")";
 
+  // --scenario: the block was drawn until its removal at 32.3 s; the model at the end has none
+  EXPECT_EQ(r["bodies"], json::array()) << r["bodies"];
   // the block's removal: contact_lost in the page's event list, as in the run's events.csv
   EXPECT_TRUE(r["event_found"].get<bool>());
   EXPECT_NE(readFile(out / "topics" / "events.csv").find("contact_lost"), std::string::npos);
@@ -345,6 +347,8 @@ TEST(ViewPage, ReplayOfARunFolderShowsTheRecordedValuesAtTheSeekedTime) {
   EXPECT_EQ(row["com_z"].get<double>(), (*st)[status.col("com_z")]);
   EXPECT_FALSE(r["replay"].value("playing", true));
   EXPECT_NEAR(r["replay"]["t"].get<double>(), seek, 1e-9);
+  // the run's scenario (summary.json): its block, in the world until 32.3 s, is drawn at 10 s
+  EXPECT_EQ(r["bodies"], json::array({"block"})) << r["bodies"];
 
   // play at 5x from 2 s: the shared clock runs 5 s of the run per second, then pause holds it
   StreamClient page(url);

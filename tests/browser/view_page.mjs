@@ -100,6 +100,7 @@ async function pageSummary(page) {
     return {
       connected: v.connected, poses: v.poses, rows: v.rows.length, latest_row: v.latestRow(),
       hello: v.hello, hand_target: v.lastPose ? v.lastPose.hand_target : null,
+      bodies: v.model && Array.isArray(v.model.bodies) ? v.model.bodies.map((b) => b.name) : null,
       events: v.events.map((e) => e.kind), resets: v.resets, replay: v.replay, verdicts: v.verdicts.length,
     };
   });
@@ -218,6 +219,7 @@ async function checkLive(page) {
   out.events = s.events;
   out.hello = s.hello;
   out.hand_target = s.hand_target;
+  out.bodies = s.bodies;
   if (!(out.robot_pixels > 0)) throw new Error('no robot pixels in the robot box');
 }
 
@@ -255,7 +257,8 @@ async function checkReplay(page) {
     const v = window.passidView;
     let at = null;
     for (const row of v.rows) if (row.t <= t) at = row;
-    return { row_at_seek: at, rows: v.rows.length, replay: v.replay, events: v.events.map((e) => e.kind), resets: v.resets };
+    return { row_at_seek: at, rows: v.rows.length, replay: v.replay, events: v.events.map((e) => e.kind), resets: v.resets,
+      bodies: v.model && Array.isArray(v.model.bodies) ? v.model.bodies.map((b) => b.name) : null };
   }, T);
   Object.assign(out, r);
   if (!out.row_at_seek) throw new Error(`no row with t <= ${T}`);

@@ -18,6 +18,7 @@
 #include "passid/dds/writer.hpp"
 #include "passid/view/robot_scene.hpp"
 #include "passid/view/view_messages.hpp"
+#include "passid/view/world_bodies.hpp"
 #include "passid/wbc/reference_timeline.hpp"
 #include "passid/wbc_messages/reference_messages.hpp"
 #include "passid_msgs/EventsPubSubTypes.h"
@@ -66,6 +67,8 @@ struct LiveView::Impl {
 
   // the tick's own (server thread)
   std::optional<RobotScene> scene;
+  WorldBodies bodies;
+  std::vector<bool> present;  // which bodies the model message holds
   nlohmann::json model = nullptr;
   std::string robot_name;
   std::vector<SeriesRow> rows;
@@ -229,11 +232,23 @@ void LiveView::Impl::tick() {
       com_now = com;
     }
   }
+  if (pose_state && !bodies.empty()) {
+    // a box added or removed (the force scenario's block at 32.3 s): the model again
+    auto now_present = bodies.presentAt(pose_state->t());
+    if (now_present != present) {
+      present = std::move(now_present);
+      if (scene) {
+        model["bodies"] = bodies.json(present);
+        server->broadcast(model.dump());
+      }
+    }
+  }
   if (new_description) {
     try {
       scene.emplace(RobotScene::fromDescription(*new_description));
       robot_name = new_description->robot_name().to_string();
       model = scene->modelMessage(robot_name);
+      model["bodies"] = bodies.json(present);
       server->broadcast(model.dump());
     } catch (const std::exception& e) {
       scene.reset();
@@ -370,6 +385,10 @@ LiveView::LiveView(LiveViewOptions options, WebServerOptions server)
     : impl_(std::make_unique<Impl>()) {
   impl_->options = std::move(options);
   if (impl_->options.dds.name.empty()) impl_->options.dds.name = "view";
+  if (!impl_->options.scenario_file.empty()) {
+    impl_->bodies = WorldBodies::fromScenario(impl_->options.scenario_file);
+    impl_->present = impl_->bodies.presentAt(0.0);
+  }
   impl_->participant = std::make_unique<dds::Participant>(impl_->options.dds);
   impl_->connect();
   impl_->server = serveSource(std::move(server), impl_.get());

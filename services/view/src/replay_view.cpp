@@ -7,12 +7,14 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 
 #include "passid/cli/robot_description_file.hpp"
 #include "passid/view/csv_table.hpp"
 #include "passid/view/robot_scene.hpp"
 #include "passid/view/view_messages.hpp"
+#include "passid/view/world_bodies.hpp"
 
 namespace passid::view {
 namespace {
@@ -96,6 +98,8 @@ struct ReplayView::Impl {
   std::optional<CsvTable> states, statuses, reports, events;
   std::vector<SeriesRow> rows;
   std::optional<RobotScene> scene;
+  WorldBodies bodies;  // the run's scenario's boxes (summary.json's scenario_file)
+  std::vector<bool> present;
   nlohmann::json model = nullptr;
   std::string load_note;  // what the folder lacks, told to every page
   double duration = 0.0;
@@ -110,9 +114,18 @@ struct ReplayView::Impl {
   void tick();
   void onOpen(int client);
   void onMessage(int client, const std::string& text);
+  /// The model's bodies at time `at`; a change is sent to the pages when `send`.
+  void updateBodies(double at, bool send) {
+    auto now_present = bodies.presentAt(at);
+    if (now_present == present || model.is_null()) return;
+    present = std::move(now_present);
+    model["bodies"] = bodies.json(present);
+    if (send) out(-1, model);
+  }
   /// Every page starts over at time `to`: a reset, then all up to it.
   void seek(double to) {
     t = std::clamp(to, 0.0, duration);
+    updateBodies(t, false);
     out(-1, {{"type", "reset"}});
     if (!model.is_null()) out(-1, model);
     sendSpan(-1, -1e300, t);
@@ -190,6 +203,15 @@ void ReplayView::Impl::load(const fs::path& dir) {
     load_note += std::string("no robot drawn: ") + e.what() + ". ";
   }
   if (!states) load_note += "no robot_state.csv: no robot drawn. ";
+  try {
+    std::ifstream in(dir / "summary.json");
+    const auto summary = nlohmann::json::parse(in);
+    bodies = WorldBodies::fromScenario(summary.at("scenario_file").get<std::string>());
+  } catch (const std::exception& e) {
+    load_note +=
+        std::string("no world bodies drawn (the scenario of summary.json: ") + e.what() + "). ";
+  }
+  updateBodies(0.0, false);
   // the columns playback reads, checked now: a bad folder is said at start, not every tick
   if (events)
     for (const char* c : {"t", "source", "kind", "text", "value"}) (void)events->column(c);
@@ -231,6 +253,7 @@ void ReplayView::Impl::tick() {
   if (t > sent_t) {
     sendSpan(-1, sent_t, t);
     sent_t = t;
+    updateBodies(t, true);
   }
   if (now >= next_pose && states && scene) {
     next_pose = now + std::chrono::duration_cast<Clock::duration>(

@@ -49,6 +49,10 @@ void addViewCommand(CLI::App& app) {
   cmd->add_option("--pose-hz", o->live.rates.pose_hz, "robot poses per second")
       ->check(CLI::Range(1.0, 240.0))
       ->capture_default_str();
+  cmd->add_option("--scenario", o->live.scenario_file,
+                  "draw this scenario's world boxes (sim.bodies: the force scenario's block) while "
+                  "they are in the world (a replay takes the scenario of its summary.json)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--hand-task", o->live.hand_task,
                   "the task whose reference position is drawn as the hand's target")
       ->capture_default_str();

@@ -20,8 +20,9 @@ struct LiveViewOptions {
   dds::ParticipantOptions dds;  ///< domain, namespace, security (identity: operator by default)
   ViewRates rates;
   std::string hand_task = "hand_motion";  ///< the task whose reference is drawn as the target
-  double request_timeout_s = 5.0;         ///< a set_param without verdict by then: "no_answer"
-  std::size_t history_rows = 30000;       ///< series rows a late page gets (10 min at 50 Hz)
+  std::string scenario_file{};     ///< its sim.bodies are drawn (the world's boxes are on no topic)
+  double request_timeout_s = 5.0;  ///< a set_param without verdict by then: "no_answer"
+  std::size_t history_rows = 30000;  ///< series rows a late page gets (10 min at 50 Hz)
 };
 
 class LiveView {
