@@ -60,6 +60,7 @@ CsvTable CsvTable::read(const std::string& path, const std::vector<std::string>&
   if (!std::getline(in, line) || line.empty()) throw std::runtime_error(path + ": no header line");
   t.header_ = splitCsv(line);
   t.width_ = t.header_.size();
+  for (std::size_t c = 0; c < t.width_; ++c) t.index_.emplace(t.header_[c], static_cast<int>(c));
   t.text_index_.assign(t.width_, -1);
   for (const auto& name : text_columns) {
     const int c = t.column(name);
@@ -93,13 +94,13 @@ CsvTable CsvTable::read(const std::string& path, const std::vector<std::string>&
 }
 
 bool CsvTable::has(const std::string& column) const {
-  return std::find(header_.begin(), header_.end(), column) != header_.end();
+  return index_.count(column) > 0;
 }
 
 int CsvTable::column(const std::string& column) const {
-  const auto it = std::find(header_.begin(), header_.end(), column);
-  if (it == header_.end()) throw std::runtime_error(path_ + ": no column '" + column + "'");
-  return static_cast<int>(it - header_.begin());
+  const auto it = index_.find(column);
+  if (it == index_.end()) throw std::runtime_error(path_ + ": no column '" + column + "'");
+  return it->second;
 }
 
 const std::string& CsvTable::text(std::size_t row, int column) const {

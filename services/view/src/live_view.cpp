@@ -152,8 +152,7 @@ void LiveView::Impl::connect() {
   event_reader = std::make_unique<dds::Reader<msg::EventPubSubType>>(
       p, topics::kEvents, topics::kEvents, [this](const msg::Event& e, const SampleInfo&) {
         std::lock_guard<std::mutex> l(mutex);
-        pending.push_back(eventMessage(e.t(), e.source().to_string(), e.kind().to_string(),
-                                       e.text().to_string(), e.value()));
+        pending.push_back(eventMessage(e));
       });
   param_reader = std::make_unique<dds::Reader<msg::ParameterEventPubSubType>>(
       p, topics::kParameterEvent, topics::kParameterEvent,

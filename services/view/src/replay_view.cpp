@@ -235,9 +235,15 @@ void ReplayView::Impl::sendSpan(int client, double from, double to) {
               xc = events->column("text");
     for (std::size_t i = 0; i < events->rows(); ++i) {
       const double te = events->at(i, tc);
-      if (te > from && te <= to)
-        out(client, eventMessage(te, events->text(i, src), events->text(i, kc), events->text(i, xc),
-                                 events->at(i, vc)));
+      if (te > from && te <= to) {
+        msg::Event e;
+        e.t(te);
+        e.source(events->text(i, src));
+        e.kind(events->text(i, kc));
+        e.text(events->text(i, xc));
+        e.value(events->at(i, vc));
+        out(client, eventMessage(e));
+      }
     }
   }
 }

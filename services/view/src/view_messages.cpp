@@ -2,27 +2,14 @@
 // with the recorded CSV).
 #include "passid/view/view_messages.hpp"
 
-#include <cmath>
-
 #include "passid/cli/msg_json.hpp"
 
 namespace passid::view {
 namespace {
 
+// (nlohmann writes a NaN or an infinity as null: the page shows a gap)
 nlohmann::json optional(const std::optional<double>& x) {
-  if (!x || !std::isfinite(*x)) return nullptr;
-  return *x;
-}
-/// JSON has no NaN or infinity: they become null (the page shows a gap).
-nlohmann::json finite(double x) {
-  return std::isfinite(x) ? nlohmann::json(x) : nullptr;
-}
-
-template <class Seq>
-nlohmann::json values(const Seq& s) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const double x : s) out.push_back(finite(x));
-  return out;
+  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
 }
 
 }  // namespace
@@ -30,12 +17,12 @@ nlohmann::json values(const Seq& s) {
 nlohmann::json rowJson(const SeriesRow& r) {
   return {{"t", r.t},
           {"seq", r.seq},
-          {"energy", finite(r.energy)},
-          {"e_min", finite(r.e_min)},
-          {"e_max", finite(r.e_max)},
-          {"alpha", finite(r.alpha)},
-          {"beta", finite(r.beta)},
-          {"gamma", finite(r.gamma)},
+          {"energy", r.energy},
+          {"e_min", r.e_min},
+          {"e_max", r.e_max},
+          {"alpha", r.alpha},
+          {"beta", r.beta},
+          {"gamma", r.gamma},
           {"force_desired", optional(r.force_desired)},
           {"force_measured", optional(r.force_measured)},
           {"margin", optional(r.margin)},
@@ -49,28 +36,16 @@ nlohmann::json seriesMessage(const std::vector<SeriesRow>& rows, std::size_t fro
   return {{"type", "series"}, {"rows", std::move(out)}};
 }
 
-nlohmann::json eventMessage(double t, const std::string& source, const std::string& kind,
-                            const std::string& text, double value) {
-  return {{"type", "event"}, {"t", finite(t)}, {"source", source},
-          {"kind", kind},    {"text", text},   {"value", finite(value)}};
+nlohmann::json eventMessage(const msg::Event& e) {
+  auto j = cli::toJson(e);  // the view passid echo prints
+  j["type"] = "event";
+  return j;
 }
 
 nlohmann::json paramMessage(const msg::ParameterEvent& e) {
-  return {{"type", "param"},
-          {"component", e.component_name().to_string()},
-          {"name", e.name().to_string()},
-          {"kind", cli::parameterKindName(e.kind())},
-          {"values", values(e.values())},
-          {"text", e.text().to_string()},
-          {"reason", e.reason().to_string()},
-          {"size", e.size()},
-          {"min", finite(e.min_value())},
-          {"max", finite(e.max_value())},
-          {"unit", e.unit().to_string()},
-          {"doc", e.doc().to_string()},
-          {"changeable", e.changeable_while_active()},
-          {"request_id", e.request_id()},
-          {"t", finite(e.t())}};
+  auto j = cli::toJson(e);
+  j["type"] = "param";
+  return j;
 }
 
 nlohmann::json verdictMessage(const msg::ParameterVerdict& v) {
@@ -79,7 +54,7 @@ nlohmann::json verdictMessage(const msg::ParameterVerdict& v) {
           {"component", v.component_name().to_string()},
           {"name", v.name().to_string()},
           {"kind", cli::parameterKindName(v.kind())},
-          {"values", values(v.values())},
+          {"values", v.values()},
           {"text", v.text().to_string()},
           {"reason", v.reason().to_string()}};
 }

@@ -20,15 +20,15 @@ function editValue(desc) {
   return isText(desc) ? desc.text : (desc.values || []).map(String).join(', ');
 }
 function rangeText(desc) {
-  const lo = fmtList(desc.min);
-  const hi = fmtList(desc.max);
+  const lo = fmtList(desc.min_value);
+  const hi = fmtList(desc.max_value);
   return lo === '' && hi === '' ? '' : `${lo}..${hi}`;
 }
 function tooltip(desc) {
   const parts = [];
   if (desc.doc) parts.push(desc.doc);
   if (desc.size != null) parts.push(`size ${desc.size}`);
-  if (desc.changeable === false) parts.push('not changeable at run time');
+  if (desc.changeable_while_active === false) parts.push('not changeable at run time');
   if (desc.kind && desc.kind !== 'declared') parts.push(`last: ${desc.kind}${desc.reason ? ` (${desc.reason})` : ''}`);
   return parts.join('\n');
 }
@@ -62,7 +62,7 @@ export function createGains(send) {
     unit.textContent = desc.unit || '';
     range.textContent = rangeText(desc);
     tr.title = tooltip(desc);
-    tr.classList.toggle('g-fixed', desc.changeable === false);
+    tr.classList.toggle('g-fixed', desc.changeable_while_active === false);
   }
 
   // Rows are kept per component and name (the filter hides them, a rebuild reorders them), so

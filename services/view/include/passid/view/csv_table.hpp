@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace passid::view {
@@ -18,7 +19,8 @@ class CsvTable {
   const std::string& path() const { return path_; }
   std::size_t rows() const { return rows_; }
   bool has(const std::string& column) const;
-  /// The column's index; raises std::runtime_error naming the file and the column.
+  /// The column's index (hashed: playback looks columns up by name); raises std::runtime_error
+  /// naming the file and the column.
   int column(const std::string& column) const;
   /// A number (NaN where the field was not a number).
   double at(std::size_t row, int column) const { return values_[row * width_ + column]; }
@@ -30,6 +32,7 @@ class CsvTable {
  private:
   std::string path_;
   std::vector<std::string> header_;
+  std::unordered_map<std::string, int> index_;  // column name -> index
   std::size_t width_ = 0, rows_ = 0;
   std::vector<double> values_;
   std::vector<int> text_index_;  // per column: index into texts_ or -1

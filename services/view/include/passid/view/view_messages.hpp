@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "passid_msgs/Events.h"
 #include "passid_msgs/Parameters.h"
 
 namespace passid::view {
@@ -23,8 +24,8 @@ struct SeriesRow {
 nlohmann::json rowJson(const SeriesRow& row);
 /// {"type":"series","rows":[...]} of rows[from, end).
 nlohmann::json seriesMessage(const std::vector<SeriesRow>& rows, std::size_t from = 0);
-nlohmann::json eventMessage(double t, const std::string& source, const std::string& kind,
-                            const std::string& text, double value);
+/// An event / a parameter event as `passid echo` prints it (cli::toJson), with its "type".
+nlohmann::json eventMessage(const msg::Event& e);
 nlohmann::json paramMessage(const msg::ParameterEvent& e);
 nlohmann::json verdictMessage(const msg::ParameterVerdict& v);
 /// A verdict the server gives itself: "no_answer" or "invalid", with why.
