@@ -1,6 +1,6 @@
 # passid_msgs: the C++ types of idl/*.idl, generated at build time by fastddsgen (never committed).
 
-set(idl_names Common Robot References Telemetry Parameters Events WalkPlan)
+set(idl_names Common Robot References Telemetry Parameters Events WalkPlan Batches)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/passid_msgs)
 file(MAKE_DIRECTORY ${gen_dir})  # fastddsgen needs an existing -d folder
 set(gen_sources)
@@ -12,7 +12,8 @@ foreach(name ${idl_names})
   add_custom_command(
     OUTPUT ${outputs}
     COMMAND ${FASTDDSGEN} -replace -cs -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir} ${idl}
-    DEPENDS ${idl} ${CMAKE_CURRENT_SOURCE_DIR}/Common.idl
+    DEPENDS ${idl} ${CMAKE_CURRENT_SOURCE_DIR}/Common.idl ${CMAKE_CURRENT_SOURCE_DIR}/Robot.idl
+            ${CMAKE_CURRENT_SOURCE_DIR}/Telemetry.idl
     COMMENT "fastddsgen ${name}.idl"
     VERBATIM)
   list(APPEND gen_sources ${gen_dir}/${name}.cxx ${gen_dir}/${name}PubSubTypes.cxx)

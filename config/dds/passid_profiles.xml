@@ -261,6 +261,24 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     </data_reader>
 
+    <!-- robot_state_batch, controller_batch (100 Hz, 10 cycles each): reliable, so a reader that
+         was descheduled gets what it missed repaired instead of lost; keep-last 200 (2 s): the
+         writer never blocks the loop, a reader 2 s behind loses the oldest (counted by the
+         batches' first_index); synchronous: one send per batch and reader, from the loop -->
+    <data_writer profile_name="telemetry_batch">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>200</depth></historyQos></topic>
+      <times><heartbeatPeriod><nanosec>100000000</nanosec></heartbeatPeriod></times>
+    </data_writer>
+    <data_reader profile_name="telemetry_batch">
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>200</depth></historyQos></topic>
+    </data_reader>
+
     <!-- passivity_report: reliable -->
     <data_writer profile_name="passivity_report">
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "passid/dds/batch_slots.hpp"
 #include "passid/dds/event_writer.hpp"
 #include "passid/dds/parameter_server.hpp"
 #include "passid/dds/participant.hpp"
@@ -19,6 +20,7 @@
 #include "passid/scenario/scenario.hpp"
 #include "passid/sim_bridge/scenario_plant_config.hpp"
 #include "passid/wbc_messages/state_messages.hpp"
+#include "passid_msgs/BatchesPubSubTypes.h"
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
 
@@ -36,6 +38,28 @@ struct SimComponent::Dds {
   std::unique_ptr<dds::ParameterServer> params;  // armed, arm_ramp_s
   msg::RobotState state_msg;
   std::vector<int> ft_index;
+  // robot_state_batch: the new states, topics::kTelemetryBatch at a time (idl/Batches.idl)
+  std::unique_ptr<dds::Writer<msg::RobotStateBatchPubSubType>> batch;
+  msg::RobotStateBatch batch_msg;
+  std::unique_ptr<dds::BatchSlots<msg::RobotState>> batch_slots;
+  std::uint64_t batched = 0;  // states in the batches written so far
+  long last_batched_seq = -1;
+
+  /// A published state into the batch (a re-sent one is there already); written when full.
+  void batchState(const msg::RobotState& s) {
+    if (static_cast<long>(s.seq()) <= last_batched_seq) return;
+    last_batched_seq = static_cast<long>(s.seq());
+    batch_slots->append(s);
+    if (batch_slots->size() >= static_cast<std::size_t>(topics::kTelemetryBatch)) flushBatch();
+  }
+  /// Writes the states batched since the last batch, if any.
+  void flushBatch() {
+    if (batch_slots->size() == 0) return;
+    batch_msg.first_index(batched);
+    batch->write(batch_msg);  // a refused write is a gap in first_index: counted as lost
+    batched += batch_slots->size();
+    batch_slots->clear();
+  }
 };
 
 void addSimOptions(CLI::App& app, SimOptions& o) {
@@ -92,6 +116,10 @@ void SimComponent::configure() {
       p, topics::kRobotDescription, topics::kRobotDescription);
   dds_->state = std::make_unique<dds::Writer<msg::RobotStatePubSubType>>(p, topics::kRobotState,
                                                                          topics::kRobotState);
+  dds_->batch = std::make_unique<dds::Writer<msg::RobotStateBatchPubSubType>>(
+      p, topics::kRobotStateBatch, topics::kTelemetryBatchProfile);
+  dds_->batch_slots = std::make_unique<dds::BatchSlots<msg::RobotState>>(
+      dds_->batch_msg.states(), topics::kTelemetryBatch, msg::RobotState{});
   dds_->commands = std::make_unique<dds::Reader<msg::JointCommandPubSubType>>(
       p, topics::kJointCommand, topics::kJointCommand,
       [this](const msg::JointCommand& c, const eprosima::fastdds::dds::SampleInfo&) {
@@ -311,6 +339,7 @@ void SimComponent::publishState(long seq) {
   s.flags(static_cast<uint8_t>((plant_->fallen() ? msg::STATE_FALLEN : 0) |
                                (damping_ ? msg::STATE_DAMPING : 0)));
   dds_->state->write(s);
+  dds_->batchState(s);
 }
 
 void SimComponent::afterStep() {
@@ -341,7 +370,7 @@ bool SimComponent::waitForReady() {
       if (ready_.count(c) == 0) not_ready += " " + c;
       if (recorded && c != "recorder" && recorder_matched_.count(c) == 0) not_matched += " " + c;
     }
-    if (recorded && !(recorder_ && dds_->state->matchedReaderOf(*recorder_))) not_matched += " sim";
+    if (recorded && !(recorder_ && dds_->batch->matchedReaderOf(*recorder_))) not_matched += " sim";
     if (not_ready.empty() && not_matched.empty()) return true;
     if (Clock::now() > end) {
       lock.unlock();
@@ -368,6 +397,11 @@ void SimComponent::loop() {
     runLockstep();
   else
     runRealtime();
+  {
+    std::lock_guard<std::mutex> step_lock(step_mutex_);  // no step in flight
+    dds_->flushBatch();  // the run's last states, before its end is announced
+  }
+  dds_->batch->waitForAcknowledgments(std::chrono::milliseconds(500));
   if (!stop_) {
     {
       std::lock_guard<std::mutex> lock(command_mutex_);  // no latency recorded meanwhile
@@ -424,6 +458,7 @@ void SimComponent::runLockstep() {
       if (seq == last_seq && now - since > std::chrono::milliseconds(200) &&
           now - last_resend > std::chrono::milliseconds(200)) {
         stepWhileCommanded(seq);  // its command may come inside the write (intra-process)
+        dds_->flushBatch();       // stalled: what the plant did so far reaches the monitor
         last_resend = now;
       }
     }

@@ -27,6 +27,7 @@
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
 #include "passid/sim_bridge/plant_config.hpp"
+#include "passid_msgs/BatchesPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
 
 namespace fs = std::filesystem;
@@ -222,14 +223,17 @@ TEST(TruthfulReports, CommandsAStoppedControllerNeverSentAreNotCountedAsLost) {
             s["recorder_queue_drops"].get<long>() + s["lost_samples"].get<long>());
 }
 
-// A buggy peer publishes a robot_state with NaN joints and one with a seq a billion ahead; the
-// operator switches the controller to classic mid-run. The NaN row and the jump stay out of the
+// A buggy peer publishes a robot_state with NaN joints and one with a seq a billion ahead, on
+// robot_state (the controller's input) and robot_state_batch (the recorder's and the monitor's);
+// the operator switches the controller to classic mid-run. The NaN row and the jump stay out of the
 // data (robot_state.rejected.csv), the loss count stays true, the run goes to its end, and the
 // summary's mode says when it changed.
 TEST(TruthfulReports, BadSamplesStayOutOfTheDataAndTheModeIsReportedAsItWas) {
   PassidRun run(tempDir("peer"), 223, {"--set", "duration=4"});
   pd::Writer<pm::RobotStatePubSubType> hostile(run.participant(), pd::topics::kRobotState,
                                                pd::topics::kRobotState);
+  pd::Writer<pm::RobotStateBatchPubSubType> hostile_batches(
+      run.participant(), pd::topics::kRobotStateBatch, pd::topics::kTelemetryBatchProfile);
   ASSERT_TRUE(run.waitSimTime(1.0)) << run.log();
   pm::RobotState bad;
   bad.nj(32);
@@ -243,6 +247,11 @@ TEST(TruthfulReports, BadSamplesStayOutOfTheDataAndTheModeIsReportedAsItWas) {
   ahead.q()[3] = 0.0;
   ahead.seq(run.lastSeq() + 1000000000ull);
   ASSERT_TRUE(hostile.write(ahead));
+  pm::RobotStateBatch batch;
+  batch.first_index(0);
+  batch.states({bad, ahead});
+  ASSERT_TRUE(hostile_batches.waitForReaders(2, std::chrono::seconds(10)));  // recorder, monitor
+  ASSERT_TRUE(hostile_batches.write(batch));
   ASSERT_TRUE(run.waitSimTime(2.0)) << run.log();
   const std::string param = kServices + "/passid param set controller mode classic --domain 223";
   EXPECT_TRUE(passid::itest::run(param)) << param;

@@ -17,7 +17,8 @@ MonitorSection readMonitorSection(const Node& root) {
       n["independent_tolerance"].inRange(0.0, kMaxIndependentTolerance, m.independent_tolerance);
   m.tank_tolerance = n["tank_tolerance"].inRange(0.0, kMaxTankTolerance, m.tank_tolerance);
   const Node w = n["match_window"];
-  const double window = w.inRange(2, 65536, m.match_window);
+  // at least three 10-cycle batches: the sim's states lead the controller's cycles by a batch
+  const double window = w.inRange(32, 65536, m.match_window);
   if (window != std::floor(window)) w.fail(w.dump() + " is not an integer");
   m.match_window = static_cast<int>(window);
   m.fall_height = n["fall_height"].inRange(0.0, 10.0, m.fall_height);

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "passid/controller/controller_parameters.hpp"
+#include "passid/dds/batch_slots.hpp"
 #include "passid/dds/event_writer.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
@@ -18,6 +19,7 @@
 #include "passid/dds/writer.hpp"
 #include "passid/wbc_messages/reference_messages.hpp"
 #include "passid/wbc_messages/state_messages.hpp"
+#include "passid_msgs/BatchesPubSubTypes.h"
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/ReferencesPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
@@ -46,6 +48,33 @@ struct ControllerComponent::Dds {
   msg::RobotDescription description_msg;
   wbc_messages::PlanAssembler assembler;
   std::mutex description_mutex;
+  // controller_batch: each computed cycle's command, tank and status, topics::kTelemetryBatch
+  // cycles at a time (idl/Batches.idl)
+  std::unique_ptr<dds::Writer<msg::ControllerBatchPubSubType>> batch;
+  msg::ControllerBatch batch_msg;
+  std::unique_ptr<dds::BatchSlots<msg::JointCommand>> batch_commands;
+  std::unique_ptr<dds::BatchSlots<msg::TankState>> batch_tanks;
+  std::unique_ptr<dds::BatchSlots<msg::ControllerStatus>> batch_statuses;
+  std::uint64_t batched = 0;  // cycles in the batches written so far
+
+  /// This cycle's command, tank and status into the batch; written when full or when `last`.
+  void batchCycle(bool last) {
+    batch_commands->append(command_msg);
+    batch_tanks->append(tank_msg);
+    batch_statuses->append(status_msg);
+    if (last || batch_commands->size() >= static_cast<std::size_t>(topics::kTelemetryBatch))
+      flushBatch();
+  }
+  /// Writes the cycles batched since the last batch, if any.
+  void flushBatch() {
+    if (batch_commands->size() == 0) return;
+    batch_msg.first_index(batched);
+    batch->write(batch_msg);  // a refused write is a gap in first_index: counted as lost
+    batched += batch_commands->size();
+    batch_commands->clear();
+    batch_tanks->clear();
+    batch_statuses->clear();
+  }
 };
 
 /// The plant as the control cycle sees it over DDS: the RobotState being handled in, the
@@ -134,6 +163,14 @@ void ControllerComponent::configure() {
       p, topics::kControllerStatus, topics::kTelemetryProfile);
   dds_->status_msg.active_tasks().reserve(32);
   dds_->status_msg.active_contacts().reserve(8);
+  dds_->batch = std::make_unique<dds::Writer<msg::ControllerBatchPubSubType>>(
+      p, topics::kControllerBatch, topics::kTelemetryBatchProfile);
+  dds_->batch_commands = std::make_unique<dds::BatchSlots<msg::JointCommand>>(
+      dds_->batch_msg.commands(), topics::kTelemetryBatch, msg::JointCommand{});
+  dds_->batch_tanks = std::make_unique<dds::BatchSlots<msg::TankState>>(
+      dds_->batch_msg.tanks(), topics::kTelemetryBatch, msg::TankState{});
+  dds_->batch_statuses = std::make_unique<dds::BatchSlots<msg::ControllerStatus>>(
+      dds_->batch_msg.statuses(), topics::kTelemetryBatch, dds_->status_msg);
   dds_->description = std::make_unique<dds::Reader<msg::RobotDescriptionPubSubType>>(
       p, topics::kRobotDescription, topics::kRobotDescription,
       [this](const msg::RobotDescription& d, const eprosima::fastdds::dds::SampleInfo&) {
@@ -247,14 +284,16 @@ void ControllerComponent::activate() {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   ready_ = std::make_unique<dds::ReadyAnnouncer>(p, "controller");
-  ready_->track(*dds_->command);
-  ready_->track(*dds_->tank);
-  ready_->track(*dds_->status);
+  ready_->track(*dds_->batch);  // the recorder reads the batches, not the 1 kHz topics
 }
 
 void ControllerComponent::deactivate() {
   active_ = false;
-  if (dds_) dds_->state.reset();  // no callback after this
+  if (dds_) {
+    dds_->state.reset();  // no callback after this
+    dds_->flushBatch();   // the cycles since the last batch
+    dds_->batch->waitForAcknowledgments(std::chrono::milliseconds(500));
+  }
   if (parameters_) parameters_->setActive(false);
 }
 
@@ -303,6 +342,8 @@ void ControllerComponent::onState(const msg::RobotState& state) {
   publish(state, out);
   dds_->status_msg.total_us(total_us);
   dds_->status->write(dds_->status_msg);
+  // the run's last state (the sim steps no further) ends a batch, so nothing waits for a stop
+  dds_->batchCycle(state.t() >= scenario_.duration - 0.5 * plant_dt_);
   if (cycle_->hasEvents())
     for (const auto& e : cycle_->takeEvents()) dds_->events->publish(e.t, e.kind, e.detail);
 }

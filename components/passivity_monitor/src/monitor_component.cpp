@@ -14,6 +14,7 @@
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
 #include "passid/passivity_monitor/monitor_summary.hpp"
+#include "passid_msgs/BatchesPubSubTypes.h"
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
 #include "passid_msgs/TelemetryPubSubTypes.h"
@@ -29,9 +30,10 @@ struct MonitorComponent::Dds {
   std::unique_ptr<dds::ReadyAnnouncer> ready;
   std::unique_ptr<dds::EventWriter> events;
   std::unique_ptr<dds::Writer<msg::PassivityReportPubSubType>> reports;
-  std::unique_ptr<dds::Reader<msg::RobotStatePubSubType>> states;
-  std::unique_ptr<dds::Reader<msg::JointCommandPubSubType>> commands;
-  std::unique_ptr<dds::Reader<msg::TankStatePubSubType>> tanks;
+  // the 1 kHz streams in reliable batches (idl/Batches.idl): the sim's states, the
+  // controller's commands and tanks
+  std::unique_ptr<dds::Reader<msg::RobotStateBatchPubSubType>> states;
+  std::unique_ptr<dds::Reader<msg::ControllerBatchPubSubType>> cycles;
   msg::PassivityReport report;  // reused: no allocation per report
 };
 
@@ -62,43 +64,48 @@ void MonitorComponent::configure() {
   declareParameters();
   dds_->params->start();
 
-  auto sink = [this](const CycleInput& in) { onCycle(in); };
-  dds_->states = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
-      p, topics::kRobotState, topics::kRobotStateRecorderProfile,
-      [this, sink](const msg::RobotState& s, const SampleInfo&) {
-        if (!active_.load()) return;
+  dds_->states = std::make_unique<dds::Reader<msg::RobotStateBatchPubSubType>>(
+      p, topics::kRobotStateBatch, topics::kTelemetryBatchProfile,
+      [this](const msg::RobotStateBatch& b, const SampleInfo&) {
         std::lock_guard<std::mutex> lock(mutex_);
-        if (!active_.load() || !state_gate_.accept(s.seq())) return;
-        const std::uint64_t before =
-            independent_->totals().violations + independent_->totals().balance_violations;
-        independent_->addState(PlantState{s.seq(), s.t(), s.nj(), s.q().data(), s.tau().data(),
-                                          (s.flags() & msg::STATE_DAMPING) == 0});
-        afterIndependent(before);
-        matcher_->addState(s.seq(), s.t(), s.nj(), s.v().data(), sink);
+        for (const msg::RobotState& s : b.states()) addState(s);
       });
-  dds_->commands = std::make_unique<dds::Reader<msg::JointCommandPubSubType>>(
-      p, topics::kJointCommand, topics::kJointCommandRecorderProfile,
-      [this, sink](const msg::JointCommand& c, const SampleInfo&) {
-        if (!active_.load()) return;
+  dds_->cycles = std::make_unique<dds::Reader<msg::ControllerBatchPubSubType>>(
+      p, topics::kControllerBatch, topics::kTelemetryBatchProfile,
+      [this](const msg::ControllerBatch& b, const SampleInfo&) {
         std::lock_guard<std::mutex> lock(mutex_);
-        if (active_.load() && command_gate_.accept(c.seq()))
-          matcher_->addCommand(c.seq(), c.nj(), c.tau().data(), sink);
+        for (const msg::JointCommand& c : b.commands()) addCommand(c);
+        for (const msg::TankState& k : b.tanks()) addTank(k);
       });
-  dds_->tanks = std::make_unique<dds::Reader<msg::TankStatePubSubType>>(
-      p, topics::kTankState, topics::kTelemetryRecorderProfile,
-      [this, sink](const msg::TankState& k, const SampleInfo&) {
-        if (!active_.load()) return;
-        const TankSample tank{k.h(), k.energy(), k.e_min(), k.e_max(), k.h_dot(), k.port_power()};
-        const StorageDeclaration declared{
-            k.seq(), k.h(), k.port_power(), k.e_min(), k.storage_initial(), k.first_seq()};
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (!active_.load() || !tank_gate_.accept(k.seq())) return;
-        const std::uint64_t before =
-            independent_->totals().violations + independent_->totals().balance_violations;
-        independent_->addDeclaration(declared);
-        afterIndependent(before);
-        matcher_->addTank(k.seq(), tank, sink);
-      });
+}
+
+void MonitorComponent::addState(const msg::RobotState& s) {
+  if (!active_.load() || !state_gate_.accept(s.seq())) return;
+  const std::uint64_t before =
+      independent_->totals().violations + independent_->totals().balance_violations;
+  independent_->addState(PlantState{s.seq(), s.t(), s.nj(), s.q().data(), s.tau().data(),
+                                    (s.flags() & msg::STATE_DAMPING) == 0});
+  afterIndependent(before);
+  matcher_->addState(s.seq(), s.t(), s.nj(), s.v().data(),
+                     [this](const CycleInput& in) { onCycle(in); });
+}
+
+void MonitorComponent::addCommand(const msg::JointCommand& c) {
+  if (active_.load() && command_gate_.accept(c.seq()))
+    matcher_->addCommand(c.seq(), c.nj(), c.tau().data(),
+                         [this](const CycleInput& in) { onCycle(in); });
+}
+
+void MonitorComponent::addTank(const msg::TankState& k) {
+  if (!active_.load() || !tank_gate_.accept(k.seq())) return;
+  const TankSample tank{k.h(), k.energy(), k.e_min(), k.e_max(), k.h_dot(), k.port_power()};
+  const StorageDeclaration declared{
+      k.seq(), k.h(), k.port_power(), k.e_min(), k.storage_initial(), k.first_seq()};
+  const std::uint64_t before =
+      independent_->totals().violations + independent_->totals().balance_violations;
+  independent_->addDeclaration(declared);
+  afterIndependent(before);
+  matcher_->addTank(k.seq(), tank, [this](const CycleInput& in) { onCycle(in); });
 }
 
 void MonitorComponent::declareParameters() {
@@ -252,8 +259,7 @@ void MonitorComponent::shutdown() {
   active_.store(false);
   if (!dds_) return;
   dds_->states.reset();  // readers first: no callback runs past this point
-  dds_->commands.reset();
-  dds_->tanks.reset();
+  dds_->cycles.reset();
   dds_->params.reset();
   dds_->ready.reset();
   dds_->reports.reset();

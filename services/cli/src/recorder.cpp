@@ -1,4 +1,5 @@
-// Recorder: six TopicRecorders on one participant and the writer thread that drains them.
+// Recorder: six TopicRecorders on one participant (four fed by the batch topics) and the writer
+// thread that drains them.
 #include "passid/cli/recorder.hpp"
 
 #include <chrono>
@@ -13,6 +14,7 @@
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
 #include "passid/wbc_messages/state_messages.hpp"
+#include "passid_msgs/BatchesPubSubTypes.h"
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
 #include "passid_msgs/TelemetryPubSubTypes.h"
@@ -46,6 +48,18 @@ std::string csvPath(const std::string& dir, const char* topic) {
 
 }  // namespace
 
+std::uint64_t BatchIndex::lostBefore(const eprosima::fastrtps::rtps::GUID_t& writer,
+                                     std::uint64_t first_index, std::size_t size) {
+  for (Stream& w : writers_) {
+    if (!w.used) w = {writer, 0, true};  // a writer's first batch has first_index 0
+    if (w.guid != writer) continue;
+    const std::uint64_t lost = first_index > w.next ? first_index - w.next : 0;
+    w.next = std::max(w.next, first_index + size);
+    return lost;
+  }
+  return 0;  // beyond kWriters writers: not tracked
+}
+
 struct Recorder::EventWriter {
   explicit EventWriter(dds::Participant& p) : writer(p, topics::kEvents, topics::kEvents) {}
   dds::Writer<msg::EventPubSubType> writer;
@@ -64,9 +78,8 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
   run_.tanks.reserve(expected);
   run_.statuses.reserve(expected);
 
-  sinks_.push_back(std::make_unique<TopicRecorder<msg::RobotStatePubSubType>>(
-      p, topics::kRobotState, topics::kRobotStateRecorderProfile, csvPath(dir, topics::kRobotState),
-      capacity, msg::RobotState{},
+  auto states = std::make_unique<TopicRecorder<msg::RobotStatePubSubType>>(
+      topics::kRobotState, csvPath(dir, topics::kRobotState), capacity, msg::RobotState{},
       [this](const msg::RobotState& s) {
         const long long now = nowNs();
         if (states_.fetch_add(1) == 0) {
@@ -83,10 +96,10 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
             {s.seq(), s.t(), s.base_position().z(), s.flags(), point(s.base_position()), q, v});
       },
       [](const msg::RobotState& s) { return s.seq(); },
-      [](const msg::RobotState& s) { return wbc_messages::stateProblem(s); }));
-  sinks_.push_back(std::make_unique<TopicRecorder<msg::JointCommandPubSubType>>(
-      p, topics::kJointCommand, topics::kJointCommandRecorderProfile,
-      csvPath(dir, topics::kJointCommand), capacity, msg::JointCommand{}, nullptr,
+      [](const msg::RobotState& s) { return wbc_messages::stateProblem(s); });
+  auto commands = std::make_unique<TopicRecorder<msg::JointCommandPubSubType>>(
+      topics::kJointCommand, csvPath(dir, topics::kJointCommand), capacity, msg::JointCommand{},
+      nullptr,
       [this](const msg::JointCommand& c) { run_.command_seqs.push_back(c.seq()); },
       [](const msg::JointCommand& c) { return c.seq(); },
       [](const msg::JointCommand& c) -> const char* {
@@ -95,23 +108,22 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
         for (std::size_t i = 0; i < c.nj(); ++i)
           if (!std::isfinite(c.tau()[i])) return "non-finite torque";
         return nullptr;
-      }));
-  sinks_.push_back(std::make_unique<TopicRecorder<msg::TankStatePubSubType>>(
-      p, topics::kTankState, topics::kTelemetryRecorderProfile, csvPath(dir, topics::kTankState),
-      capacity, msg::TankState{},
+      });
+  auto tanks = std::make_unique<TopicRecorder<msg::TankStatePubSubType>>(
+      topics::kTankState, csvPath(dir, topics::kTankState), capacity, msg::TankState{},
       [this](const msg::TankState& s) { tank_energy_.store(s.energy()); },
       [this](const msg::TankState& s) {
         run_.tanks.push_back({s.seq(), s.t(), s.energy(), s.alpha(), s.beta(), s.gamma(),
                               s.port_power(), s.h(), s.h_dot(), s.s(), s.s_paper(),
                               s.lambda_kp_min_eig(), s.mode()});
       },
-      [](const msg::TankState& s) { return s.seq(); }));
+      [](const msg::TankState& s) { return s.seq(); });
   msg::ControllerStatus status_prototype;
   status_prototype.active_tasks().reserve(32);
   status_prototype.active_contacts().reserve(8);
-  sinks_.push_back(std::make_unique<TopicRecorder<msg::ControllerStatusPubSubType>>(
-      p, topics::kControllerStatus, topics::kTelemetryRecorderProfile,
-      csvPath(dir, topics::kControllerStatus), capacity, status_prototype, nullptr,
+  auto statuses = std::make_unique<TopicRecorder<msg::ControllerStatusPubSubType>>(
+      topics::kControllerStatus, csvPath(dir, topics::kControllerStatus), capacity,
+      status_prototype, nullptr,
       [this](const msg::ControllerStatus& s) {
         const auto [q, v] = base(s);
         run_.statuses.push_back({s.seq(),
@@ -135,7 +147,32 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
                                  q,
                                  v});
       },
-      [](const msg::ControllerStatus& s) { return s.seq(); }));
+      [](const msg::ControllerStatus& s) { return s.seq(); });
+  // the batches' readers feed them (idl/Batches.idl): a gap in a writer's first_index is that
+  // many samples lost, of each topic the batch carries
+  state_batches_ = std::make_unique<dds::Reader<msg::RobotStateBatchPubSubType>>(
+      p, topics::kRobotStateBatch, topics::kTelemetryBatchProfile,
+      [this, sink = states.get()](const msg::RobotStateBatch& b,
+                                  const eprosima::fastdds::dds::SampleInfo& info) {
+        sink->addLost(state_index_.lostBefore(info.sample_identity.writer_guid(), b.first_index(),
+                                              b.states().size()));
+        for (const msg::RobotState& s : b.states()) sink->offer(s);
+      });
+  controller_batches_ = std::make_unique<dds::Reader<msg::ControllerBatchPubSubType>>(
+      p, topics::kControllerBatch, topics::kTelemetryBatchProfile,
+      [this, c = commands.get(), k = tanks.get(), st = statuses.get()](
+          const msg::ControllerBatch& b, const eprosima::fastdds::dds::SampleInfo& info) {
+        const std::uint64_t lost = controller_index_.lostBefore(
+            info.sample_identity.writer_guid(), b.first_index(), b.commands().size());
+        c->addLost(lost), k->addLost(lost), st->addLost(lost);
+        for (const msg::JointCommand& x : b.commands()) c->offer(x);
+        for (const msg::TankState& x : b.tanks()) k->offer(x);
+        for (const msg::ControllerStatus& x : b.statuses()) st->offer(x);
+      });
+  sinks_.push_back(std::move(states));
+  sinks_.push_back(std::move(commands));
+  sinks_.push_back(std::move(tanks));
+  sinks_.push_back(std::move(statuses));
   sinks_.push_back(std::make_unique<TopicRecorder<msg::PassivityReportPubSubType>>(
       p, topics::kPassivityReport, topics::kPassivityReport, csvPath(dir, topics::kPassivityReport),
       4096, msg::PassivityReport{}, nullptr, [this](const msg::PassivityReport& r) {
@@ -177,8 +214,7 @@ Recorder::~Recorder() {
 
 bool Recorder::readyOnceMatched() {
   if (ready_sent_) return true;
-  for (std::size_t k = 0; k < kHighRateSinks; ++k)
-    if (sinks_[k]->matchedWriters() < 1) return false;
+  if (state_batches_->matched() < 1 || controller_batches_->matched() < 1) return false;
   msg::Event e;
   e.t(0.0);
   e.source("recorder");
@@ -226,6 +262,8 @@ void Recorder::writerLoop() {
 
 RecordedRun Recorder::finish() {
   if (finished_.exchange(true)) return run_;
+  state_batches_.reset();  // no batch callback runs past this point
+  controller_batches_.reset();
   for (auto& sink : sinks_) sink->stopReading();
   description_.reset();
   stop_.store(true);

@@ -16,6 +16,7 @@
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
 #include "passid/scenario/scenario.hpp"
+#include "passid_msgs/BatchesPubSubTypes.h"
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
 #include "passid_msgs/TelemetryPubSubTypes.h"
@@ -105,21 +106,16 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   std::this_thread::sleep_for(300ms);
   EXPECT_FALSE(recorder.readyOnceMatched());
 
-  pd::Writer<pm::RobotStatePubSubType> states(tool, pd::topics::kRobotState,
-                                              pd::topics::kRobotState);
-  pd::Writer<pm::JointCommandPubSubType> commands(tool, pd::topics::kJointCommand,
-                                                  pd::topics::kJointCommand);
-  pd::Writer<pm::TankStatePubSubType> tanks(tool, pd::topics::kTankState,
-                                            pd::topics::kTelemetryProfile);
-  pd::Writer<pm::ControllerStatusPubSubType> statuses(tool, pd::topics::kControllerStatus,
-                                                      pd::topics::kTelemetryProfile);
+  // the 1 kHz topics reach the recorder in batches, as the sim and the controller send them
+  pd::Writer<pm::RobotStateBatchPubSubType> states(tool, pd::topics::kRobotStateBatch,
+                                                   pd::topics::kTelemetryBatchProfile);
+  pd::Writer<pm::ControllerBatchPubSubType> cycles(tool, pd::topics::kControllerBatch,
+                                                   pd::topics::kTelemetryBatchProfile);
   pd::Writer<pm::PassivityReportPubSubType> reports(tool, pd::topics::kPassivityReport,
                                                     pd::topics::kPassivityReport);
   pd::Writer<pm::EventPubSubType> events(tool, pd::topics::kEvents, pd::topics::kEvents);
   ASSERT_TRUE(states.waitForReaders(1, 10s));
-  ASSERT_TRUE(commands.waitForReaders(1, 10s));
-  ASSERT_TRUE(tanks.waitForReaders(1, 10s));
-  ASSERT_TRUE(statuses.waitForReaders(1, 10s));
+  ASSERT_TRUE(cycles.waitForReaders(1, 10s));
   ASSERT_TRUE(reports.waitForReaders(1, 10s));
   ASSERT_TRUE(events.waitForReaders(2, 10s));  // the recorder and our own reader
   ASSERT_TRUE(waitUntil([&] { return recorder.readyOnceMatched(); }, 10s));
@@ -142,20 +138,21 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   pm::ControllerStatus status;
   status.active_tasks({"com", "posture"});
   status.active_contacts({"left_foot", "right_foot"});
+  pm::RobotStateBatch state_batch;
+  pm::ControllerBatch cycle_batch;
+  std::uint64_t states_batched = 0, cycles_batched = 0;
   for (int k = 0; k < kSamples; ++k) {
     const double t = 0.001 * k;
     s.seq(k);
     s.t(t);
     s.base_position().z(1.02);
     s.q()[3] = 0.5 * t;
-    ASSERT_TRUE(states.write(s));
-    if (k == 200) {
-      ASSERT_TRUE(states.write(s));  // sent again, as the lockstep sim does
-    }
+    state_batch.states().push_back(s);
+    if (k == 200) state_batch.states().push_back(s);  // sent again: a repeat, not a new sample
     c.seq(k);
     c.t(t);
     c.tau()[0] = -t;
-    ASSERT_TRUE(commands.write(c));
+    cycle_batch.commands().push_back(c);
     tank.seq(k);
     tank.t(t);
     tank.energy(3.0 - t);
@@ -164,13 +161,25 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
     tank.gamma(1.0);
     tank.e_min(0.1);
     tank.e_max(5.0);
-    ASSERT_TRUE(tanks.write(tank));
+    cycle_batch.tanks().push_back(tank);
     status.seq(k);
     status.t(t);
     status.total_us(100.0 + k % 10);
     status.force_desired(0.0);
     status.force_measured(0.1);
-    ASSERT_TRUE(statuses.write(status));
+    cycle_batch.statuses().push_back(status);
+    if (cycle_batch.commands().size() == pd::topics::kTelemetryBatch || k == kSamples - 1) {
+      state_batch.first_index(states_batched);
+      states_batched += state_batch.states().size();
+      ASSERT_TRUE(states.write(state_batch));
+      state_batch.states().clear();
+      cycle_batch.first_index(cycles_batched);
+      cycles_batched += cycle_batch.commands().size();
+      ASSERT_TRUE(cycles.write(cycle_batch));
+      cycle_batch.commands().clear();
+      cycle_batch.tanks().clear();
+      cycle_batch.statuses().clear();
+    }
     if (k % 40 == 0) {
       pm::PassivityReport r;
       r.t(t);
@@ -196,6 +205,7 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   ASSERT_EQ(run.topics.size(), 6u);
   for (const pc::TopicStats& t : run.topics) {
     SCOPED_TRACE(t.topic);
+    EXPECT_EQ(t.lost, 0u);
     EXPECT_EQ(t.dropped, 0u);
     EXPECT_EQ(t.seq_gaps, 0u);
     EXPECT_EQ(t.written, t.received);
@@ -302,46 +312,59 @@ TEST(CommandCheck, LostCommandsAreTheWritersGapsTheRestWereNotSent) {
   EXPECT_EQ(check.duplicate, 1u);
 }
 
-// What a writer sent before it knew of the recorder is lost to the record, and counted: Fast
-// DDS's own lost count starts at the first sample a reader gets, the writer's sequence numbers
-// start at 1.
+// What a writer batched before it knew of the recorder is lost to the record, and counted: a
+// writer's batches number what they carry from 0 (first_index), so the first batch that
+// reaches the recorder says how many came before it. So does a batch lost on the way.
 TEST(Recorder, WhatAWriterSentBeforeItMatchedTheRecorderIsCountedLost) {
   const fs::path dir = freshDir("recorder_late");
   pc::makeRunFolder(dir.string());
   pd::ParticipantOptions o = options("tool");
   o.domain = 128;  // not the other recorder test's domain: ctest may run them side by side
   pd::Participant tool(o);
-  pd::Writer<pm::JointCommandPubSubType> commands(tool, pd::topics::kJointCommand,
-                                                  pd::topics::kJointCommand);
-  pm::JointCommand c;
-  c.nj(4);
-  for (int k = 0; k < 5; ++k) {  // no reader yet: sent to no one
-    c.seq(k);
-    ASSERT_TRUE(commands.write(c));
-  }
+  pd::Writer<pm::ControllerBatchPubSubType> cycles(tool, pd::topics::kControllerBatch,
+                                                   pd::topics::kTelemetryBatchProfile);
+  pm::ControllerBatch b;
+  std::uint64_t batched = 0;
+  auto send = [&](int from, int to, bool deliver) {  // cycles [from, to) in one batch
+    b.commands().clear(), b.tanks().clear(), b.statuses().clear();
+    for (int k = from; k < to; ++k) {
+      pm::JointCommand c;
+      c.nj(4);
+      c.seq(k);
+      b.commands().push_back(c);
+      pm::TankState tank;
+      tank.seq(k);
+      b.tanks().push_back(tank);
+      pm::ControllerStatus st;
+      st.seq(k);
+      b.statuses().push_back(st);
+    }
+    b.first_index(batched);
+    batched += static_cast<std::uint64_t>(to - from);
+    return !deliver || cycles.write(b);  // not delivered: as if lost on the way
+  };
+  ASSERT_TRUE(send(0, 5, true));  // no reader yet: sent to no one
   o.name = "recorder";
   pc::Recorder recorder(o, (dir / "topics").string());
   // both sides of the match: the writer's (it sends to the recorder) and the recorder's (it
-  // takes what the writer sends), with the other 1 kHz writers the recorder waits for
-  pd::Writer<pm::RobotStatePubSubType> states(tool, pd::topics::kRobotState,
-                                              pd::topics::kRobotState);
-  pd::Writer<pm::TankStatePubSubType> tanks(tool, pd::topics::kTankState,
-                                            pd::topics::kTelemetryProfile);
-  pd::Writer<pm::ControllerStatusPubSubType> statuses(tool, pd::topics::kControllerStatus,
-                                                      pd::topics::kTelemetryProfile);
-  ASSERT_TRUE(commands.waitForReaders(1, 10s));
+  // takes what the writer sends), with the sim's batch writer the recorder waits for too
+  pd::Writer<pm::RobotStateBatchPubSubType> states(tool, pd::topics::kRobotStateBatch,
+                                                   pd::topics::kTelemetryBatchProfile);
+  ASSERT_TRUE(cycles.waitForReaders(1, 10s));
   ASSERT_TRUE(waitUntil([&] { return recorder.readyOnceMatched(); }, 10s));
-  for (int k = 5; k < 15; ++k) {
-    c.seq(k);
-    ASSERT_TRUE(commands.write(c));
-  }
+  ASSERT_TRUE(send(5, 15, true));
+  ASSERT_TRUE(send(15, 18, false));  // 3 lost
+  ASSERT_TRUE(send(18, 20, true));
   std::this_thread::sleep_for(500ms);  // delivery, not a timing check
   const pc::RecordedRun run = recorder.finish();
-  const auto t = std::find_if(run.topics.begin(), run.topics.end(),
-                              [](const pc::TopicStats& s) { return s.topic == "joint_command"; });
-  ASSERT_NE(t, run.topics.end());
-  EXPECT_EQ(t->received, 10u);
-  EXPECT_EQ(t->lost, 5u);
-  EXPECT_EQ(t->seq_gaps, 0u);  // the commands' own seq has no gap after the first received
+  for (const char* topic : {"joint_command", "tank_state", "controller_status"}) {
+    SCOPED_TRACE(topic);
+    const auto t = std::find_if(run.topics.begin(), run.topics.end(),
+                                [&](const pc::TopicStats& s) { return s.topic == topic; });
+    ASSERT_NE(t, run.topics.end());
+    EXPECT_EQ(t->received, 12u);
+    EXPECT_EQ(t->lost, 8u);      // 5 before the recorder, 3 on the way
+    EXPECT_EQ(t->seq_gaps, 3u);  // the samples' own seq: 15..17 missing after the first received
+  }
   fs::remove_all(dir);
 }

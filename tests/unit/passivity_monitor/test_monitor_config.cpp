@@ -67,7 +67,7 @@ TEST(MonitorConfig, BadValuesNameFileFieldAndValue) {
   const std::string g = writeYaml("good", "monitor:\n  tolerance: 1e-6\n");
   EXPECT_NE(errorOf(g, {"monitor.independent_tolerance=abc"}).find("'abc' is not a number"),
             std::string::npos);
-  EXPECT_NE(errorOf(g, {"monitor.match_window=3.5"}).find("not an integer"), std::string::npos);
+  EXPECT_NE(errorOf(g, {"monitor.match_window=40.5"}).find("not an integer"), std::string::npos);
   EXPECT_NE(errorOf(g, {"monitor.tolerance"}).find("key=value"), std::string::npos);
   EXPECT_NE(errorOf(g, {"monitor.tolerance=.nan"}).find("outside"), std::string::npos);
   EXPECT_NE(errorOf("/nonexistent/scenario.yaml").find("cannot be read"), std::string::npos);

@@ -23,6 +23,7 @@
 #include "passid/dds/reader.hpp"
 #include "passid/dds/topics.hpp"
 #include "passid/dds/writer.hpp"
+#include "passid_msgs/BatchesPubSubTypes.h"
 #include "passid_msgs/EventsPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
 #include "passid_msgs/TelemetryPubSubTypes.h"
@@ -171,7 +172,7 @@ TEST(MonitorDds, FlagsTheInjectingStreamAndWritesTheSummary) {
   std::remove(summary.c_str());
 
   Child child({PASSID_MONITOR_EXE, "--config", config, "--domain", std::to_string(kDomain), "--set",
-               "monitor.independent_tolerance=1.0e-3", "--set", "monitor.match_window=8", "--set",
+               "monitor.independent_tolerance=1.0e-3", "--set", "monitor.match_window=32", "--set",
                "controller.mode=classic", "--summary", summary});
   ASSERT_TRUE(child.started());
 
@@ -200,14 +201,14 @@ TEST(MonitorDds, FlagsTheInjectingStreamAndWritesTheSummary) {
   ASSERT_GE(rx.count("ready"), 1) << "no ready event; events writers matched " << events->matched()
                                   << ", report writers " << reports.matched();
   // the writers join once the monitor's readers exist (as the sim's do in lockstep)
-  pd::Writer<pm::RobotStatePubSubType> states(p, pd::topics::kRobotState, pd::topics::kRobotState);
-  pd::Writer<pm::JointCommandPubSubType> commands(p, pd::topics::kJointCommand,
-                                                  pd::topics::kJointCommand);
-  pd::Writer<pm::TankStatePubSubType> tanks(p, pd::topics::kTankState,
-                                            pd::topics::kTelemetryProfile);
+  // the sim's and the controller's batches (idl/Batches.idl), 5 cycles each, the states a
+  // batch ahead of the controller's cycles as in a run
+  pd::Writer<pm::RobotStateBatchPubSubType> states(p, pd::topics::kRobotStateBatch,
+                                                   pd::topics::kTelemetryBatchProfile);
+  pd::Writer<pm::ControllerBatchPubSubType> cycles(p, pd::topics::kControllerBatch,
+                                                   pd::topics::kTelemetryBatchProfile);
   ASSERT_TRUE(states.waitForReaders(1, 10s));
-  ASSERT_TRUE(commands.waitForReaders(1, 10s));
-  ASSERT_TRUE(tanks.waitForReaders(1, 10s));
+  ASSERT_TRUE(cycles.waitForReaders(1, 10s));
   ASSERT_TRUE(waitUntil([&] { return reports.matched() == 1; }, 10s));
   // both sides of every match: the monitor's view of our readers is not observable from here
   std::this_thread::sleep_for(1s);
@@ -217,6 +218,9 @@ TEST(MonitorDds, FlagsTheInjectingStreamAndWritesTheSummary) {
   pm::RobotState s;
   pm::JointCommand c;
   pm::TankState k;
+  pm::RobotStateBatch state_batch;
+  pm::ControllerBatch cycle_batch, next_cycles;
+  std::uint64_t states_batched = 0, cycles_batched = 0;
   // The plant side: q integrated from qdot (semi-implicit Euler, as Bullet), the torque applied
   // over step k-1 -> k is the command of seq k-1; the energy it delivered is summed here.
   std::vector<double> q(mon::kMaxJoints, 0.0), tau_applied(mon::kMaxJoints, 0.0);
@@ -249,22 +253,36 @@ TEST(MonitorDds, FlagsTheInjectingStreamAndWritesTheSummary) {
     k.port_power(in.tank.port_power);
     k.storage_initial(3.0);  // declared before the first cycle (seq 0)
     k.first_seq(0);
-    ASSERT_TRUE(states.write(s));
-    ASSERT_TRUE(commands.write(c));
-    if (seq != 100) {  // seq 100's partner goes missing
-      ASSERT_TRUE(tanks.write(k));
+    state_batch.states().push_back(s);
+    next_cycles.commands().push_back(c);
+    if (seq != 100) next_cycles.tanks().push_back(k);  // seq 100's partner goes missing
+    if (state_batch.states().size() < 5 && seq != 999) return;
+    state_batch.first_index(states_batched);
+    states_batched += state_batch.states().size();
+    ASSERT_TRUE(states.write(state_batch));
+    state_batch.states().clear();
+    if (!cycle_batch.commands().empty()) {  // the controller's batch of the states before
+      cycle_batch.first_index(cycles_batched);
+      cycles_batched += cycle_batch.commands().size();
+      ASSERT_TRUE(cycles.write(cycle_batch));
+    }
+    cycle_batch = next_cycles;
+    next_cycles.commands().clear();
+    next_cycles.tanks().clear();
+    if (seq == 999) {
+      cycle_batch.first_index(cycles_batched);
+      ASSERT_TRUE(cycles.write(cycle_batch));
     }
   };
   auto stream = [&](std::uint64_t from, std::uint64_t to) {
     for (std::uint64_t q = from; q < to; ++q) {
       publish(q);
       std::this_thread::sleep_for(1ms);
-      if (q % 5 == 4) {  // flow control: stay well within the 64-deep histories
-        ASSERT_TRUE(waitUntil([&] { return rx.lastSeq() + 20 >= static_cast<long long>(q); }, 10s))
+      if (q % 5 == 4) {  // flow control: the reports lag by the window (32) and a batch at most
+        ASSERT_TRUE(waitUntil([&] { return rx.lastSeq() + 50 >= static_cast<long long>(q); }, 10s))
             << "reports stalled at " << rx.lastSeq() << ", published " << q
             << ", report writers matched " << reports.matched() << ", monitor running "
-            << child.running() << ", readers " << states.matched() << commands.matched()
-            << tanks.matched();
+            << child.running() << ", readers " << states.matched() << cycles.matched();
       }
     }
   };

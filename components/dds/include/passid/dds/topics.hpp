@@ -19,11 +19,17 @@ inline constexpr const char* kParameterEvent = "parameter_event";
 // one ParameterVerdict per ParameterRequest (unknown names included); not kept for late joiners
 inline constexpr const char* kParameterVerdict = "parameter_verdict";
 inline constexpr const char* kEvents = "events";
+// the 1 kHz streams in reliable batches for the recorder and the monitor (idl/Batches.idl)
+inline constexpr const char* kRobotStateBatch = "robot_state_batch";
+inline constexpr const char* kControllerBatch = "controller_batch";
+/// Samples (cycles) per batch: 10 ms of a 1 kHz loop (at most msg::BATCH_CAPACITY)
+inline constexpr int kTelemetryBatch = 10;
 
 // QoS profile names (data_writer / data_reader profiles of the XML file)
 inline constexpr const char* kTelemetryProfile = "telemetry";
 inline constexpr const char* kRobotStateRecorderProfile = "robot_state_recorder";
 inline constexpr const char* kJointCommandRecorderProfile = "joint_command_recorder";
 inline constexpr const char* kTelemetryRecorderProfile = "telemetry_recorder";
+inline constexpr const char* kTelemetryBatchProfile = "telemetry_batch";
 
 }  // namespace passid::dds::topics

@@ -16,6 +16,11 @@
 #include "passid/passivity_monitor/report_schedule.hpp"
 #include "passid/passivity_monitor/sample_matcher.hpp"
 
+namespace passid::msg {
+class RobotState;
+class JointCommand;
+class TankState;
+}  // namespace passid::msg
 namespace passid::passivity_monitor {
 
 struct MonitorOptions {
@@ -27,7 +32,8 @@ struct MonitorOptions {
 /// The command-line options of passid-monitor (and of the monitor in passid-container).
 void addMonitorOptions(CLI::App& app, MonitorOptions& options);
 
-/// Reads robot_state, joint_command and tank_state; publishes passivity_report and events
+/// Reads robot_state_batch (the sim's states) and controller_batch (the controller's commands
+/// and tanks); publishes passivity_report and events
 /// (ready, passivity_alarm); parameters tolerance, independent_tolerance, tank_tolerance.
 class MonitorComponent : public dds::Component {
  public:
@@ -43,6 +49,9 @@ class MonitorComponent : public dds::Component {
 
  private:
   struct Dds;
+  void addState(const msg::RobotState& s);                 // under mutex_
+  void addCommand(const msg::JointCommand& c);             // under mutex_
+  void addTank(const msg::TankState& k);                   // under mutex_
   void onCycle(const CycleInput& in);                      // under mutex_
   void afterIndependent(std::uint64_t violations_before);  // under mutex_
   void publishReport(double t, std::uint64_t seq);

@@ -1,6 +1,7 @@
 // The run recorder: DDS readers of the run's topics, CSV files at full rate, progress, run end.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -11,6 +12,7 @@
 #include "passid/cli/run_data.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
+#include "passid_msgs/BatchesPubSubTypes.h"
 #include "passid_msgs/RobotPubSubTypes.h"
 
 namespace passid::msg {
@@ -19,6 +21,25 @@ class Event;
 namespace passid::cli {
 
 class TopicSink;
+
+/// Per writer of a batch topic, the samples its batches skipped: a batch whose first_index is
+/// past what that writer's earlier batches held lost the difference (a writer's first batch
+/// has first_index 0; what it batched before reaching the recorder is lost too). Up to
+/// kWriters writers; listener thread only.
+class BatchIndex {
+ public:
+  std::uint64_t lostBefore(const eprosima::fastrtps::rtps::GUID_t& writer, std::uint64_t first_index,
+                           std::size_t size);
+
+ private:
+  struct Stream {
+    eprosima::fastrtps::rtps::GUID_t guid;
+    std::uint64_t next = 0;
+    bool used = false;
+  };
+  static constexpr std::size_t kWriters = 8;
+  std::array<Stream, kWriters> writers_{};
+};
 
 /// What the progress line shows (atomics written by the listeners).
 struct RecorderProgress {
@@ -29,8 +50,9 @@ struct RecorderProgress {
   std::uint64_t states = 0;
 };
 
-/// Records robot_state, joint_command, tank_state, controller_status, passivity_report and
-/// events into <topics_dir>/<topic>.csv, and the robot_description into
+/// Records robot_state, joint_command, tank_state, controller_status (from the reliable batch
+/// topics robot_state_batch and controller_batch), passivity_report and events into
+/// <topics_dir>/<topic>.csv, and the robot_description into
 /// robot_description.json/.urdf (robot_description_file.hpp). The DDS listeners only copy samples
 /// into preallocated rings (`capacity` samples per topic); one background thread writes the files.
 class Recorder {
@@ -41,8 +63,8 @@ class Recorder {
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
-  /// Publishes Event{source "recorder", kind "ready"} once each 1 kHz reader (robot_state,
-  /// joint_command, tank_state, controller_status) has matched a writer: the sim waits for it
+  /// Publishes Event{source "recorder", kind "ready"} once each batch reader (robot_state_batch,
+  /// controller_batch) has matched a writer: the sim waits for it
   /// before its first step, so nothing of the run is missed. Call until it returns true.
   bool readyOnceMatched();
   RecorderProgress progress() const;
@@ -62,8 +84,11 @@ class Recorder {
   void markFell(double t);
 
   std::unique_ptr<dds::Participant> participant_;
-  std::vector<std::unique_ptr<TopicSink>> sinks_;   ///< the 1 kHz topics first, in this order:
-  static constexpr std::size_t kHighRateSinks = 4;  ///< robot_state .. controller_status
+  std::vector<std::unique_ptr<TopicSink>> sinks_;  ///< robot_state .. controller_status, then
+                                                   ///< passivity_report, events
+  std::unique_ptr<dds::Reader<msg::RobotStateBatchPubSubType>> state_batches_;
+  std::unique_ptr<dds::Reader<msg::ControllerBatchPubSubType>> controller_batches_;
+  BatchIndex state_index_, controller_index_;  // listener threads
   struct EventWriter;
   std::unique_ptr<EventWriter> events_;
   bool ready_sent_ = false;

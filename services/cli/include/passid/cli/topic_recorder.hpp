@@ -1,5 +1,5 @@
-// One recorded topic: a DDS reader feeding a bounded ring, drained into a CSV file off the
-// listener.
+// One recorded topic: a DDS reader (or a batch's reader) feeding a bounded ring, drained into a
+// CSV file off the listener.
 #pragma once
 
 #include <array>
@@ -56,6 +56,20 @@ class TopicRecorder : public TopicSink {
                 const std::string& path, std::size_t capacity, const Sample& prototype,
                 Hook on_receive, Hook on_record,
                 std::function<std::uint64_t(const Sample&)> seq_of = {}, Check check = {})
+      : TopicRecorder(topic, path, capacity, prototype, std::move(on_receive),
+                      std::move(on_record), std::move(seq_of), std::move(check)) {
+    reader_ = std::make_unique<dds::Reader<PST>>(
+        participant, topic, profile,
+        [this](const Sample& s, const eprosima::fastdds::dds::SampleInfo& info) {
+          countWriterSequence(info);
+          offer(s);
+        });
+  }
+  /// The same, fed by offer() from the reader of a batch topic that carries the topic's samples
+  /// (idl/Batches.idl) instead of a reader of its own.
+  TopicRecorder(const std::string& topic, const std::string& path, std::size_t capacity,
+                const Sample& prototype, Hook on_receive, Hook on_record,
+                std::function<std::uint64_t(const Sample&)> seq_of = {}, Check check = {})
       : ring_(capacity, prototype),
         rejected_(kRejectedCapacity, Rejected{prototype, nullptr}),
         on_receive_(std::move(on_receive)),
@@ -69,23 +83,25 @@ class TopicRecorder : public TopicSink {
     if (file_ == nullptr) throw std::runtime_error("recorder: cannot write " + path);
     std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
     line_.reserve(8192);
-    reader_ = std::make_unique<dds::Reader<PST>>(
-        participant, topic, profile,
-        [this](const Sample& s, const eprosima::fastdds::dds::SampleInfo& info) {
-          countWriterSequence(info);
-          if (const char* why = reject(s)) {
-            rejected_.push(Rejected{s, why});
-            return;
-          }
-          if (on_receive_) on_receive_(s);
-          ring_.push(s);
-        });
   }
   ~TopicRecorder() override {
     reader_.reset();
     if (file_ != nullptr) std::fclose(file_);
     if (rejected_file_ != nullptr) std::fclose(rejected_file_);
   }
+
+  /// A received sample (the listener thread): kept out of the data if invalid or implausible,
+  /// queued for the file otherwise.
+  void offer(const Sample& s) {
+    if (const char* why = reject(s)) {
+      rejected_.push(Rejected{s, why});
+      return;
+    }
+    if (on_receive_) on_receive_(s);
+    ring_.push(s);
+  }
+  /// Samples a writer sent that never reached the recorder (a batch's gap in first_index).
+  void addLost(std::uint64_t n) { lost_.fetch_add(n); }
 
   std::size_t drain() override {
     rejected_.drain([this](const Rejected& r) {
