@@ -52,10 +52,12 @@ struct SimComponent::Dds {
     batch_slots->append(s);
     if (batch_slots->size() >= static_cast<std::size_t>(topics::kTelemetryBatch)) flushBatch();
   }
-  /// Writes the states batched since the last batch, if any.
-  void flushBatch() {
-    if (batch_slots->size() == 0) return;
+  /// Writes the states batched since the last batch, if any; `last`: also when none, the
+  /// stream's clean end.
+  void flushBatch(bool last = false) {
+    if (batch_slots->size() == 0 && !last) return;
     batch_msg.first_index(batched);
+    batch_msg.last(last);
     batch->write(batch_msg);  // a refused write is a gap in first_index: counted as lost
     batched += batch_slots->size();
     batch_slots->clear();
@@ -399,7 +401,7 @@ void SimComponent::loop() {
     runRealtime();
   {
     std::lock_guard<std::mutex> step_lock(step_mutex_);  // no step in flight
-    dds_->flushBatch();  // the run's last states, before its end is announced
+    dds_->flushBatch(true);  // the run's last states, before its end is announced
   }
   dds_->batch->waitForAcknowledgments(std::chrono::milliseconds(500));
   if (!stop_) {

@@ -65,10 +65,12 @@ struct ControllerComponent::Dds {
     if (last || batch_commands->size() >= static_cast<std::size_t>(topics::kTelemetryBatch))
       flushBatch();
   }
-  /// Writes the cycles batched since the last batch, if any.
-  void flushBatch() {
-    if (batch_commands->size() == 0) return;
+  /// Writes the cycles batched since the last batch, if any; `last`: also when none, the
+  /// stream's clean end.
+  void flushBatch(bool last = false) {
+    if (batch_commands->size() == 0 && !last) return;
     batch_msg.first_index(batched);
+    batch_msg.last(last);
     batch->write(batch_msg);  // a refused write is a gap in first_index: counted as lost
     batched += batch_commands->size();
     batch_commands->clear();
@@ -291,7 +293,7 @@ void ControllerComponent::deactivate() {
   active_ = false;
   if (dds_) {
     dds_->state.reset();  // no callback after this
-    dds_->flushBatch();   // the cycles since the last batch
+    dds_->flushBatch(true);  // the cycles since the last batch; the stream ends cleanly
     dds_->batch->waitForAcknowledgments(std::chrono::milliseconds(500));
   }
   if (parameters_) parameters_->setActive(false);

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "passid/dds/topics.hpp"
 #include "passid/dynamics/configuration.hpp"
 #include "passid/dynamics/urdf_loader.hpp"
 #include "passid/run_analysis/run_analysis.hpp"
@@ -125,9 +126,17 @@ CommandCheck checkCommandsPerState(const RecordedRun& run) {
   CommandCheck check;
   check.states = states.size();
   std::uint64_t absent = 0;
+  auto inUnsentBatch = [&](std::uint64_t seq) {
+    for (std::uint64_t end : run.unfinished_command_ends)
+      if (seq > end && seq < end + static_cast<std::uint64_t>(dds::topics::kTelemetryBatch))
+        return true;
+    return false;
+  };
   for (std::uint64_t seq : states) {
     const auto it = commands.find(seq);
-    if (it == commands.end())
+    if (it == commands.end() && inUnsentBatch(seq))
+      ++check.in_unsent_batch;
+    else if (it == commands.end())
       ++absent;
     else if (it->second > 1)
       check.duplicate += static_cast<std::uint64_t>(it->second - 1);
@@ -372,7 +381,9 @@ json summaryJson(const scenario::Scenario& s, const RecordedRun& run,
                              {"not_sent", cmd.not_sent},
                              {"duplicate", cmd.duplicate},
                              {"lost_by_recorder", cmd.lost_by_recorder},
-                             {"ok", cmd.not_sent == 0 && cmd.states > 0}};
+                             {"in_unsent_batch", cmd.in_unsent_batch},
+                             {"ok", cmd.not_sent == 0 && cmd.in_unsent_batch == 0 &&
+                                        cmd.states > 0}};
   j["topics"] = topics;
   return j;
 }
@@ -444,6 +455,8 @@ std::string describeSummary(const json& j) {
     << "; commands per state: " << j["commands_per_state"]["not_sent"].get<std::uint64_t>()
     << " not sent by the controller, "
     << j["commands_per_state"]["lost_by_recorder"].get<std::uint64_t>() << " lost by the recorder, "
+    << j["commands_per_state"].value("in_unsent_batch", std::uint64_t{0})
+    << " in a killed controller's unsent batch, "
     << j["commands_per_state"]["duplicate"].get<std::uint64_t>() << " duplicate of "
     << j["commands_per_state"]["states"].get<std::uint64_t>() << "\n";
   if (const json e = j.value("write_error", json(nullptr)); !e.is_null())

@@ -189,6 +189,9 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
     }
     std::this_thread::sleep_for(500us);
   }
+  cycle_batch.first_index(cycles_batched);
+  cycle_batch.last(true);  // the controller's clean end: an empty last batch
+  ASSERT_TRUE(cycles.write(cycle_batch));
   pm::Event end;
   end.t(0.4);
   end.source("sim");
@@ -203,6 +206,7 @@ TEST(Recorder, WritesEveryTopicSampleToCsvAndNoneIsDropped) {
   const pc::RecordedRun run = recorder.finish();
 
   ASSERT_EQ(run.topics.size(), 6u);
+  EXPECT_TRUE(run.unfinished_command_ends.empty());  // the stream ended with its last batch
   for (const pc::TopicStats& t : run.topics) {
     SCOPED_TRACE(t.topic);
     EXPECT_EQ(t.lost, 0u);
@@ -310,6 +314,18 @@ TEST(CommandCheck, LostCommandsAreTheWritersGapsTheRestWereNotSent) {
   EXPECT_EQ(check.not_sent, 0u);
   EXPECT_EQ(check.lost_by_recorder, 4u);
   EXPECT_EQ(check.duplicate, 1u);
+  EXPECT_EQ(check.in_unsent_batch, 0u);
+  // a controller killed after its batch ending with seq 7: 8..11 went in its unsent batch or
+  // were never sent; states a batch (10 cycles) after it cannot be in that batch
+  run.command_seqs.erase(std::remove_if(run.command_seqs.begin(), run.command_seqs.end(),
+                                        [](std::uint64_t k) { return k == 18 || k == 19; }),
+                         run.command_seqs.end());
+  run.topics.back().lost = 0;
+  run.unfinished_command_ends = {7};
+  check = pc::checkCommandsPerState(run);
+  EXPECT_EQ(check.in_unsent_batch, 4u);  // 8..11 (<= 7 + 9 = 16)
+  EXPECT_EQ(check.not_sent, 2u);         // 18, 19
+  EXPECT_EQ(check.lost_by_recorder, 0u);
 }
 
 // What a writer batched before it knew of the recorder is lost to the record, and counted: a
@@ -366,5 +382,7 @@ TEST(Recorder, WhatAWriterSentBeforeItMatchedTheRecorderIsCountedLost) {
     EXPECT_EQ(t->lost, 8u);      // 5 before the recorder, 3 on the way
     EXPECT_EQ(t->seq_gaps, 3u);  // the samples' own seq: 15..17 missing after the first received
   }
+  // no `last` batch: the stream ended as a killed controller's does, after seq 19
+  EXPECT_EQ(run.unfinished_command_ends, std::vector<std::uint64_t>{19});
   fs::remove_all(dir);
 }

@@ -24,18 +24,24 @@ class TopicSink;
 
 /// Per writer of a batch topic, the samples its batches skipped: a batch whose first_index is
 /// past what that writer's earlier batches held lost the difference (a writer's first batch
-/// has first_index 0; what it batched before reaching the recorder is lost too). Up to
-/// kWriters writers; listener thread only.
+/// has first_index 0; what it batched before reaching the recorder is lost too). And whether
+/// its stream ended cleanly (its newest batch is `last`). Up to kWriters writers; listener
+/// thread only, or after the reader is gone.
 class BatchIndex {
  public:
+  /// A batch of `size` samples from `writer`; `last_seq` is the seq of its last sample (if any).
+  /// Returns the samples lost before it.
   std::uint64_t lostBefore(const eprosima::fastrtps::rtps::GUID_t& writer, std::uint64_t first_index,
-                           std::size_t size);
+                           std::size_t size, bool last, std::uint64_t last_seq);
+  /// The last sample seq of each writer whose stream did not end with a `last` batch.
+  std::vector<std::uint64_t> unfinishedEnds() const;
 
  private:
   struct Stream {
     eprosima::fastrtps::rtps::GUID_t guid;
     std::uint64_t next = 0;
-    bool used = false;
+    bool used = false, ended = false, any_seq = false;
+    std::uint64_t last_seq = 0;
   };
   static constexpr std::size_t kWriters = 8;
   std::array<Stream, kWriters> writers_{};

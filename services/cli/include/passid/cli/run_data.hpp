@@ -67,6 +67,9 @@ struct RecordedRun {
   std::vector<EventRow> events;
   std::optional<ReportRow> last_report;
   std::vector<TopicStats> topics;
+  /// The last recorded command seq of each controller whose batch stream ended without its
+  /// `last` batch (killed): the cycles after it, up to a batch, may have gone with it.
+  std::vector<std::uint64_t> unfinished_command_ends;
   double real_time_factor = 0.0;  ///< sim time / wall time between the first and last state
   double wall_time_s = 0.0;       ///< since the first state
   std::string write_error;        ///< the first failed write to a topic file ("" if none)

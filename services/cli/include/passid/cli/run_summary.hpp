@@ -30,8 +30,12 @@ struct CommandCheck {
   /// sent (the controller skipped the state: stopped, killed, or before it started).
   /// duplicate: commands seen again for a state (the controller re-sends the same command when
   /// the lockstep sim re-sends a state whose command was lost on the best-effort 1 kHz topics;
-  /// it never computes a state twice). ok means no state went without a command.
-  std::uint64_t states = 0, not_sent = 0, duplicate = 0, lost_by_recorder = 0;
+  /// it never computes a state twice). in_unsent_batch: states without a recorded command
+  /// within a batch (topics::kTelemetryBatch - 1 cycles) after the last command of a controller
+  /// killed mid-run: sent to the sim or not, their commands were in the batch it never sent, so
+  /// neither not_sent nor lost is known. ok means no state went without a command.
+  std::uint64_t states = 0, not_sent = 0, duplicate = 0, lost_by_recorder = 0,
+                in_unsent_batch = 0;
 };
 CommandCheck checkCommandsPerState(const RecordedRun& run);
 
