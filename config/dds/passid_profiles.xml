@@ -159,8 +159,8 @@
          ~100 us per round trip here (BM_DdsRoundTrip, components/dds README); the lockstep
          sim re-sends a state whose command does not come, and the controller re-sends the
          command of a re-sent state. The writer keeps a second of history; the controller
-         reads the newest, recorders and the monitor may lag up to a second before they lose
-         (and count) samples.
+         reads the newest. The recorder and the monitor read the reliable batches
+         (robot_state_batch, controller_batch) instead.
          Data sharing is off on every topic (passid::dds::Writer and Reader turn it off, the
          profiles do not say it): its notifications take a process-shared mutex of
          the peer, and a process killed while holding one (a SIGKILLed controller, ~1 in 8
@@ -171,7 +171,6 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>1</sec></period></deadline>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
@@ -179,7 +178,6 @@
     <data_reader profile_name="robot_state">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <deadline><period><sec>1</sec></period></deadline>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
     </data_reader>
@@ -190,16 +188,13 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     </data_reader>
 
-    <!-- joint_command (1 kHz, plain): the controller's liveliness is watched by the plant -->
+    <!-- joint_command (1 kHz, plain). No deadline or liveliness QoS on the 1 kHz topics: Fast DDS
+         2.9 restarts a timer per sample for each (a wake-up of its event thread), which cost the
+         controller's command write 30 us each here; the sim watches its commands itself (the
+         real-time deadline, the lockstep stall) (components/dds/README.md, "The 1 kHz path") -->
     <data_writer profile_name="joint_command">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <deadline><period><sec>1</sec></period></deadline>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>1</sec></lease_duration>
-          <announcement_period><nanosec>250000000</nanosec></announcement_period>
-        </liveliness>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
@@ -207,11 +202,6 @@
     <data_reader profile_name="joint_command">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
-        <deadline><period><sec>1</sec></period></deadline>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>1</sec></lease_duration>
-        </liveliness>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
     </data_reader>
