@@ -196,8 +196,7 @@ TEST(TruthfulReports, AKilledControllerAndMonitorAreNotReportedAsAHealthyRun) {
   // the states after the kill had no command: not sent, not "lost by the recorder"; those of
   // the batch the killed controller never sent (at most 9 cycles) are told apart as unknown
   EXPECT_GT(s["commands_per_state"]["not_sent"].get<long>(), 0) << s["commands_per_state"];
-  EXPECT_LE(s["commands_per_state"]["in_unsent_batch"].get<long>(),
-            pd::topics::kTelemetryBatch - 1)
+  EXPECT_LE(s["commands_per_state"]["in_unsent_batch"].get<long>(), pd::topics::kTelemetryBatch - 1)
       << s["commands_per_state"];
   EXPECT_EQ(s["commands_per_state"]["lost_by_recorder"].get<long>(),
             std::min<long>(s["topics"]["joint_command"]["lost"].get<long>() +

@@ -292,7 +292,7 @@ void ControllerComponent::activate() {
 void ControllerComponent::deactivate() {
   active_ = false;
   if (dds_) {
-    dds_->state.reset();  // no callback after this
+    dds_->state.reset();     // no callback after this
     dds_->flushBatch(true);  // the cycles since the last batch; the stream ends cleanly
     dds_->batch->waitForAcknowledgments(std::chrono::milliseconds(500));
   }

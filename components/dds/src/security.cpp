@@ -32,9 +32,10 @@ constexpr const char* kLoopTopics[] = {topics::kRobotState, topics::kJointComman
 
 const std::vector<SecurityGrant>& securityGrants() {
   static const std::vector<SecurityGrant> grants{
-      {"sim", component({topics::kRobotState, topics::kRobotStateBatch, topics::kRobotDescription})},
-      {"controller", component({topics::kJointCommand, topics::kTankState, topics::kControllerStatus,
-                                topics::kControllerBatch})},
+      {"sim",
+       component({topics::kRobotState, topics::kRobotStateBatch, topics::kRobotDescription})},
+      {"controller", component({topics::kJointCommand, topics::kTankState,
+                                topics::kControllerStatus, topics::kControllerBatch})},
       {"monitor", component({topics::kPassivityReport})},
       {"planner", component({topics::kReferences})},
       // the CLI: gains, external plans, and the recorder's ready event in passid run

@@ -80,6 +80,10 @@ ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& arg
     ::dup2(log, STDERR_FILENO);
     const int devnull = ::open("/dev/null", O_RDONLY);
     if (devnull >= 0) ::dup2(devnull, STDIN_FILENO);
+    // nothing else of this process goes with the service: the recorder's DDS sockets (without
+    // this, every service held them open, ss showed the recorder's ports in all five processes)
+    if (::close_range(3, ~0U, 0) != 0)
+      for (int fd = 3; fd < 65536; ++fd) ::close(fd);
     ::signal(SIGINT, SIG_DFL);
     ::signal(SIGTERM, SIG_DFL);
     ::execv(args[0], args.data());

@@ -109,8 +109,7 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
       [](const msg::RobotState& s) { return wbc_messages::stateProblem(s); });
   auto commands = std::make_unique<TopicRecorder<msg::JointCommandPubSubType>>(
       topics::kJointCommand, csvPath(dir, topics::kJointCommand), capacity, msg::JointCommand{},
-      nullptr,
-      [this](const msg::JointCommand& c) { run_.command_seqs.push_back(c.seq()); },
+      nullptr, [this](const msg::JointCommand& c) { run_.command_seqs.push_back(c.seq()); },
       [](const msg::JointCommand& c) { return c.seq(); },
       [](const msg::JointCommand& c) -> const char* {
         if (!std::isfinite(c.t())) return "non-finite time";

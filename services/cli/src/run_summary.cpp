@@ -377,13 +377,13 @@ json summaryJson(const scenario::Scenario& s, const RecordedRun& run,
   j["lost_samples"] = lost;
   j["seq_gaps"] = gaps;
   j["rejected_samples"] = rejected;
-  j["commands_per_state"] = {{"states", cmd.states},
-                             {"not_sent", cmd.not_sent},
-                             {"duplicate", cmd.duplicate},
-                             {"lost_by_recorder", cmd.lost_by_recorder},
-                             {"in_unsent_batch", cmd.in_unsent_batch},
-                             {"ok", cmd.not_sent == 0 && cmd.in_unsent_batch == 0 &&
-                                        cmd.states > 0}};
+  j["commands_per_state"] = {
+      {"states", cmd.states},
+      {"not_sent", cmd.not_sent},
+      {"duplicate", cmd.duplicate},
+      {"lost_by_recorder", cmd.lost_by_recorder},
+      {"in_unsent_batch", cmd.in_unsent_batch},
+      {"ok", cmd.not_sent == 0 && cmd.in_unsent_batch == 0 && cmd.states > 0}};
   j["topics"] = topics;
   return j;
 }

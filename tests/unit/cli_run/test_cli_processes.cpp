@@ -657,3 +657,24 @@ TEST(PassidContainer, RefusesWhatItCannotHost) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("--composed runs them in one"), std::string::npos) << r.output;
 }
+
+// A service gets stdin, stdout and stderr of passid's, nothing else: a descriptor passid has
+// open without close-on-exec (as the recorder's DDS sockets were) is closed in the child.
+TEST(ChildProcess, AServiceInheritsNoDescriptorButItsStandardOnes) {
+  const fs::path dir = fs::temp_directory_path() / ("passid_fds_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  int pipe_fds[2];
+  ASSERT_EQ(::pipe(pipe_fds), 0);  // no O_CLOEXEC
+  const std::string probe = "for f in /proc/self/fd/" + std::to_string(pipe_fds[0]) +
+                            " /proc/self/fd/" + std::to_string(pipe_fds[1]) +
+                            "; do test -e $f && echo inherited $f; done; echo checked";
+  pc::ChildProcess child("probe", {"/bin/sh", "-c", probe}, (dir / "probe.log").string());
+  ASSERT_TRUE(child.waitFor(std::chrono::seconds(10)));
+  EXPECT_EQ(child.exitCode(), 0);
+  std::ifstream in(dir / "probe.log");
+  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(log, "checked\n");
+  ::close(pipe_fds[0]);
+  ::close(pipe_fds[1]);
+  fs::remove_all(dir);
+}

@@ -31,8 +31,9 @@ class BatchIndex {
  public:
   /// A batch of `size` samples from `writer`; `last_seq` is the seq of its last sample (if any).
   /// Returns the samples lost before it.
-  std::uint64_t lostBefore(const eprosima::fastrtps::rtps::GUID_t& writer, std::uint64_t first_index,
-                           std::size_t size, bool last, std::uint64_t last_seq);
+  std::uint64_t lostBefore(const eprosima::fastrtps::rtps::GUID_t& writer,
+                           std::uint64_t first_index, std::size_t size, bool last,
+                           std::uint64_t last_seq);
   /// The last sample seq of each writer whose stream did not end with a `last` batch.
   std::vector<std::uint64_t> unfinishedEnds() const;
 

@@ -34,8 +34,7 @@ struct CommandCheck {
   /// within a batch (topics::kTelemetryBatch - 1 cycles) after the last command of a controller
   /// killed mid-run: sent to the sim or not, their commands were in the batch it never sent, so
   /// neither not_sent nor lost is known. ok means no state went without a command.
-  std::uint64_t states = 0, not_sent = 0, duplicate = 0, lost_by_recorder = 0,
-                in_unsent_batch = 0;
+  std::uint64_t states = 0, not_sent = 0, duplicate = 0, lost_by_recorder = 0, in_unsent_batch = 0;
 };
 CommandCheck checkCommandsPerState(const RecordedRun& run);
 

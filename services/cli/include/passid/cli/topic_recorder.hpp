@@ -56,8 +56,8 @@ class TopicRecorder : public TopicSink {
                 const std::string& path, std::size_t capacity, const Sample& prototype,
                 Hook on_receive, Hook on_record,
                 std::function<std::uint64_t(const Sample&)> seq_of = {}, Check check = {})
-      : TopicRecorder(topic, path, capacity, prototype, std::move(on_receive),
-                      std::move(on_record), std::move(seq_of), std::move(check)) {
+      : TopicRecorder(topic, path, capacity, prototype, std::move(on_receive), std::move(on_record),
+                      std::move(seq_of), std::move(check)) {
     reader_ = std::make_unique<dds::Reader<PST>>(
         participant, topic, profile,
         [this](const Sample& s, const eprosima::fastdds::dds::SampleInfo& info) {
