@@ -68,6 +68,10 @@ TEST(MonitorConfig, BadValuesNameFileFieldAndValue) {
   EXPECT_NE(errorOf(g, {"monitor.independent_tolerance=abc"}).find("'abc' is not a number"),
             std::string::npos);
   EXPECT_NE(errorOf(g, {"monitor.match_window=40.5"}).find("not an integer"), std::string::npos);
+  // fewer than three 10-cycle batches: the states lead the controller's cycles by a batch
+  const std::string narrow = errorOf(g, {"monitor.match_window=16"});
+  EXPECT_NE(narrow.find("monitor.match_window"), std::string::npos) << narrow;
+  EXPECT_NE(narrow.find("outside"), std::string::npos) << narrow;
   EXPECT_NE(errorOf(g, {"monitor.tolerance"}).find("key=value"), std::string::npos);
   EXPECT_NE(errorOf(g, {"monitor.tolerance=.nan"}).find("outside"), std::string::npos);
   EXPECT_NE(errorOf("/nonexistent/scenario.yaml").find("cannot be read"), std::string::npos);
