@@ -91,13 +91,7 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
   auto states = std::make_unique<TopicRecorder<msg::RobotStatePubSubType>>(
       topics::kRobotState, csvPath(dir, topics::kRobotState), capacity, msg::RobotState{},
       [this](const msg::RobotState& s) {
-        const long long now = nowNs();
-        if (states_.fetch_add(1) == 0) {
-          first_wall_ns_.store(now);
-          first_t_.store(s.t());
-        }
-        last_wall_ns_.store(now);
-        last_t_.store(s.t());
+        states_.fetch_add(1);
         if (s.flags() & msg::STATE_FALLEN) markFell(s.t());
       },
       [this](const msg::RobotState& s) {
@@ -167,6 +161,18 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
                                               b.states().size(), b.last(),
                                               b.states().empty() ? 0 : b.states().back().seq()));
         for (const msg::RobotState& s : b.states()) sink->offer(s);
+        // the clock of the real-time factor: a batch arrives with its newest state, so the wall
+        // time is paired with that state's t (with the first one's, the first batch would count
+        // its 9 states before as taking no wall time)
+        if (b.states().empty()) return;
+        const long long now = nowNs();
+        if (!clock_started_.load()) {  // this thread alone writes the clock
+          first_wall_ns_.store(now);
+          first_t_.store(b.states().back().t());
+          clock_started_.store(true);
+        }
+        last_wall_ns_.store(now);
+        last_t_.store(b.states().back().t());
       });
   controller_batches_ = std::make_unique<dds::Reader<msg::ControllerBatchPubSubType>>(
       p, topics::kControllerBatch, topics::kTelemetryBatchProfile,
@@ -256,7 +262,7 @@ std::string Recorder::writeError() const {
 RecorderProgress Recorder::progress() const {
   RecorderProgress p;
   p.states = states_.load();
-  p.any_state = p.states > 0;
+  p.any_state = clock_started_.load();
   p.sim_time = last_t_.load();
   if (p.any_state) p.wall_time = static_cast<double>(nowNs() - first_wall_ns_.load()) * 1e-9;
   p.tank_energy = tank_energy_.load();

@@ -101,7 +101,7 @@ class Recorder {
   bool ready_sent_ = false;
   RecordedRun run_;
   std::thread writer_;
-  std::atomic<bool> stop_{false}, finished_{false}, scenario_end_{false};
+  std::atomic<bool> stop_{false}, finished_{false}, scenario_end_{false}, clock_started_{false};
   std::atomic<double> fell_at_{-1.0}, first_t_{0.0}, last_t_{0.0}, tank_energy_{0.0};
   std::atomic<long long> first_wall_ns_{0}, last_wall_ns_{0};
   std::atomic<std::uint64_t> states_{0};
