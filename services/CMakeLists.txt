@@ -10,6 +10,7 @@ add_library(passid_cli
   cli/src/param_command.cpp
   cli/src/run_command.cpp
   cli/src/recorder.cpp
+  cli/src/writer_gaps.cpp
   cli/src/msg_csv.cpp
   cli/src/child_process.cpp
   cli/src/run_folder.cpp

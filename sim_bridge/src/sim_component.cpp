@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "passid/dds/batch_slots.hpp"
+#include "passid/dds/batch_writer.hpp"
 #include "passid/dds/event_writer.hpp"
 #include "passid/dds/parameter_server.hpp"
 #include "passid/dds/participant.hpp"
@@ -39,10 +40,8 @@ struct SimComponent::Dds {
   msg::RobotState state_msg;
   std::vector<int> ft_index;
   // robot_state_batch: the new states, topics::kTelemetryBatch at a time (idl/Batches.idl)
-  std::unique_ptr<dds::Writer<msg::RobotStateBatchPubSubType>> batch;
-  msg::RobotStateBatch batch_msg;
+  std::unique_ptr<dds::BatchWriter<msg::RobotStateBatchPubSubType>> batch;
   std::unique_ptr<dds::BatchSlots<msg::RobotState>> batch_slots;
-  std::uint64_t batched = 0;  // states in the batches written so far
   long last_batched_seq = -1;
 
   /// A published state into the batch (a re-sent one is there already); written when full.
@@ -55,12 +54,7 @@ struct SimComponent::Dds {
   /// Writes the states batched since the last batch, if any; `last`: also when none, the
   /// stream's clean end.
   void flushBatch(bool last = false) {
-    if (batch_slots->size() == 0 && !last) return;
-    batch_msg.first_index(batched);
-    batch_msg.last(last);
-    batch->write(batch_msg);  // a refused write is a gap in first_index: counted as lost
-    batched += batch_slots->size();
-    batch_slots->clear();
+    if (batch->send(batch_slots->size(), last)) batch_slots->clear();
   }
 };
 
@@ -118,10 +112,10 @@ void SimComponent::configure() {
       p, topics::kRobotDescription, topics::kRobotDescription);
   dds_->state = std::make_unique<dds::Writer<msg::RobotStatePubSubType>>(p, topics::kRobotState,
                                                                          topics::kRobotState);
-  dds_->batch = std::make_unique<dds::Writer<msg::RobotStateBatchPubSubType>>(
-      p, topics::kRobotStateBatch, topics::kTelemetryBatchProfile);
+  dds_->batch = std::make_unique<dds::BatchWriter<msg::RobotStateBatchPubSubType>>(
+      p, topics::kRobotStateBatch);
   dds_->batch_slots = std::make_unique<dds::BatchSlots<msg::RobotState>>(
-      dds_->batch_msg.states(), topics::kTelemetryBatch, msg::RobotState{});
+      dds_->batch->batch().states(), topics::kTelemetryBatch, msg::RobotState{});
   dds_->commands = std::make_unique<dds::Reader<msg::JointCommandPubSubType>>(
       p, topics::kJointCommand, topics::kJointCommand,
       [this](const msg::JointCommand& c, const eprosima::fastdds::dds::SampleInfo&) {

@@ -10,6 +10,7 @@
 
 #include "passid/controller/controller_parameters.hpp"
 #include "passid/dds/batch_slots.hpp"
+#include "passid/dds/batch_writer.hpp"
 #include "passid/dds/event_writer.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
@@ -50,29 +51,23 @@ struct ControllerComponent::Dds {
   std::mutex description_mutex;
   // controller_batch: each computed cycle's command, tank and status, topics::kTelemetryBatch
   // cycles at a time (idl/Batches.idl)
-  std::unique_ptr<dds::Writer<msg::ControllerBatchPubSubType>> batch;
-  msg::ControllerBatch batch_msg;
+  std::unique_ptr<dds::BatchWriter<msg::ControllerBatchPubSubType>> batch;
   std::unique_ptr<dds::BatchSlots<msg::JointCommand>> batch_commands;
   std::unique_ptr<dds::BatchSlots<msg::TankState>> batch_tanks;
   std::unique_ptr<dds::BatchSlots<msg::ControllerStatus>> batch_statuses;
-  std::uint64_t batched = 0;  // cycles in the batches written so far
 
-  /// This cycle's command, tank and status into the batch; written when full or when `last`.
-  void batchCycle(bool last) {
+  /// This cycle's command, tank and status into the batch; written when full or at `run_end`.
+  void batchCycle(bool run_end) {
     batch_commands->append(command_msg);
     batch_tanks->append(tank_msg);
     batch_statuses->append(status_msg);
-    if (last || batch_commands->size() >= static_cast<std::size_t>(topics::kTelemetryBatch))
+    if (run_end || batch_commands->size() >= static_cast<std::size_t>(topics::kTelemetryBatch))
       flushBatch();
   }
   /// Writes the cycles batched since the last batch, if any; `last`: also when none, the
   /// stream's clean end.
   void flushBatch(bool last = false) {
-    if (batch_commands->size() == 0 && !last) return;
-    batch_msg.first_index(batched);
-    batch_msg.last(last);
-    batch->write(batch_msg);  // a refused write is a gap in first_index: counted as lost
-    batched += batch_commands->size();
+    if (!batch->send(batch_commands->size(), last)) return;
     batch_commands->clear();
     batch_tanks->clear();
     batch_statuses->clear();
@@ -165,14 +160,15 @@ void ControllerComponent::configure() {
       p, topics::kControllerStatus, topics::kTelemetryProfile);
   dds_->status_msg.active_tasks().reserve(32);
   dds_->status_msg.active_contacts().reserve(8);
-  dds_->batch = std::make_unique<dds::Writer<msg::ControllerBatchPubSubType>>(
-      p, topics::kControllerBatch, topics::kTelemetryBatchProfile);
+  dds_->batch = std::make_unique<dds::BatchWriter<msg::ControllerBatchPubSubType>>(
+      p, topics::kControllerBatch);
+  auto& batch = dds_->batch->batch();
   dds_->batch_commands = std::make_unique<dds::BatchSlots<msg::JointCommand>>(
-      dds_->batch_msg.commands(), topics::kTelemetryBatch, msg::JointCommand{});
+      batch.commands(), topics::kTelemetryBatch, msg::JointCommand{});
   dds_->batch_tanks = std::make_unique<dds::BatchSlots<msg::TankState>>(
-      dds_->batch_msg.tanks(), topics::kTelemetryBatch, msg::TankState{});
+      batch.tanks(), topics::kTelemetryBatch, msg::TankState{});
   dds_->batch_statuses = std::make_unique<dds::BatchSlots<msg::ControllerStatus>>(
-      dds_->batch_msg.statuses(), topics::kTelemetryBatch, dds_->status_msg);
+      batch.statuses(), topics::kTelemetryBatch, dds_->status_msg);
   dds_->description = std::make_unique<dds::Reader<msg::RobotDescriptionPubSubType>>(
       p, topics::kRobotDescription, topics::kRobotDescription,
       [this](const msg::RobotDescription& d, const eprosima::fastdds::dds::SampleInfo&) {

@@ -141,10 +141,6 @@ Topic* Participant::topic(const std::string& name, TypeSupport type) {
   return topic;
 }
 
-}  // namespace passid::dds
-
-namespace passid::dds {
-
 eprosima::fastdds::dds::ContentFilteredTopic* Participant::decimatedTopic(
     eprosima::fastdds::dds::Topic* t, const std::string& name, int every_nth) {
   std::lock_guard<std::recursive_mutex> creating(entityCreationMutex());

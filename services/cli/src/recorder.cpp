@@ -48,28 +48,6 @@ std::string csvPath(const std::string& dir, const char* topic) {
 
 }  // namespace
 
-std::uint64_t BatchIndex::lostBefore(const eprosima::fastrtps::rtps::GUID_t& writer,
-                                     std::uint64_t first_index, std::size_t size, bool last,
-                                     std::uint64_t last_seq) {
-  for (Stream& w : writers_) {
-    if (!w.used) w = Stream{writer, 0, true};  // a writer's first batch has first_index 0
-    if (w.guid != writer) continue;
-    const std::uint64_t lost = first_index > w.next ? first_index - w.next : 0;
-    w.next = std::max(w.next, first_index + size);
-    w.ended = last;
-    if (size > 0) w.any_seq = true, w.last_seq = last_seq;
-    return lost;
-  }
-  return 0;  // beyond kWriters writers: not tracked
-}
-
-std::vector<std::uint64_t> BatchIndex::unfinishedEnds() const {
-  std::vector<std::uint64_t> ends;
-  for (const Stream& w : writers_)
-    if (w.used && !w.ended && w.any_seq) ends.push_back(w.last_seq);
-  return ends;
-}
-
 struct Recorder::EventWriter {
   explicit EventWriter(dds::Participant& p) : writer(p, topics::kEvents, topics::kEvents) {}
   dds::Writer<msg::EventPubSubType> writer;
@@ -157,9 +135,8 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
       p, topics::kRobotStateBatch, topics::kTelemetryBatchProfile,
       [this, sink = states.get()](const msg::RobotStateBatch& b,
                                   const eprosima::fastdds::dds::SampleInfo& info) {
-        sink->addLost(state_index_.lostBefore(info.sample_identity.writer_guid(), b.first_index(),
-                                              b.states().size(), b.last(),
-                                              b.states().empty() ? 0 : b.states().back().seq()));
+        sink->addLost(state_gaps_.arrived(info.sample_identity.writer_guid(), b.first_index(),
+                                          b.states().size()));
         for (const msg::RobotState& s : b.states()) sink->offer(s);
         // the clock of the real-time factor: a batch arrives with its newest state, so the wall
         // time is paired with that state's t (with the first one's, the first batch would count
@@ -178,7 +155,7 @@ Recorder::Recorder(const dds::ParticipantOptions& options, const std::string& di
       p, topics::kControllerBatch, topics::kTelemetryBatchProfile,
       [this, c = commands.get(), k = tanks.get(), st = statuses.get()](
           const msg::ControllerBatch& b, const eprosima::fastdds::dds::SampleInfo& info) {
-        const std::uint64_t lost = controller_index_.lostBefore(
+        const std::uint64_t lost = controller_gaps_.arrived(
             info.sample_identity.writer_guid(), b.first_index(), b.commands().size(), b.last(),
             b.commands().empty() ? 0 : b.commands().back().seq());
         c->addLost(lost), k->addLost(lost), st->addLost(lost);
@@ -291,7 +268,7 @@ RecordedRun Recorder::finish() {
     run_.topics.push_back(sink->stats());
   }
   run_.write_error = writeError();
-  run_.unfinished_command_ends = controller_index_.unfinishedEnds();
+  run_.unfinished_command_ends = controller_gaps_.unfinishedEnds();
   events_.reset();
   const double wall = static_cast<double>(last_wall_ns_.load() - first_wall_ns_.load()) * 1e-9;
   run_.wall_time_s = states_.load() > 0 ? wall : 0.0;

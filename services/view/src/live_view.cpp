@@ -67,8 +67,7 @@ struct LiveView::Impl {
 
   // the tick's own (server thread)
   std::optional<RobotScene> scene;
-  WorldBodies bodies;
-  std::vector<bool> present;  // which bodies the model message holds
+  WorldBodies bodies;  // at the newest state's time: what the model message holds
   nlohmann::json model = nullptr;
   std::string robot_name;
   std::vector<SeriesRow> rows;
@@ -231,23 +230,17 @@ void LiveView::Impl::tick() {
       com_now = com;
     }
   }
-  if (pose_state && !bodies.empty()) {
-    // a box added or removed (the force scenario's block at 32.3 s): the model again
-    auto now_present = bodies.presentAt(pose_state->t());
-    if (now_present != present) {
-      present = std::move(now_present);
-      if (scene) {
-        model["bodies"] = bodies.json(present);
-        server->broadcast(model.dump());
-      }
-    }
+  // a box added or removed (the force scenario's block at 32.3 s): the model again
+  if (pose_state && !bodies.empty() && bodies.at(pose_state->t()) && scene) {
+    model["bodies"] = bodies.json();
+    server->broadcast(model.dump());
   }
   if (new_description) {
     try {
       scene.emplace(RobotScene::fromDescription(*new_description));
       robot_name = new_description->robot_name().to_string();
       model = scene->modelMessage(robot_name);
-      model["bodies"] = bodies.json(present);
+      model["bodies"] = bodies.json();
       server->broadcast(model.dump());
     } catch (const std::exception& e) {
       scene.reset();
@@ -386,7 +379,7 @@ LiveView::LiveView(LiveViewOptions options, WebServerOptions server)
   if (impl_->options.dds.name.empty()) impl_->options.dds.name = "view";
   if (!impl_->options.scenario_file.empty()) {
     impl_->bodies = WorldBodies::fromScenario(impl_->options.scenario_file);
-    impl_->present = impl_->bodies.presentAt(0.0);
+    impl_->bodies.at(0.0);
   }
   impl_->participant = std::make_unique<dds::Participant>(impl_->options.dds);
   impl_->connect();

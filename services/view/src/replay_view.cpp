@@ -98,8 +98,7 @@ struct ReplayView::Impl {
   std::optional<CsvTable> states, statuses, reports, events;
   std::vector<SeriesRow> rows;
   std::optional<RobotScene> scene;
-  WorldBodies bodies;  // the run's scenario's boxes (summary.json's scenario_file)
-  std::vector<bool> present;
+  WorldBodies bodies;  // the run's scenario's boxes (summary.json's scenario_file), at t
   nlohmann::json model = nullptr;
   std::string load_note;  // what the folder lacks, told to every page
   double duration = 0.0;
@@ -116,10 +115,8 @@ struct ReplayView::Impl {
   void onMessage(int client, const std::string& text);
   /// The model's bodies at time `at`; a change is sent to the pages when `send`.
   void updateBodies(double at, bool send) {
-    auto now_present = bodies.presentAt(at);
-    if (now_present == present || model.is_null()) return;
-    present = std::move(now_present);
-    model["bodies"] = bodies.json(present);
+    if (!bodies.at(at) || model.is_null()) return;
+    model["bodies"] = bodies.json();
     if (send) out(-1, model);
   }
   /// Every page starts over at time `to`: a reset, then all up to it.

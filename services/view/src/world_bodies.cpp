@@ -2,6 +2,8 @@
 // plant simulates; a box with mass (free) is drawn at its initial pose.
 #include "passid/view/world_bodies.hpp"
 
+#include <utility>
+
 #include "passid/scenario/scenario.hpp"
 #include "passid/sim_bridge/scenario_plant_config.hpp"
 
@@ -17,6 +19,14 @@ std::vector<bool> WorldBodies::presentAt(double t) const {
   std::vector<bool> present;
   for (const auto& b : boxes_) present.push_back(b.add_at <= t && t < b.remove_at);
   return present;
+}
+
+bool WorldBodies::at(double t) {
+  std::vector<bool> now = presentAt(t);
+  const bool changed = !started_ || now != present_;
+  started_ = true;
+  present_ = std::move(now);
+  return changed;
 }
 
 nlohmann::json WorldBodies::json(const std::vector<bool>& present) const {

@@ -19,3 +19,19 @@ TEST(WorldBodies, TheForceScenariosBlockIsThereUntilItsRemoval) {
   EXPECT_TRUE(bodies.json(bodies.presentAt(40.0)).empty());
   EXPECT_ANY_THROW(passid::view::WorldBodies::fromScenario("/nonexistent/scenario.yaml"));
 }
+
+// What the views keep: the boxes at the newest time, and whether that changed the model.
+TEST(WorldBodies, AtTellsWhenTheBoxesPresentChange) {
+  auto bodies = passid::view::WorldBodies::fromScenario(std::string(PASSID_CONFIG_DIR) +
+                                                        "/scenarios/force_contact.yaml");
+  EXPECT_TRUE(bodies.at(0.0));  // the first time: the model needs its bodies
+  EXPECT_EQ(bodies.json().size(), 1u);
+  EXPECT_FALSE(bodies.at(10.0));
+  EXPECT_TRUE(bodies.at(32.3));  // the block is removed
+  EXPECT_TRUE(bodies.json().empty());
+  EXPECT_FALSE(bodies.at(40.0));
+  passid::view::WorldBodies none;
+  EXPECT_TRUE(none.at(0.0));
+  EXPECT_FALSE(none.at(1.0));  // no box: never a change after the first
+  EXPECT_TRUE(none.json().empty());
+}

@@ -1,7 +1,6 @@
 // The run recorder: DDS readers of the run's topics, CSV files at full rate, progress, run end.
 #pragma once
 
-#include <array>
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -10,6 +9,7 @@
 #include <vector>
 
 #include "passid/cli/run_data.hpp"
+#include "passid/cli/writer_gaps.hpp"
 #include "passid/dds/participant.hpp"
 #include "passid/dds/reader.hpp"
 #include "passid_msgs/BatchesPubSubTypes.h"
@@ -21,32 +21,6 @@ class Event;
 namespace passid::cli {
 
 class TopicSink;
-
-/// Per writer of a batch topic, the samples its batches skipped: a batch whose first_index is
-/// past what that writer's earlier batches held lost the difference (a writer's first batch
-/// has first_index 0; what it batched before reaching the recorder is lost too). And whether
-/// its stream ended cleanly (its newest batch is `last`). Up to kWriters writers; listener
-/// thread only, or after the reader is gone.
-class BatchIndex {
- public:
-  /// A batch of `size` samples from `writer`; `last_seq` is the seq of its last sample (if any).
-  /// Returns the samples lost before it.
-  std::uint64_t lostBefore(const eprosima::fastrtps::rtps::GUID_t& writer,
-                           std::uint64_t first_index, std::size_t size, bool last,
-                           std::uint64_t last_seq);
-  /// The last sample seq of each writer whose stream did not end with a `last` batch.
-  std::vector<std::uint64_t> unfinishedEnds() const;
-
- private:
-  struct Stream {
-    eprosima::fastrtps::rtps::GUID_t guid;
-    std::uint64_t next = 0;
-    bool used = false, ended = false, any_seq = false;
-    std::uint64_t last_seq = 0;
-  };
-  static constexpr std::size_t kWriters = 8;
-  std::array<Stream, kWriters> writers_{};
-};
 
 /// What the progress line shows (atomics written by the listeners).
 struct RecorderProgress {
@@ -95,7 +69,7 @@ class Recorder {
                                                    ///< passivity_report, events
   std::unique_ptr<dds::Reader<msg::RobotStateBatchPubSubType>> state_batches_;
   std::unique_ptr<dds::Reader<msg::ControllerBatchPubSubType>> controller_batches_;
-  BatchIndex state_index_, controller_index_;  // listener threads
+  WriterGaps state_gaps_, controller_gaps_;  // per batch writer (listener threads)
   struct EventWriter;
   std::unique_ptr<EventWriter> events_;
   bool ready_sent_ = false;

@@ -17,6 +17,7 @@
 #include "passid/cli/msg_csv.hpp"
 #include "passid/cli/run_data.hpp"
 #include "passid/cli/sample_ring.hpp"
+#include "passid/cli/writer_gaps.hpp"
 #include "passid/dds/reader.hpp"
 #include "passid/dds/seq_gate.hpp"
 
@@ -33,8 +34,6 @@ class TopicSink {
   /// Writes the header if no sample came, flushes and closes the file.
   virtual void close() = 0;
   virtual TopicStats stats() const = 0;
-  /// Writers the reader has matched (0 once reading stopped).
-  virtual int matchedWriters() const = 0;
   /// The first failed write to the topic's files ("" while none): errno's text, at once.
   virtual std::string writeError() const = 0;
 };
@@ -100,7 +99,7 @@ class TopicRecorder : public TopicSink {
     if (on_receive_) on_receive_(s);
     ring_.push(s);
   }
-  /// Samples a writer sent that never reached the recorder (a batch's gap in first_index).
+  /// Samples a writer sent that never reached the recorder (a batch's gap: WriterGaps).
   void addLost(std::uint64_t n) { lost_.fetch_add(n); }
 
   std::size_t drain() override {
@@ -135,7 +134,6 @@ class TopicRecorder : public TopicSink {
     });
   }
   void stopReading() override { reader_.reset(); }
-  int matchedWriters() const override { return reader_ ? reader_->matched() : 0; }
   void close() override {
     if (file_ == nullptr) return;
     if (!first_) writeLine(file_, stats_.file, csvHeader(Sample{}));
@@ -166,23 +164,15 @@ class TopicRecorder : public TopicSink {
   };
   static constexpr std::size_t kRejectedCapacity = 256;
 
-  /// Gaps in the writer's own sequence numbers: samples it wrote that never reached this
-  /// reader (lost), told apart from seqs the writer never sent (a gap in the sample's seq
-  /// alone). The recorder exists before any writer of its run, so what a writer wrote before
-  /// the first sample that reached this reader is lost too (a writer that matched the reader
-  /// late: Fast DDS's own lost count starts at the first sample). Per writer (up to kWriters;
-  /// more are not tracked).
+  /// Gaps in the writer's own sequence numbers (from 1): samples it wrote that never reached
+  /// this reader (lost), told apart from seqs the writer never sent (a gap in the sample's seq
+  /// alone); what a writer wrote before its first sample that reached this reader included (a
+  /// writer that matched the reader late: Fast DDS's own lost count starts at the first sample).
   void countWriterSequence(const eprosima::fastdds::dds::SampleInfo& info) {
-    const auto& guid = info.sample_identity.writer_guid();
     const std::int64_t sn = info.sample_identity.sequence_number().to64long();
-    for (WriterSequence& w : writers_) {
-      if (!w.used) w = {guid, 0, true};  // RTPS sequence numbers start at 1
-      if (w.guid == guid) {
-        if (sn > w.last + 1) lost_.fetch_add(static_cast<std::uint64_t>(sn - w.last - 1));
-        if (sn > w.last) w.last = sn;
-        return;
-      }
-    }
+    if (sn >= 1)
+      lost_.fetch_add(
+          gaps_.arrived(info.sample_identity.writer_guid(), static_cast<std::uint64_t>(sn - 1), 1));
   }
   /// The reason a sample is kept out of the data (listener thread), nullptr for data.
   const char* reject(const Sample& s) {
@@ -210,13 +200,6 @@ class TopicRecorder : public TopicSink {
     if (write_error_.empty()) write_error_ = path + ": " + std::strerror(e);
   }
 
-  struct WriterSequence {
-    eprosima::fastrtps::rtps::GUID_t guid;
-    std::int64_t last = 0;
-    bool used = false;
-  };
-  static constexpr std::size_t kWriters = 8;
-
   SampleRing<Sample> ring_;
   SampleRing<Rejected> rejected_;
   Hook on_receive_, on_record_;
@@ -226,7 +209,7 @@ class TopicRecorder : public TopicSink {
   std::FILE* file_ = nullptr;
   std::FILE* rejected_file_ = nullptr;
   std::string rejected_path_;
-  std::array<WriterSequence, kWriters> writers_{};  // listener thread only
+  WriterGaps gaps_;  // listener thread only
   std::atomic<std::uint64_t> lost_{0}, invalid_{0}, implausible_{0};
   dds::SeqGate seq_gate_;  // listener thread only
   mutable std::mutex error_mutex_;

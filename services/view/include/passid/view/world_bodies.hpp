@@ -21,9 +21,15 @@ class WorldBodies {
   std::vector<bool> presentAt(double t) const;
   /// The "bodies" of a model message: the boxes flagged present.
   nlohmann::json json(const std::vector<bool>& present) const;
+  /// Moves to sim time t; true when the boxes present changed (on the first call: always).
+  bool at(double t);
+  /// The "bodies" of a model message at the time last given to at().
+  nlohmann::json json() const { return json(present_); }
 
  private:
   std::vector<sim_bridge::BoxConfig> boxes_;
+  std::vector<bool> present_;  // at the time last given to at()
+  bool started_ = false;       // at() was called
 };
 
 }  // namespace passid::view
